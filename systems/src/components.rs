@@ -1,0 +1,89 @@
+//! Per-particle state. Every particle carries every component from spawn to the end of the
+//! run, so all particles share one table and each query yields them as one set of slices
+//! (no archetype changes per step: the surface flag is data).
+
+use bevy_ecs::prelude::*;
+use glam::DVec2;
+
+/// Position x (m).
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct Position(pub DVec2);
+
+/// Velocity v (m/s) at step n.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct Velocity(pub DVec2);
+
+/// Density rho (kg/m^3) at step n.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct Density(pub f64);
+
+/// Pressure p (Pa) from the equation of state at the start of the step (Eq. 3).
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct Pressure(pub f64);
+
+/// Velocity at step n-1, for the leapfrog update (Eq. 17).
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct PreviousVelocity(pub DVec2);
+
+/// Density at step n-1, for the leapfrog update (Eq. 16).
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct PreviousDensity(pub f64);
+
+/// D rho / Dt (kg/m^3/s), Eq. 14.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct DensityRate(pub f64);
+
+/// D v / Dt (m/s^2): pressure, viscosity and surface tension, Eq. 15.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct Acceleration(pub DVec2);
+
+/// Whether the particle is on the free surface (div r <= threshold, Eq. 27).
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct SurfaceFlag(pub bool);
+
+/// Inward unit surface normal (Eq. 28); zero off the surface.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct Normal(pub DVec2);
+
+/// Curvature kappa (1/m), Eq. 29; zero off the surface.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct Curvature(pub f64);
+
+/// Everything a particle is spawned with.
+#[derive(Bundle, Clone, Copy, Debug, Default)]
+pub struct ParticleBundle {
+    pub position: Position,
+    pub velocity: Velocity,
+    pub density: Density,
+    pub pressure: Pressure,
+    pub previous_velocity: PreviousVelocity,
+    pub previous_density: PreviousDensity,
+    pub density_rate: DensityRate,
+    pub acceleration: Acceleration,
+    pub surface: SurfaceFlag,
+    pub normal: Normal,
+    pub curvature: Curvature,
+}
+
+impl ParticleBundle {
+    /// A particle at rest at `x` with density `rho`.
+    pub fn at_rest(x: DVec2, rho: f64) -> Self {
+        Self {
+            position: Position(x),
+            density: Density(rho),
+            previous_density: PreviousDensity(rho),
+            ..Default::default()
+        }
+    }
+}
+
+/// The particles' slices from a contiguous query: all particles live in one table (see the
+/// module note), so there is exactly one item, or none for an empty world.
+pub(crate) fn single_table<T>(mut tables: impl Iterator<Item = T>) -> Option<T> {
+    let first = tables.next();
+    assert!(
+        tables.next().is_none(),
+        "particles must share one table: spawn them with ParticleBundle only"
+    );
+    first
+}

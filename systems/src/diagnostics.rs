@@ -1,0 +1,229 @@
+//! Per-step diagnostics and the failure checks of SPEC.md section 5, plus wall time per stage.
+
+use crate::SphSystems;
+use crate::components::{Density, Position, Velocity};
+use crate::integrate::SimClock;
+use crate::neighbours::Neighbours;
+use crate::params::Discretisation;
+use bevy_ecs::prelude::*;
+use glam::DVec2;
+use std::fmt;
+use std::time::{Duration, Instant};
+
+/// Why a run failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FailureReason {
+    /// A position, velocity or density is NaN or infinite.
+    NonFinite {
+        quantity: &'static str,
+        particle: usize,
+    },
+    /// max |rho/rho0 - 1| exceeded the limit.
+    DensityLimit { max_error: f64, limit: f64 },
+    /// A particle left the box of `escape_radii` radii about the initial centre.
+    Escaped {
+        particle: usize,
+        distance: f64,
+        limit: f64,
+    },
+    /// The nearest pair came closer than `clump_fraction` of Δs.
+    Clumped { distance: f64, limit: f64 },
+}
+
+impl FailureReason {
+    /// A one-word class, as the stability map colours it.
+    pub fn class(&self) -> &'static str {
+        match self {
+            Self::NonFinite { .. } => "diverged",
+            Self::DensityLimit { .. } => "diverged",
+            Self::Escaped { .. } => "escaped",
+            Self::Clumped { .. } => "clumped",
+        }
+    }
+}
+
+impl fmt::Display for FailureReason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NonFinite { quantity, particle } => {
+                write!(f, "{quantity} of particle {particle} is not finite")
+            }
+            Self::DensityLimit { max_error, limit } => {
+                write!(
+                    f,
+                    "max |rho/rho0 - 1| = {max_error:.4} exceeds the limit {limit}"
+                )
+            }
+            Self::Escaped {
+                particle,
+                distance,
+                limit,
+            } => {
+                write!(
+                    f,
+                    "particle {particle} is {distance:.3e} m from the centre, beyond the box half-width {limit:.3e} m"
+                )
+            }
+            Self::Clumped { distance, limit } => {
+                write!(
+                    f,
+                    "nearest pair {distance:.3e} m apart, closer than the clumping limit {limit:.3e} m"
+                )
+            }
+        }
+    }
+}
+
+/// When and why the run failed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Failure {
+    pub step: u64,
+    pub time: f64,
+    pub reason: FailureReason,
+}
+
+/// State of the particles after the last step.
+#[derive(Resource, Clone, Debug, Default)]
+pub struct Diagnostics {
+    /// Total mass (kg per metre of depth).
+    pub mass: f64,
+    /// Total momentum (kg m/s per metre of depth).
+    pub momentum: DVec2,
+    /// Kinetic energy (J per metre of depth).
+    pub kinetic_energy: f64,
+    /// max |rho/rho0 - 1|.
+    pub max_density_error: f64,
+    /// Largest particle speed (m/s).
+    pub max_speed: f64,
+    /// Half the extent of the particle centres along x, the equatorial radius r_x (m).
+    pub r_x: f64,
+    /// Half the extent along y, r_y (m).
+    pub r_y: f64,
+    /// Centre of mass (m).
+    pub centre: DVec2,
+    /// Nearest pair distance at the start of the step (m).
+    pub min_pair_distance: f64,
+    /// Set on the first failing step; the run stops there.
+    pub failure: Option<Failure>,
+}
+
+/// Stage `Diagnostics`: refreshes [`Diagnostics`] and records the first failure.
+pub fn diagnose(
+    query: Query<(&Position, &Velocity, &Density)>,
+    disc: Res<Discretisation>,
+    neighbours: Res<Neighbours>,
+    clock: Res<SimClock>,
+    mut diag: ResMut<Diagnostics>,
+) {
+    let m = disc.mass;
+    let rho0 = disc.fluid.density;
+    let mut d = Diagnostics {
+        failure: diag.failure.take(),
+        min_pair_distance: neighbours.min_distance,
+        ..Default::default()
+    };
+    let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+    let mut first_bad = None;
+    for (i, (x, v, rho)) in query.iter().enumerate() {
+        if first_bad.is_none() {
+            first_bad = [
+                ("position", x.0.is_finite()),
+                ("velocity", v.0.is_finite()),
+                ("density", rho.0.is_finite()),
+            ]
+            .into_iter()
+            .find(|(_, ok)| !ok)
+            .map(|(quantity, _)| FailureReason::NonFinite {
+                quantity,
+                particle: i,
+            });
+        }
+        d.mass += m;
+        d.momentum += m * v.0;
+        d.kinetic_energy += 0.5 * m * v.0.length_squared();
+        d.max_density_error = d.max_density_error.max((rho.0 / rho0 - 1.0).abs());
+        d.max_speed = d.max_speed.max(v.0.length());
+        d.centre += m * x.0;
+        lo = lo.min(x.0);
+        hi = hi.max(x.0);
+    }
+    d.centre /= d.mass;
+    d.r_x = 0.5 * (hi.x - lo.x);
+    d.r_y = 0.5 * (hi.y - lo.y);
+    if d.failure.is_none() {
+        let n = &disc.numerics;
+        let box_half = n.escape_radii * disc.radius;
+        let clump = n.clump_fraction * disc.spacing;
+        let reason = first_bad
+            .or_else(|| {
+                (d.max_density_error > n.density_limit).then_some(FailureReason::DensityLimit {
+                    max_error: d.max_density_error,
+                    limit: n.density_limit,
+                })
+            })
+            .or_else(|| {
+                query.iter().enumerate().find_map(|(i, (x, _, _))| {
+                    let off = (x.0 - disc.centre).abs().max_element();
+                    (off > box_half).then_some(FailureReason::Escaped {
+                        particle: i,
+                        distance: off,
+                        limit: box_half,
+                    })
+                })
+            })
+            .or_else(|| {
+                (d.min_pair_distance < clump).then_some(FailureReason::Clumped {
+                    distance: d.min_pair_distance,
+                    limit: clump,
+                })
+            });
+        d.failure = reason.map(|reason| Failure {
+            step: clock.step,
+            time: clock.time,
+            reason,
+        });
+    }
+    *diag = d;
+}
+
+/// Wall time spent in each stage since the run began.
+#[derive(Resource, Clone, Debug)]
+pub struct StageTimings {
+    mark: Instant,
+    /// Indexed by `SphSystems as usize`.
+    pub total: [Duration; SphSystems::ALL.len()],
+}
+
+impl Default for StageTimings {
+    fn default() -> Self {
+        Self {
+            mark: Instant::now(),
+            total: Default::default(),
+        }
+    }
+}
+
+impl StageTimings {
+    /// (stage, total wall time) for every stage that ran.
+    pub fn per_stage(&self) -> impl Iterator<Item = (SphSystems, Duration)> + '_ {
+        SphSystems::ALL
+            .into_iter()
+            .zip(self.total)
+            .filter(|(_, t)| !t.is_zero())
+    }
+}
+
+/// Starts the step's clock: scheduled first in the first stage.
+pub fn start_stage_clock(mut timings: ResMut<StageTimings>) {
+    timings.mark = Instant::now();
+}
+
+/// A system that charges the time since the last mark to `stage`: scheduled last in it.
+pub fn lap(stage: SphSystems) -> impl FnMut(ResMut<StageTimings>) {
+    move |mut timings: ResMut<StageTimings>| {
+        let now = Instant::now();
+        let spent = now - timings.mark;
+        timings.total[stage as usize] += spent;
+        timings.mark = now;
+    }
+}

@@ -1,0 +1,100 @@
+//! Time step (Eqs. 21-24 with the capillary and viscous limits) and the leapfrog-style Verlet
+//! update (Eqs. 16-18) with a forward Euler step every M steps (Eqs. 19, 20).
+
+use crate::components::{
+    Acceleration, Density, DensityRate, Position, PreviousDensity, PreviousVelocity, Velocity,
+};
+use crate::params::Discretisation;
+use bevy_ecs::prelude::*;
+use std::f64::consts::PI;
+
+/// Coefficient of the capillary wave limit dt <= 0.25 sqrt(rho h^3 / (2 pi sigma))
+/// (Brackbill et al. 1992, as used by Morris 2000).
+pub const CAPILLARY_COEFFICIENT: f64 = 0.25;
+/// Coefficient of the viscous diffusion limit dt <= 0.125 h^2 / nu (Morris et al. 1997).
+pub const VISCOUS_COEFFICIENT: f64 = 0.125;
+
+/// Simulated time.
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq)]
+pub struct SimClock {
+    /// Time (s) after the last completed step.
+    pub time: f64,
+    /// Number of completed steps.
+    pub step: u64,
+    /// The last step's Δt (s).
+    pub dt: f64,
+}
+
+/// Δt for the next step, given max_i |a_i| (m/s^2).
+pub fn time_step(disc: &Discretisation, max_acceleration: f64) -> f64 {
+    if let Some(dt) = disc.numerics.fixed_dt {
+        return dt;
+    }
+    let (h, fluid) = (disc.h(), &disc.fluid);
+    // Eq. 21; Eq. 22 reduces to it without artificial viscosity.
+    let acoustic = h / fluid.sound_speed;
+    // Eq. 23.
+    let force = if max_acceleration > 0.0 {
+        (h / max_acceleration).sqrt()
+    } else {
+        f64::INFINITY
+    };
+    // Eq. 24.
+    let mut dt = disc.numerics.dt_safety * acoustic.min(force);
+    if fluid.surface_tension > 0.0 {
+        dt = dt.min(
+            CAPILLARY_COEFFICIENT
+                * (fluid.density * h * h * h / (2.0 * PI * fluid.surface_tension)).sqrt(),
+        );
+    }
+    if fluid.viscosity > 0.0 {
+        dt = dt.min(VISCOUS_COEFFICIENT * h * h / fluid.kinematic_viscosity());
+    }
+    dt
+}
+
+type IntegrateQuery<'w, 's> = Query<
+    'w,
+    's,
+    (
+        &'static mut Position,
+        &'static mut Velocity,
+        &'static mut PreviousVelocity,
+        &'static mut Density,
+        &'static mut PreviousDensity,
+        &'static Acceleration,
+        &'static DensityRate,
+    ),
+>;
+
+/// Stage `Integrate`: advances x, v and rho by one step and the clock by Δt.
+pub fn integrate(
+    mut query: IntegrateQuery,
+    disc: Res<Discretisation>,
+    mut clock: ResMut<SimClock>,
+) {
+    let max_acceleration = query.iter().map(|q| q.5.0.length()).fold(0.0, f64::max);
+    let dt = time_step(&disc, max_acceleration);
+    let euler = clock
+        .step
+        .is_multiple_of(u64::from(disc.numerics.euler_interval));
+    for (mut x, mut v, mut v_prev, mut rho, mut rho_prev, a, drho) in &mut query {
+        let (v_n, rho_n) = (v.0, rho.0);
+        // Eq. 18.
+        x.0 += v_n * dt + 0.5 * dt * dt * a.0;
+        if euler {
+            // Eqs. 19, 20.
+            v.0 = v_n + dt * a.0;
+            rho.0 = rho_n + dt * drho.0;
+        } else {
+            // Eqs. 16, 17.
+            v.0 = v_prev.0 + 2.0 * dt * a.0;
+            rho.0 = rho_prev.0 + 2.0 * dt * drho.0;
+        }
+        v_prev.0 = v_n;
+        rho_prev.0 = rho_n;
+    }
+    clock.dt = dt;
+    clock.time += dt;
+    clock.step += 1;
+}

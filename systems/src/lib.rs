@@ -1,0 +1,241 @@
+//! The SPH engine: a 2D weakly compressible droplet with CSF or IIF surface tension
+//! (Ehigiamusoe, Maxutov & Lee 2018), on `bevy_ecs`.
+//!
+//! Particles are entities (see [`components`]); a step is one run of the schedule that
+//! [`build_schedule`] assembles from the stages of [`SphSystems`], chained in one place.
+//! The engine knows no file format, command line or viewer.
+
+pub mod components;
+pub mod continuity;
+pub mod csf;
+pub mod diagnostics;
+pub mod forces;
+pub mod iif;
+pub mod integrate;
+pub mod kernel;
+pub mod neighbours;
+pub mod packing;
+pub mod params;
+pub mod surface;
+
+use bevy_ecs::prelude::*;
+use bevy_ecs::schedule::{
+    LogLevel, ScheduleBuildSettings, ScheduleConfigs, SingleThreadedExecutor,
+};
+use bevy_ecs::system::ScheduleSystem;
+use components::ParticleBundle;
+use csf::{CsfDelta, CsfSystems};
+use diagnostics::{Diagnostics, StageTimings, lap, start_stage_clock};
+use glam::DVec2;
+use iif::IifSystems;
+use integrate::SimClock;
+use neighbours::Neighbours;
+use params::{Discretisation, SurfaceTension};
+
+/// The stages of one step, in order. Each names what it reads and writes.
+#[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SphSystems {
+    /// Reads Position; writes the [`Neighbours`] resource.
+    NeighbourGrid,
+    /// Reads Position, Velocity; writes DensityRate (Eq. 14).
+    Continuity,
+    /// Reads Position, Density; writes SurfaceFlag, Normal, Curvature (Eqs. 27-29).
+    FreeSurface,
+    /// Reads Position, Velocity, Density; writes Pressure, Acceleration (Eqs. 3, 15).
+    Forces,
+    /// Reads Position and the model's inputs; adds to Acceleration (Eq. 25 or 35).
+    SurfaceTension,
+    /// Reads Acceleration, DensityRate; writes Position, Velocity, Density and their
+    /// previous values, and the [`SimClock`] (Eqs. 16-24).
+    Integrate,
+    /// Reads Position, Velocity, Density; writes [`Diagnostics`].
+    Diagnostics,
+}
+
+impl SphSystems {
+    pub const ALL: [SphSystems; 7] = [
+        Self::NeighbourGrid,
+        Self::Continuity,
+        Self::FreeSurface,
+        Self::Forces,
+        Self::SurfaceTension,
+        Self::Integrate,
+        Self::Diagnostics,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::NeighbourGrid => "neighbour_grid",
+            Self::Continuity => "continuity",
+            Self::FreeSurface => "free_surface",
+            Self::Forces => "forces",
+            Self::SurfaceTension => "surface_tension",
+            Self::Integrate => "integrate",
+            Self::Diagnostics => "diagnostics",
+        }
+    }
+}
+
+/// A deterministic schedule: one thread for the ECS (parallelism lives inside systems),
+/// and any ambiguity in system order is an error.
+fn new_schedule() -> Schedule {
+    let mut schedule = Schedule::default();
+    schedule.set_executor(SingleThreadedExecutor::new());
+    schedule.set_build_settings(ScheduleBuildSettings {
+        ambiguity_detection: LogLevel::Error,
+        ..Default::default()
+    });
+    schedule
+}
+
+/// Adds `systems`, chained, to `stage`, followed by the stage's timer.
+fn add_stage<M>(
+    schedule: &mut Schedule,
+    stage: SphSystems,
+    systems: impl IntoScheduleConfigs<ScheduleSystem, M>,
+) {
+    schedule.add_systems((systems, lap(stage)).chain().in_set(stage));
+}
+
+/// The schedule of one step for `model`: only the systems its physics needs.
+pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
+    let mut schedule = new_schedule();
+    schedule.configure_sets(
+        (
+            SphSystems::NeighbourGrid,
+            SphSystems::Continuity,
+            SphSystems::FreeSurface,
+            SphSystems::Forces,
+            SphSystems::SurfaceTension,
+            SphSystems::Integrate,
+            SphSystems::Diagnostics,
+        )
+            .chain(),
+    );
+    add_stage(
+        &mut schedule,
+        SphSystems::NeighbourGrid,
+        (start_stage_clock, neighbours::build_neighbours),
+    );
+    add_stage(
+        &mut schedule,
+        SphSystems::Continuity,
+        continuity::continuity,
+    );
+    let pressure: ScheduleConfigs<ScheduleSystem> =
+        (forces::equation_of_state, forces::pressure_force).chain();
+    if viscous {
+        add_stage(
+            &mut schedule,
+            SphSystems::Forces,
+            (pressure, forces::viscous_force),
+        );
+    } else {
+        add_stage(&mut schedule, SphSystems::Forces, pressure);
+    }
+    match model {
+        SurfaceTension::None => {}
+        SurfaceTension::Csf(params) => {
+            schedule.configure_sets(CsfSystems.in_set(SphSystems::SurfaceTension));
+            add_stage(
+                &mut schedule,
+                SphSystems::FreeSurface,
+                (surface::detect_free_surface, surface::curvature),
+            );
+            let force = match params.delta {
+                CsfDelta::Literal => csf::csf_force_literal.in_set(CsfSystems),
+                CsfDelta::SurfaceSpacing => csf::csf_force_surface_spacing.in_set(CsfSystems),
+            };
+            add_stage(&mut schedule, SphSystems::SurfaceTension, force);
+        }
+        SurfaceTension::Iif(_) => {
+            schedule.configure_sets(IifSystems.in_set(SphSystems::SurfaceTension));
+            add_stage(
+                &mut schedule,
+                SphSystems::SurfaceTension,
+                iif::iif_force.in_set(IifSystems),
+            );
+        }
+    }
+    add_stage(&mut schedule, SphSystems::Integrate, integrate::integrate);
+    add_stage(
+        &mut schedule,
+        SphSystems::Diagnostics,
+        diagnostics::diagnose,
+    );
+    schedule
+}
+
+/// Measures the free surface (flags, normals, curvature) at the current positions, for any
+/// model: the same systems CSF runs each step, without moving anything.
+fn build_probe() -> Schedule {
+    let mut schedule = new_schedule();
+    schedule.add_systems(
+        (
+            neighbours::build_neighbours,
+            surface::detect_free_surface,
+            surface::curvature,
+        )
+            .chain(),
+    );
+    schedule
+}
+
+/// A world of particles with its step and probe schedules.
+pub struct Simulation {
+    pub world: World,
+    step: Schedule,
+    probe: Schedule,
+}
+
+impl Simulation {
+    /// Particles at rest at `positions` with density rho0.
+    pub fn new(positions: &[DVec2], mut disc: Discretisation, model: &SurfaceTension) -> Self {
+        let mut world = World::new();
+        disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
+        let rho0 = disc.fluid.density;
+        world.spawn_batch(positions.iter().map(|&x| ParticleBundle::at_rest(x, rho0)));
+        let viscous = disc.fluid.viscosity > 0.0;
+        world.insert_resource(disc);
+        world.insert_resource(Neighbours::default());
+        world.insert_resource(SimClock::default());
+        world.insert_resource(Diagnostics::default());
+        world.insert_resource(StageTimings::default());
+        match model {
+            SurfaceTension::None => {}
+            SurfaceTension::Csf(p) => world.insert_resource(p.clone()),
+            SurfaceTension::Iif(p) => world.insert_resource(p.clone()),
+        }
+        Self {
+            world,
+            step: build_schedule(model, viscous),
+            probe: build_probe(),
+        }
+    }
+
+    /// Advances one time step.
+    pub fn step(&mut self) {
+        self.step.run(&mut self.world);
+    }
+
+    /// Refreshes SurfaceFlag, Normal and Curvature at the current positions.
+    pub fn probe_surface(&mut self) {
+        self.probe.run(&mut self.world);
+    }
+
+    pub fn diagnostics(&self) -> &Diagnostics {
+        self.world.resource::<Diagnostics>()
+    }
+
+    pub fn clock(&self) -> SimClock {
+        *self.world.resource::<SimClock>()
+    }
+
+    pub fn discretisation(&self) -> &Discretisation {
+        self.world.resource::<Discretisation>()
+    }
+
+    pub fn timings(&self) -> &StageTimings {
+        self.world.resource::<StageTimings>()
+    }
+}

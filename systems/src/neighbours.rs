@@ -1,0 +1,235 @@
+//! Cell-linked neighbour search (cell size = support radius 3h), rebuilt every step.
+//!
+//! Each particle's neighbours are stored in a fixed-stride row, so the search fills rows in
+//! parallel with no locks. A row that would overflow grows the stride and the pass is redone:
+//! no neighbour is ever dropped.
+
+use crate::components::{Position, single_table};
+use crate::params::Discretisation;
+use bevy_ecs::prelude::*;
+use rayon::prelude::*;
+
+/// Neighbour lists of the current step: for particle i (its row in the particle table), every
+/// j != i with |x_i - x_j| < 3h, in a deterministic order.
+#[derive(Resource, Debug, Default)]
+pub struct Neighbours {
+    stride: usize,
+    count: Vec<u32>,
+    list: Vec<u32>,
+    /// Distance of the closest pair (m); infinite with fewer than two particles in range.
+    pub min_distance: f64,
+    cell_start: Vec<u32>,
+    cell_items: Vec<u32>,
+    cell_of: Vec<u32>,
+}
+
+impl Neighbours {
+    /// Neighbours j of particle i.
+    #[inline]
+    pub fn of(&self, i: usize) -> &[u32] {
+        &self.list[i * self.stride..i * self.stride + self.count[i] as usize]
+    }
+
+    /// Number of particles the lists were built for.
+    pub fn len(&self) -> usize {
+        self.count.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.count.is_empty()
+    }
+
+    /// Rebuilds the lists for positions `x` and search radius `radius`.
+    pub fn rebuild(&mut self, x: &[Position], radius: f64) {
+        let n = x.len();
+        self.count.resize(n, 0);
+        self.min_distance = f64::INFINITY;
+        if n == 0 {
+            return;
+        }
+        let grid = CellGrid::bin(
+            x,
+            radius,
+            &mut self.cell_of,
+            &mut self.cell_start,
+            &mut self.cell_items,
+        );
+        if self.stride == 0 {
+            // Room for twice the neighbours of a full support on a square lattice of spacing 3h/3.
+            self.stride = 64;
+        }
+        loop {
+            self.list.resize(n * self.stride, 0);
+            let stride = self.stride;
+            let (cell_start, cell_items, cell_of) =
+                (&self.cell_start, &self.cell_items, &self.cell_of);
+            let r2_max = radius * radius;
+            let (nearest2, most) = self
+                .list
+                .par_chunks_mut(stride)
+                .zip(self.count.par_iter_mut())
+                .enumerate()
+                .map(|(i, (row, count))| {
+                    let x_i = x[i].0;
+                    let (cx, cy) = grid.coords(cell_of[i]);
+                    let mut c = 0usize;
+                    let mut nearest2 = f64::INFINITY;
+                    for ny in cy.saturating_sub(1)..=(cy + 1).min(grid.ny - 1) {
+                        for nx in cx.saturating_sub(1)..=(cx + 1).min(grid.nx - 1) {
+                            let cell = ny * grid.nx + nx;
+                            let items = &cell_items
+                                [cell_start[cell] as usize..cell_start[cell + 1] as usize];
+                            for &j in items {
+                                if j as usize == i {
+                                    continue;
+                                }
+                                let r2 = (x_i - x[j as usize].0).length_squared();
+                                if r2 < r2_max {
+                                    if c < stride {
+                                        row[c] = j;
+                                    }
+                                    c += 1;
+                                    nearest2 = nearest2.min(r2);
+                                }
+                            }
+                        }
+                    }
+                    *count = c as u32;
+                    (nearest2, c)
+                })
+                .reduce(|| (f64::INFINITY, 0), |a, b| (a.0.min(b.0), a.1.max(b.1)));
+            if most <= stride {
+                self.min_distance = nearest2.sqrt();
+                return;
+            }
+            self.stride = most.next_multiple_of(16);
+        }
+    }
+}
+
+/// A uniform grid over the particles' bounding box.
+#[derive(Clone, Copy)]
+struct CellGrid {
+    nx: usize,
+    ny: usize,
+}
+
+impl CellGrid {
+    /// Bins particles into cells of size `cell` by a counting sort: `cell_items` lists the
+    /// particles of cell c in `cell_start[c]..cell_start[c + 1]`, in increasing index.
+    fn bin(
+        x: &[Position],
+        cell: f64,
+        cell_of: &mut Vec<u32>,
+        cell_start: &mut Vec<u32>,
+        cell_items: &mut Vec<u32>,
+    ) -> Self {
+        let (lo, hi) = x
+            .iter()
+            .fold((x[0].0, x[0].0), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
+        // Casts saturate, so a non-finite coordinate lands in an edge cell instead of
+        // indexing out of range; the diagnostics stage fails the run on it.
+        let nx = (((hi.x - lo.x) / cell) as usize).saturating_add(1);
+        let ny = (((hi.y - lo.y) / cell) as usize).saturating_add(1);
+        let grid = Self { nx, ny };
+        cell_of.clear();
+        cell_of.extend(x.iter().map(|Position(p)| {
+            let cx = (((p.x - lo.x) / cell) as usize).min(nx - 1);
+            let cy = (((p.y - lo.y) / cell) as usize).min(ny - 1);
+            (cy * nx + cx) as u32
+        }));
+        cell_start.clear();
+        cell_start.resize(nx * ny + 1, 0);
+        for &c in cell_of.iter() {
+            cell_start[c as usize + 1] += 1;
+        }
+        for c in 0..nx * ny {
+            cell_start[c + 1] += cell_start[c];
+        }
+        cell_items.resize(x.len(), 0);
+        // Fill each cell from its start; `cell_start[c]` then ends at the next cell's start,
+        // and is shifted back below.
+        for (i, &c) in cell_of.iter().enumerate() {
+            let slot = &mut cell_start[c as usize];
+            cell_items[*slot as usize] = i as u32;
+            *slot += 1;
+        }
+        for c in (1..=nx * ny).rev() {
+            cell_start[c] = cell_start[c - 1];
+        }
+        cell_start[0] = 0;
+        grid
+    }
+
+    #[inline]
+    fn coords(&self, cell: u32) -> (usize, usize) {
+        let c = cell as usize;
+        (c % self.nx, c / self.nx)
+    }
+}
+
+/// Stage `NeighbourGrid`: rebuilds [`Neighbours`] from the positions.
+pub fn build_neighbours(
+    query: Query<&Position>,
+    disc: Res<Discretisation>,
+    mut neighbours: ResMut<Neighbours>,
+) {
+    let x: &[Position] =
+        single_table(query.contiguous_iter().expect("Position is dense")).unwrap_or(&[]);
+    neighbours.rebuild(x, disc.kernel.support());
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec2;
+
+    fn brute_force(x: &[DVec2], radius: f64) -> Vec<Vec<u32>> {
+        (0..x.len())
+            .map(|i| {
+                (0..x.len() as u32)
+                    .filter(|&j| j as usize != i && (x[i] - x[j as usize]).length() < radius)
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn matches_brute_force_and_grows_past_a_full_row() {
+        // A jittered lattice plus a dense clump (more than 64 in range) and a far outlier.
+        let mut x = Vec::new();
+        let mut seed = 12345u64;
+        let mut rand = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for a in 0..30 {
+            for b in 0..30 {
+                x.push(DVec2::new(a as f64 + 0.3 * rand(), b as f64 + 0.3 * rand()));
+            }
+        }
+        for _ in 0..100 {
+            x.push(DVec2::new(10.0 + 0.5 * rand(), 10.0 + 0.5 * rand()));
+        }
+        x.push(DVec2::new(1.0e3, -4.0e2));
+        // Exactly on cell edges.
+        x.push(DVec2::new(3.0, 3.0));
+        x.push(DVec2::new(6.0, 3.0));
+        let radius = 3.0;
+        let mut nb = Neighbours::default();
+        nb.rebuild(&x.iter().map(|&p| Position(p)).collect::<Vec<_>>(), radius);
+        let expected = brute_force(&x, radius);
+        for (i, exp) in expected.iter().enumerate() {
+            let mut got = nb.of(i).to_vec();
+            got.sort();
+            assert_eq!(&got, exp, "particle {i}");
+        }
+        let nearest = (0..x.len())
+            .flat_map(|i| (0..i).map(move |j| (i, j)))
+            .map(|(i, j)| (x[i] - x[j]).length())
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(nb.min_distance, nearest);
+    }
+}

@@ -1,0 +1,60 @@
+//! Initial particle layouts of the paper: the ring packing (Eqs. 30, 31) and the
+//! area-preserving stretch of the oscillating droplet (Eq. 33).
+
+use glam::DVec2;
+use std::f64::consts::PI;
+
+/// Rings b = 0..rings-1 at radius b Δs with Δs = radius/(rings - 1); ring 0 is one particle,
+/// ring b > 0 holds 6b evenly spaced from angle 0 (Eqs. 30, 31). N = 1 + 3 rings (rings - 1).
+pub fn ring_packing(radius: f64, rings: usize) -> Vec<DVec2> {
+    let spacing = radius / (rings - 1) as f64;
+    let mut x = vec![DVec2::ZERO];
+    for b in 1..rings {
+        let count = 6 * b;
+        let r = b as f64 * spacing;
+        x.extend((0..count).map(|k| r * DVec2::from_angle(2.0 * PI * k as f64 / count as f64)));
+    }
+    x
+}
+
+/// Area per particle of the ring packing, V0 = pi (R + Δs/2)^2 / N (SPEC.md section 2):
+/// the outer ring's particles fill out to half a spacing beyond their centres.
+pub fn ring_area_per_particle(radius: f64, spacing: f64, count: usize) -> f64 {
+    PI * (radius + 0.5 * spacing).powi(2) / count as f64
+}
+
+/// Eq. 33: x* = sqrt(2/sin theta) x sin(theta/2), y* = sqrt(2/sin theta) y cos(theta/2).
+/// The map has determinant 1, so it preserves area.
+pub fn stretch(points: &mut [DVec2], theta: f64) {
+    let scale = (2.0 / theta.sin()).sqrt();
+    let factor = DVec2::new(scale * (0.5 * theta).sin(), scale * (0.5 * theta).cos());
+    for p in points {
+        *p *= factor;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ring_packing_counts_match_the_paper() {
+        for (rings, n) in [(11, 331), (21, 1261), (31, 2791), (41, 4921)] {
+            let x = ring_packing(1.0e-3, rings);
+            assert_eq!(x.len(), n);
+            let outer = x.iter().map(|p| p.length()).fold(0.0, f64::max);
+            assert!((outer - 1.0e-3).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn stretch_preserves_area_and_gives_the_paper_semi_axes() {
+        let theta = 0.55 * PI;
+        let mut p = vec![DVec2::new(2.0e-3, 0.0), DVec2::new(0.0, 2.0e-3)];
+        stretch(&mut p, theta);
+        // SPEC.md section 4: semi-axes 2.164 mm (x) and 1.848 mm (y), to the quoted digits.
+        assert!((p[0].x - 2.164e-3).abs() < 0.5e-6, "{}", p[0].x);
+        assert!((p[1].y - 1.848e-3).abs() < 0.5e-6, "{}", p[1].y);
+        assert!((p[0].x * p[1].y / 4.0e-6 - 1.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,137 @@
+//! Physical and numerical parameters, and the constants derived from them once per run.
+//!
+//! The types deserialize (serde) so that a scene can embed them, but the engine knows no
+//! file format. Every field is SI.
+
+use crate::kernel::Wendland2D;
+use bevy_ecs::prelude::Resource;
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+/// Tait's exponent (Eq. 3).
+pub const TAIT_GAMMA: i32 = 7;
+
+/// The fluid (SI units).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Fluid {
+    /// Reference density rho0 (kg/m^3).
+    pub density: f64,
+    /// Dynamic viscosity mu (Pa s); 0 schedules no viscosity system.
+    pub viscosity: f64,
+    /// Surface tension coefficient sigma (N/m): drives CSF and the capillary time step limit.
+    pub surface_tension: f64,
+    /// Artificial sound speed c_s (m/s) of the equation of state (Eq. 4).
+    pub sound_speed: f64,
+}
+
+impl Fluid {
+    /// Tait's stiffness B = rho0 c_s^2 / 7 (Pa), Eq. 4.
+    pub fn stiffness(&self) -> f64 {
+        self.density * self.sound_speed * self.sound_speed / TAIT_GAMMA as f64
+    }
+
+    /// Pressure from density, p = B ((rho/rho0)^7 - 1) (Pa), Eq. 3.
+    #[inline]
+    pub fn pressure(&self, rho: f64) -> f64 {
+        self.stiffness() * ((rho / self.density).powi(TAIT_GAMMA) - 1.0)
+    }
+
+    /// Kinematic viscosity nu = mu / rho0 (m^2/s).
+    pub fn kinematic_viscosity(&self) -> f64 {
+        self.viscosity / self.density
+    }
+}
+
+/// Discretisation, time stepping and the limits that end a run as failed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Numerics {
+    /// Smoothing length over initial spacing, h/Δs (support 3h).
+    pub h_over_dx: f64,
+    /// A particle is on the free surface when div r <= this (Eq. 27).
+    pub surface_threshold: f64,
+    /// Factor on min(h/c_s, sqrt(h/|a|max)) in Eq. 24 (the paper's 1/4).
+    pub dt_safety: f64,
+    /// Fixed time step (s) in place of the adaptive one.
+    pub fixed_dt: Option<f64>,
+    /// Every this many steps (and on the first) the Verlet update is a forward Euler step
+    /// (Eqs. 19, 20).
+    pub euler_interval: u32,
+    /// The run fails when max |rho/rho0 - 1| exceeds this.
+    pub density_limit: f64,
+    /// The run fails when the nearest pair is closer than this fraction of Δs (clumping).
+    pub clump_fraction: f64,
+    /// The run fails when a particle leaves the box of this many droplet radii about the
+    /// initial centre.
+    pub escape_radii: f64,
+}
+
+impl Default for Numerics {
+    fn default() -> Self {
+        Self {
+            h_over_dx: 1.0,
+            surface_threshold: 1.5,
+            dt_safety: 0.25,
+            fixed_dt: None,
+            euler_interval: 50,
+            density_limit: 0.1,
+            clump_fraction: 0.2,
+            escape_radii: 4.0,
+        }
+    }
+}
+
+/// The surface tension model: exactly one, chosen by name; `none` is explicit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "model", rename_all = "snake_case", deny_unknown_fields)]
+pub enum SurfaceTension {
+    /// No surface tension force.
+    None,
+    /// The paper's modified continuum surface force (Eqs. 25-29).
+    Csf(crate::csf::CsfParams),
+    /// Tartakovsky & Meakin's inter-particle interaction force (Eq. 35).
+    Iif(crate::iif::IifParams),
+}
+
+/// Constants of one run, derived once from the scene. Read by every system.
+#[derive(Resource, Clone, Debug)]
+pub struct Discretisation {
+    pub fluid: Fluid,
+    pub numerics: Numerics,
+    /// Initial particle spacing Δs (m).
+    pub spacing: f64,
+    /// Mass of every particle (kg per metre of depth), rho0 V0.
+    pub mass: f64,
+    /// Nominal droplet radius R (m), for the escape box.
+    pub radius: f64,
+    /// Initial centre of mass (m), the centre of the escape box.
+    pub centre: DVec2,
+    pub kernel: Wendland2D,
+}
+
+impl Discretisation {
+    pub fn new(
+        fluid: Fluid,
+        numerics: Numerics,
+        spacing: f64,
+        area_per_particle: f64,
+        radius: f64,
+    ) -> Self {
+        let kernel = Wendland2D::new(numerics.h_over_dx * spacing);
+        Self {
+            mass: fluid.density * area_per_particle,
+            fluid,
+            numerics,
+            spacing,
+            radius,
+            centre: DVec2::ZERO,
+            kernel,
+        }
+    }
+
+    /// Smoothing length h (m).
+    pub fn h(&self) -> f64 {
+        self.kernel.h()
+    }
+}

@@ -1,0 +1,90 @@
+//! Free-surface geometry: detection by the divergence of position (Eq. 27), inward normals
+//! from the colour gradient (Eq. 28) and curvature (Eq. 29). CSF needs all three every step;
+//! the probe schedule measures them for any model.
+
+use crate::components::{Curvature, Density, Normal, Position, SurfaceFlag, single_table};
+use crate::neighbours::Neighbours;
+use crate::params::Discretisation;
+use bevy_ecs::prelude::*;
+use glam::DVec2;
+use rayon::prelude::*;
+
+/// epsilon * d of Eq. 29 (epsilon = 0.5, d = 2): the reading of SPEC.md section 2, under which
+/// points on a circle with radial normals give kappa = 1/R exactly.
+const CURVATURE_SCALE: f64 = 0.5 * 2.0;
+
+/// Stage `FreeSurface`: div r_i = -sum_j V_j r_ij . grad_i W_ij (about 2 inside); surface when
+/// div r_i <= threshold (Eq. 27). On the surface n_i = grad c_i / |grad c_i| with
+/// grad c_i = sum_j V_j grad_i W_ij, pointing inward (Eq. 28); zero elsewhere.
+pub fn detect_free_surface(
+    mut query: Query<(&Position, &Density, &mut SurfaceFlag, &mut Normal)>,
+    neighbours: Res<Neighbours>,
+    disc: Res<Discretisation>,
+) {
+    let Some((x, rho, mut flag, mut normal)) =
+        single_table(query.contiguous_iter_mut().expect("dense"))
+    else {
+        return;
+    };
+    let (nb, kernel, m) = (&*neighbours, disc.kernel, disc.mass);
+    let threshold = disc.numerics.surface_threshold;
+    flag.par_iter_mut()
+        .zip(normal.par_iter_mut())
+        .enumerate()
+        .for_each(|(i, (flag, normal))| {
+            let mut div_r = 0.0;
+            let mut grad_c = DVec2::ZERO;
+            for &j in nb.of(i) {
+                let j = j as usize;
+                let r_ij = x[i].0 - x[j].0;
+                let grad_w_ij = kernel.grad_w(r_ij, r_ij.length());
+                let v_j = m / rho[j].0;
+                div_r -= v_j * r_ij.dot(grad_w_ij);
+                grad_c += v_j * grad_w_ij;
+            }
+            flag.0 = div_r <= threshold;
+            normal.0 = if flag.0 {
+                grad_c.normalize_or_zero()
+            } else {
+                DVec2::ZERO
+            };
+        });
+}
+
+/// kappa_i = -epsilon d [sum_j V_j (n_i - n_j) . grad_i W_ij] / [sum_j V_j |r_ij| dW/dr],
+/// both sums over surface neighbours j only (Eq. 29 as SPEC.md reads it); zero off the
+/// surface or with no surface neighbour.
+pub fn curvature(
+    mut query: Query<(&Position, &Density, &SurfaceFlag, &Normal, &mut Curvature)>,
+    neighbours: Res<Neighbours>,
+    disc: Res<Discretisation>,
+) {
+    let Some((x, rho, flag, normal, mut kappa)) =
+        single_table(query.contiguous_iter_mut().expect("dense"))
+    else {
+        return;
+    };
+    let (nb, kernel, m) = (&*neighbours, disc.kernel, disc.mass);
+    kappa.par_iter_mut().enumerate().for_each(|(i, out)| {
+        out.0 = 0.0;
+        if !flag[i].0 {
+            return;
+        }
+        let (mut num, mut den) = (0.0, 0.0);
+        for &j in nb.of(i) {
+            let j = j as usize;
+            if !flag[j].0 {
+                continue;
+            }
+            let r_ij = x[i].0 - x[j].0;
+            let r = r_ij.length();
+            let v_j = m / rho[j].0;
+            let dw_dr = kernel.dw_dr(r);
+            num += v_j * (normal[i].0 - normal[j].0).dot(r_ij * (dw_dr / r));
+            den += v_j * r * dw_dr;
+        }
+        if den != 0.0 {
+            out.0 = -CURVATURE_SCALE * num / den;
+        }
+    });
+}
