@@ -81,9 +81,6 @@ impl ParticleBundle {
 /// module note), so there is exactly one item, or none for an empty world.
 pub(crate) fn single_table<T>(mut tables: impl Iterator<Item = T>) -> Option<T> {
     let first = tables.next();
-    assert!(
-        tables.next().is_none(),
-        "particles must share one table: spawn them with ParticleBundle only"
-    );
+    assert!(tables.next().is_none(), "particles must share one table: spawn them with ParticleBundle only");
     first
 }

@@ -3,9 +3,7 @@
 //! carries. The paper's delta = 1/Δs makes l_i = V_i/Δs; SPEC.md section 7 shows that this
 //! drifts on a stretched droplet, and the surface-spacing form measures l_i instead.
 
-use crate::components::{
-    Acceleration, Curvature, Density, Normal, Position, SurfaceFlag, single_table,
-};
+use crate::components::{Acceleration, Curvature, Density, Normal, Position, SurfaceFlag, single_table};
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
@@ -70,13 +68,7 @@ fn add_csf(
     else {
         return;
     };
-    let view = SurfaceView {
-        x,
-        rho,
-        flag,
-        normal,
-        neighbours,
-    };
+    let view = SurfaceView { x, rho, flag, normal, neighbours };
     let sigma_over_m = disc.fluid.surface_tension / disc.mass;
     acc.par_iter_mut().enumerate().for_each(|(i, out)| {
         if flag[i].0 {
@@ -92,11 +84,7 @@ pub fn csf_force_literal(query: CsfQuery, neighbours: Res<Neighbours>, disc: Res
 }
 
 /// CSF with the surface length measured from the surface neighbours (SPEC.md section 7).
-pub fn csf_force_surface_spacing(
-    query: CsfQuery,
-    neighbours: Res<Neighbours>,
-    disc: Res<Discretisation>,
-) {
+pub fn csf_force_surface_spacing(query: CsfQuery, neighbours: Res<Neighbours>, disc: Res<Discretisation>) {
     add_csf(query, &neighbours, &disc, surface_spacing);
 }
 
@@ -114,11 +102,7 @@ fn surface_spacing(i: usize, s: &SurfaceView) -> f64 {
         }
         let d = x[j].0 - x[i].0;
         let r2 = d.length_squared();
-        let side = if d.dot(tangent) >= 0.0 {
-            &mut ahead
-        } else {
-            &mut behind
-        };
+        let side = if d.dot(tangent) >= 0.0 { &mut ahead } else { &mut behind };
         if r2 < side.0 {
             *side = (r2, x[j].0);
         }

@@ -14,18 +14,11 @@ use std::time::{Duration, Instant};
 #[derive(Clone, Debug, PartialEq)]
 pub enum FailureReason {
     /// A position, velocity or density is NaN or infinite.
-    NonFinite {
-        quantity: &'static str,
-        particle: usize,
-    },
+    NonFinite { quantity: &'static str, particle: usize },
     /// max |rho/rho0 - 1| exceeded the limit.
     DensityLimit { max_error: f64, limit: f64 },
     /// A particle left the box of `escape_radii` radii about the initial centre.
-    Escaped {
-        particle: usize,
-        distance: f64,
-        limit: f64,
-    },
+    Escaped { particle: usize, distance: f64, limit: f64 },
     /// The nearest pair came closer than `clump_fraction` of Δs.
     Clumped { distance: f64, limit: f64 },
 }
@@ -49,26 +42,16 @@ impl fmt::Display for FailureReason {
                 write!(f, "{quantity} of particle {particle} is not finite")
             }
             Self::DensityLimit { max_error, limit } => {
-                write!(
-                    f,
-                    "max |rho/rho0 - 1| = {max_error:.4} exceeds the limit {limit}"
-                )
+                write!(f, "max |rho/rho0 - 1| = {max_error:.4} exceeds the limit {limit}")
             }
-            Self::Escaped {
-                particle,
-                distance,
-                limit,
-            } => {
+            Self::Escaped { particle, distance, limit } => {
                 write!(
                     f,
                     "particle {particle} is {distance:.3e} m from the centre, beyond the box half-width {limit:.3e} m"
                 )
             }
             Self::Clumped { distance, limit } => {
-                write!(
-                    f,
-                    "nearest pair {distance:.3e} m apart, closer than the clumping limit {limit:.3e} m"
-                )
+                write!(f, "nearest pair {distance:.3e} m apart, closer than the clumping limit {limit:.3e} m")
             }
         }
     }
@@ -133,10 +116,7 @@ pub fn diagnose(
             ]
             .into_iter()
             .find(|(_, ok)| !ok)
-            .map(|(quantity, _)| FailureReason::NonFinite {
-                quantity,
-                particle: i,
-            });
+            .map(|(quantity, _)| FailureReason::NonFinite { quantity, particle: i });
         }
         d.mass += m;
         d.momentum += m * v.0;
@@ -172,16 +152,10 @@ pub fn diagnose(
                 })
             })
             .or_else(|| {
-                (d.min_pair_distance < clump).then_some(FailureReason::Clumped {
-                    distance: d.min_pair_distance,
-                    limit: clump,
-                })
+                (d.min_pair_distance < clump)
+                    .then_some(FailureReason::Clumped { distance: d.min_pair_distance, limit: clump })
             });
-        d.failure = reason.map(|reason| Failure {
-            step: clock.step,
-            time: clock.time,
-            reason,
-        });
+        d.failure = reason.map(|reason| Failure { step: clock.step, time: clock.time, reason });
     }
     *diag = d;
 }
@@ -196,20 +170,14 @@ pub struct StageTimings {
 
 impl Default for StageTimings {
     fn default() -> Self {
-        Self {
-            mark: Instant::now(),
-            total: Default::default(),
-        }
+        Self { mark: Instant::now(), total: Default::default() }
     }
 }
 
 impl StageTimings {
     /// (stage, total wall time) for every stage that ran.
     pub fn per_stage(&self) -> impl Iterator<Item = (SphSystems, Duration)> + '_ {
-        SphSystems::ALL
-            .into_iter()
-            .zip(self.total)
-            .filter(|(_, t)| !t.is_zero())
+        SphSystems::ALL.into_iter().zip(self.total).filter(|(_, t)| !t.is_zero())
     }
 }
 

@@ -22,8 +22,7 @@ pub fn pressure_force(
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
 ) {
-    let Some((x, rho, p, mut acc)) = single_table(query.contiguous_iter_mut().expect("dense"))
-    else {
+    let Some((x, rho, p, mut acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
     let (nb, kernel, m) = (&*neighbours, disc.kernel, disc.mass);
@@ -47,8 +46,7 @@ pub fn viscous_force(
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
 ) {
-    let Some((x, v, rho, mut acc)) = single_table(query.contiguous_iter_mut().expect("dense"))
-    else {
+    let Some((x, v, rho, mut acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
     let (nb, kernel) = (&*neighbours, disc.kernel);

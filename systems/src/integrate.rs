@@ -34,17 +34,12 @@ pub fn time_step(disc: &Discretisation, max_acceleration: f64) -> f64 {
     // Eq. 21; Eq. 22 reduces to it without artificial viscosity.
     let acoustic = h / fluid.sound_speed;
     // Eq. 23.
-    let force = if max_acceleration > 0.0 {
-        (h / max_acceleration).sqrt()
-    } else {
-        f64::INFINITY
-    };
+    let force = if max_acceleration > 0.0 { (h / max_acceleration).sqrt() } else { f64::INFINITY };
     // Eq. 24.
     let mut dt = disc.numerics.dt_safety * acoustic.min(force);
     if fluid.surface_tension > 0.0 {
         dt = dt.min(
-            CAPILLARY_COEFFICIENT
-                * (fluid.density * h * h * h / (2.0 * PI * fluid.surface_tension)).sqrt(),
+            CAPILLARY_COEFFICIENT * (fluid.density * h * h * h / (2.0 * PI * fluid.surface_tension)).sqrt(),
         );
     }
     if fluid.viscosity > 0.0 {
@@ -68,16 +63,10 @@ type IntegrateQuery<'w, 's> = Query<
 >;
 
 /// Stage `Integrate`: advances x, v and rho by one step and the clock by Δt.
-pub fn integrate(
-    mut query: IntegrateQuery,
-    disc: Res<Discretisation>,
-    mut clock: ResMut<SimClock>,
-) {
+pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock: ResMut<SimClock>) {
     let max_acceleration = query.iter().map(|q| q.5.0.length()).fold(0.0, f64::max);
     let dt = time_step(&disc, max_acceleration);
-    let euler = clock
-        .step
-        .is_multiple_of(u64::from(disc.numerics.euler_interval));
+    let euler = clock.step.is_multiple_of(u64::from(disc.numerics.euler_interval));
     for (mut x, mut v, mut v_prev, mut rho, mut rho_prev, a, drho) in &mut query {
         let (v_n, rho_n) = (v.0, rho.0);
         // Eq. 18.

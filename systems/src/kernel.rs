@@ -107,17 +107,11 @@ mod tests {
         let mx = integrate(&k, 600, |p| p.x * k.w(p.length()));
         let my = integrate(&k, 600, |p| p.y * k.w(p.length()));
         // Odd integrand on a symmetric grid: zero to round-off relative to h.
-        assert!(
-            mx.abs() < 1e-12 * h && my.abs() < 1e-12 * h,
-            "first moment {mx} {my}"
-        );
+        assert!(mx.abs() < 1e-12 * h && my.abs() < 1e-12 * h, "first moment {mx} {my}");
         // Closed form: int r^2 W dA = 2 pi (3h)^4 7/(pi (3h)^2) int_0^1 s^3 (1-s)^4 (1+4s) ds
         // = 126 h^2 * 5/504 = 1.25 h^2. Midpoint rule: relative error well below 1e-4.
         let m2 = integrate(&k, 600, |p| p.length_squared() * k.w(p.length()));
-        assert!(
-            (m2 / (1.25 * h * h) - 1.0).abs() < 1e-4,
-            "second moment {m2}"
-        );
+        assert!((m2 / (1.25 * h * h) - 1.0).abs() < 1e-4, "second moment {m2}");
     }
 
     #[test]
@@ -127,17 +121,10 @@ mod tests {
             let d = 1e-9;
             let fd = (k.w(r + d) - k.w(r - d)) / (2.0 * d);
             // Central difference of a smooth polynomial: relative error ~ (d/h)^2.
-            assert!(
-                (k.dw_dr(r) - fd).abs() <= 1e-6 * fd.abs().max(1.0),
-                "r {r}: {} vs {fd}",
-                k.dw_dr(r)
-            );
+            assert!((k.dw_dr(r) - fd).abs() <= 1e-6 * fd.abs().max(1.0), "r {r}: {} vs {fd}", k.dw_dr(r));
             assert!(k.dw_dr(r) < 0.0);
             let r_ij = DVec2::new(r, 0.0);
-            assert!(
-                k.grad_w(r_ij, r).x < 0.0,
-                "grad_i W_ij must point from i towards j"
-            );
+            assert!(k.grad_w(r_ij, r).x < 0.0, "grad_i W_ij must point from i towards j");
             assert!((k.dw_dr_over_r(r) - k.dw_dr(r) / r).abs() <= 1e-12 * k.dw_dr_over_r(r).abs());
         }
     }

@@ -19,9 +19,7 @@ pub mod params;
 pub mod surface;
 
 use bevy_ecs::prelude::*;
-use bevy_ecs::schedule::{
-    LogLevel, ScheduleBuildSettings, ScheduleConfigs, SingleThreadedExecutor,
-};
+use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, ScheduleConfigs, SingleThreadedExecutor};
 use bevy_ecs::system::ScheduleSystem;
 use components::ParticleBundle;
 use csf::{CsfDelta, CsfSystems};
@@ -88,7 +86,7 @@ fn new_schedule() -> Schedule {
     schedule
 }
 
-/// Adds `systems`, chained, to `stage`, followed by the stage's timer.
+/// Adds `systems` (a single system or a chain) to `stage`, followed by the stage's timer.
 fn add_stage<M>(
     schedule: &mut Schedule,
     stage: SphSystems,
@@ -112,24 +110,12 @@ pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
         )
             .chain(),
     );
-    add_stage(
-        &mut schedule,
-        SphSystems::NeighbourGrid,
-        (start_stage_clock, neighbours::build_neighbours),
-    );
-    add_stage(
-        &mut schedule,
-        SphSystems::Continuity,
-        continuity::continuity,
-    );
+    add_stage(&mut schedule, SphSystems::NeighbourGrid, (start_stage_clock, neighbours::build_neighbours).chain());
+    add_stage(&mut schedule, SphSystems::Continuity, continuity::continuity);
     let pressure: ScheduleConfigs<ScheduleSystem> =
         (forces::equation_of_state, forces::pressure_force).chain();
     if viscous {
-        add_stage(
-            &mut schedule,
-            SphSystems::Forces,
-            (pressure, forces::viscous_force),
-        );
+        add_stage(&mut schedule, SphSystems::Forces, (pressure, forces::viscous_force).chain());
     } else {
         add_stage(&mut schedule, SphSystems::Forces, pressure);
     }
@@ -140,7 +126,7 @@ pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
             add_stage(
                 &mut schedule,
                 SphSystems::FreeSurface,
-                (surface::detect_free_surface, surface::curvature),
+                (surface::detect_free_surface, surface::curvature).chain(),
             );
             let force = match params.delta {
                 CsfDelta::Literal => csf::csf_force_literal.in_set(CsfSystems),
@@ -150,33 +136,20 @@ pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
         }
         SurfaceTension::Iif(_) => {
             schedule.configure_sets(IifSystems.in_set(SphSystems::SurfaceTension));
-            add_stage(
-                &mut schedule,
-                SphSystems::SurfaceTension,
-                iif::iif_force.in_set(IifSystems),
-            );
+            add_stage(&mut schedule, SphSystems::SurfaceTension, iif::iif_force.in_set(IifSystems));
         }
     }
     add_stage(&mut schedule, SphSystems::Integrate, integrate::integrate);
-    add_stage(
-        &mut schedule,
-        SphSystems::Diagnostics,
-        diagnostics::diagnose,
-    );
+    add_stage(&mut schedule, SphSystems::Diagnostics, diagnostics::diagnose);
     schedule
 }
 
-/// Measures the free surface (flags, normals, curvature) at the current positions, for any
-/// model: the same systems CSF runs each step, without moving anything.
+/// Measures the free surface (flags, normals, curvature) and refreshes the diagnostics at
+/// the current positions, for any model: the same systems a step runs, moving nothing.
 fn build_probe() -> Schedule {
     let mut schedule = new_schedule();
     schedule.add_systems(
-        (
-            neighbours::build_neighbours,
-            surface::detect_free_surface,
-            surface::curvature,
-        )
-            .chain(),
+        (neighbours::build_neighbours, surface::detect_free_surface, surface::curvature, diagnostics::diagnose).chain(),
     );
     schedule
 }
@@ -206,11 +179,7 @@ impl Simulation {
             SurfaceTension::Csf(p) => world.insert_resource(p.clone()),
             SurfaceTension::Iif(p) => world.insert_resource(p.clone()),
         }
-        Self {
-            world,
-            step: build_schedule(model, viscous),
-            probe: build_probe(),
-        }
+        Self { world, step: build_schedule(model, viscous), probe: build_probe() }
     }
 
     /// Advances one time step.
@@ -218,7 +187,7 @@ impl Simulation {
         self.step.run(&mut self.world);
     }
 
-    /// Refreshes SurfaceFlag, Normal and Curvature at the current positions.
+    /// Refreshes SurfaceFlag, Normal, Curvature and the diagnostics at the current positions.
     pub fn probe_surface(&mut self) {
         self.probe.run(&mut self.world);
     }

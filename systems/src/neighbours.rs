@@ -47,13 +47,7 @@ impl Neighbours {
         if n == 0 {
             return;
         }
-        let grid = CellGrid::bin(
-            x,
-            radius,
-            &mut self.cell_of,
-            &mut self.cell_start,
-            &mut self.cell_items,
-        );
+        let grid = CellGrid::bin(x, radius, &mut self.cell_of, &mut self.cell_start, &mut self.cell_items);
         if self.stride == 0 {
             // Room for twice the neighbours of a full support on a square lattice of spacing 3h/3.
             self.stride = 64;
@@ -61,8 +55,7 @@ impl Neighbours {
         loop {
             self.list.resize(n * self.stride, 0);
             let stride = self.stride;
-            let (cell_start, cell_items, cell_of) =
-                (&self.cell_start, &self.cell_items, &self.cell_of);
+            let (cell_start, cell_items, cell_of) = (&self.cell_start, &self.cell_items, &self.cell_of);
             let r2_max = radius * radius;
             let (nearest2, most) = self
                 .list
@@ -77,8 +70,7 @@ impl Neighbours {
                     for ny in cy.saturating_sub(1)..=(cy + 1).min(grid.ny - 1) {
                         for nx in cx.saturating_sub(1)..=(cx + 1).min(grid.nx - 1) {
                             let cell = ny * grid.nx + nx;
-                            let items = &cell_items
-                                [cell_start[cell] as usize..cell_start[cell + 1] as usize];
+                            let items = &cell_items[cell_start[cell] as usize..cell_start[cell + 1] as usize];
                             for &j in items {
                                 if j as usize == i {
                                     continue;
@@ -124,9 +116,7 @@ impl CellGrid {
         cell_start: &mut Vec<u32>,
         cell_items: &mut Vec<u32>,
     ) -> Self {
-        let (lo, hi) = x
-            .iter()
-            .fold((x[0].0, x[0].0), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
+        let (lo, hi) = x.iter().fold((x[0].0, x[0].0), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
         // Casts saturate, so a non-finite coordinate lands in an edge cell instead of
         // indexing out of range; the diagnostics stage fails the run on it.
         let nx = (((hi.x - lo.x) / cell) as usize).saturating_add(1);
@@ -174,8 +164,7 @@ pub fn build_neighbours(
     disc: Res<Discretisation>,
     mut neighbours: ResMut<Neighbours>,
 ) {
-    let x: &[Position] =
-        single_table(query.contiguous_iter().expect("Position is dense")).unwrap_or(&[]);
+    let x: &[Position] = single_table(query.contiguous_iter().expect("Position is dense")).unwrap_or(&[]);
     neighbours.rebuild(x, disc.kernel.support());
 }
 
@@ -200,9 +189,7 @@ mod tests {
         let mut x = Vec::new();
         let mut seed = 12345u64;
         let mut rand = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
         for a in 0..30 {

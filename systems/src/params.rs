@@ -111,13 +111,7 @@ pub struct Discretisation {
 }
 
 impl Discretisation {
-    pub fn new(
-        fluid: Fluid,
-        numerics: Numerics,
-        spacing: f64,
-        area_per_particle: f64,
-        radius: f64,
-    ) -> Self {
+    pub fn new(fluid: Fluid, numerics: Numerics, spacing: f64, area_per_particle: f64, radius: f64) -> Self {
         let kernel = Wendland2D::new(numerics.h_over_dx * spacing);
         Self {
             mass: fluid.density * area_per_particle,

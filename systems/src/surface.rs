@@ -21,34 +21,26 @@ pub fn detect_free_surface(
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
 ) {
-    let Some((x, rho, mut flag, mut normal)) =
-        single_table(query.contiguous_iter_mut().expect("dense"))
+    let Some((x, rho, mut flag, mut normal)) = single_table(query.contiguous_iter_mut().expect("dense"))
     else {
         return;
     };
     let (nb, kernel, m) = (&*neighbours, disc.kernel, disc.mass);
     let threshold = disc.numerics.surface_threshold;
-    flag.par_iter_mut()
-        .zip(normal.par_iter_mut())
-        .enumerate()
-        .for_each(|(i, (flag, normal))| {
-            let mut div_r = 0.0;
-            let mut grad_c = DVec2::ZERO;
-            for &j in nb.of(i) {
-                let j = j as usize;
-                let r_ij = x[i].0 - x[j].0;
-                let grad_w_ij = kernel.grad_w(r_ij, r_ij.length());
-                let v_j = m / rho[j].0;
-                div_r -= v_j * r_ij.dot(grad_w_ij);
-                grad_c += v_j * grad_w_ij;
-            }
-            flag.0 = div_r <= threshold;
-            normal.0 = if flag.0 {
-                grad_c.normalize_or_zero()
-            } else {
-                DVec2::ZERO
-            };
-        });
+    flag.par_iter_mut().zip(normal.par_iter_mut()).enumerate().for_each(|(i, (flag, normal))| {
+        let mut div_r = 0.0;
+        let mut grad_c = DVec2::ZERO;
+        for &j in nb.of(i) {
+            let j = j as usize;
+            let r_ij = x[i].0 - x[j].0;
+            let grad_w_ij = kernel.grad_w(r_ij, r_ij.length());
+            let v_j = m / rho[j].0;
+            div_r -= v_j * r_ij.dot(grad_w_ij);
+            grad_c += v_j * grad_w_ij;
+        }
+        flag.0 = div_r <= threshold;
+        normal.0 = if flag.0 { grad_c.normalize_or_zero() } else { DVec2::ZERO };
+    });
 }
 
 /// kappa_i = -epsilon d [sum_j V_j (n_i - n_j) . grad_i W_ij] / [sum_j V_j |r_ij| dW/dr],
@@ -59,8 +51,7 @@ pub fn curvature(
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
 ) {
-    let Some((x, rho, flag, normal, mut kappa)) =
-        single_table(query.contiguous_iter_mut().expect("dense"))
+    let Some((x, rho, flag, normal, mut kappa)) = single_table(query.contiguous_iter_mut().expect("dense"))
     else {
         return;
     };

@@ -1,0 +1,6 @@
+//! The `droplet` application: scenes, the run loop and its outputs, and the analysis of
+//! SPEC.md section 4. The physics lives in the `droplet-systems` engine crate.
+
+pub mod analysis;
+pub mod run;
+pub mod scene;

@@ -1,0 +1,322 @@
+//! Running a scene: set up the particles, step until the end or a failure, sample, write
+//! timeseries.csv, snapshots and summary.json.
+
+use crate::analysis::{self, Peak, Sample, SettledSurface};
+use crate::scene::Scene;
+use anyhow::{Context, Result};
+use droplet_systems::Simulation;
+use droplet_systems::components::{Curvature, Density, Normal, Position, SurfaceFlag, Velocity};
+use droplet_systems::packing::{ring_area_per_particle, ring_packing, stretch};
+use droplet_systems::params::Discretisation;
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::fs;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// How a run ended.
+#[derive(Clone, Debug, Serialize)]
+pub struct Outcome {
+    /// "completed" or "failed".
+    pub status: &'static str,
+    /// For a failure: its class (diverged, escaped, clumped) and reason.
+    pub class: Option<&'static str>,
+    pub reason: Option<String>,
+    pub step: u64,
+    pub time: f64,
+}
+
+/// Period and damping of r_x(t).
+#[derive(Clone, Debug, Serialize)]
+pub struct Oscillation {
+    pub peaks: Vec<Peak>,
+    /// Mean spacing of successive maxima (s).
+    pub period: f64,
+    /// Eq. 34 with the nominal R and with R_eq = R + Δs/2 (s).
+    pub theory_period_r: f64,
+    pub theory_period_req: f64,
+    pub period_error_vs_r: f64,
+    pub period_error_vs_req: f64,
+    /// Fitted decay rate of r_x peak - R (1/s), against 4 nu / R^2.
+    pub damping_rate: Option<f64>,
+    pub theory_damping_rate: f64,
+    /// Periods until the amplitude falls below 5% of its start, from the fitted rate.
+    pub periods_to_5_percent: Option<f64>,
+}
+
+/// Everything summary.json holds.
+#[derive(Clone, Debug, Serialize)]
+pub struct Summary {
+    pub scene: Scene,
+    pub particles: usize,
+    pub steps: u64,
+    pub simulated_time: f64,
+    pub wall_seconds: f64,
+    pub threads: usize,
+    /// N x steps / wall seconds of the stepping loop.
+    pub particle_steps_per_second: f64,
+    /// Wall milliseconds per step in each stage.
+    pub stage_ms_per_step: BTreeMap<&'static str, f64>,
+    pub outcome: Outcome,
+    /// max |rho/rho0 - 1| over the run, and over the first period (Eq. 34 with R_eq when no
+    /// period was measured).
+    pub max_density_error: f64,
+    pub max_density_error_first_period: f64,
+    pub oscillation: Option<Oscillation>,
+    /// Over the second half of the run.
+    pub settled: Option<SettledSurface>,
+}
+
+impl Summary {
+    pub fn completed(&self) -> bool {
+        self.outcome.status == "completed"
+    }
+}
+
+/// Builds the scene's particles and simulation.
+pub fn build(scene: &Scene) -> Simulation {
+    let g = &scene.geometry;
+    let mut x = ring_packing(g.radius, g.rings());
+    let area = ring_area_per_particle(g.radius, g.spacing, x.len());
+    if let Some(theta) = g.stretch_theta {
+        stretch(&mut x, theta);
+    }
+    let disc = Discretisation::new(scene.fluid.clone(), scene.numerics.clone(), g.spacing, area, g.radius);
+    Simulation::new(&x, disc, &scene.surface_tension)
+}
+
+/// Runs `scene`, writing its outputs to `out`.
+pub fn run(scene: &Scene, out: &Path) -> Result<Summary> {
+    fs::create_dir_all(out).with_context(|| format!("cannot create output directory {}", out.display()))?;
+    let mut sim = build(scene);
+    let particles = sim.world.query::<&Position>().iter(&sim.world).len();
+    let mut series = CsvWriter::create(&out.join("timeseries.csv"))?;
+    let mut snapshots: Vec<f64> = scene.output.snapshot_times.clone();
+    snapshots.sort_by(f64::total_cmp);
+    let mut snapshots = snapshots.into_iter().peekable();
+    let mut samples = Vec::new();
+    let interval = scene.output.sample_interval;
+    let done = |clock: droplet_systems::integrate::SimClock| match (scene.run.end_time, scene.run.steps) {
+        (Some(t), _) => clock.time >= t * (1.0 - 1e-12),
+        (_, Some(n)) => clock.step >= n,
+        _ => unreachable!("checked when the scene was parsed"),
+    };
+
+    let started = Instant::now();
+    let mut next_sample = 0.0;
+    let failure = loop {
+        let clock = sim.clock();
+        let finished = done(clock);
+        if clock.time >= next_sample || finished {
+            let s = sample(&mut sim);
+            series.row(&s)?;
+            samples.push(s);
+            next_sample += interval * ((clock.time - next_sample) / interval).floor().max(0.0) + interval;
+        }
+        while snapshots.peek().is_some_and(|&t| clock.time >= t) {
+            let t = snapshots.next().expect("peeked");
+            write_snapshot(&mut sim, &out.join(format!("snapshot_t{t:.6}.csv")))?;
+        }
+        if let Some(f) = sim.diagnostics().failure.clone() {
+            break Some(f);
+        }
+        if finished {
+            break None;
+        }
+        sim.step();
+    };
+    let wall = started.elapsed().as_secs_f64();
+    series.finish()?;
+
+    let clock = sim.clock();
+    let summary = summarise(scene, &sim, &samples, particles, wall, failure);
+    let json = serde_json::to_string_pretty(&summary)?;
+    fs::write(out.join("summary.json"), json + "\n").context("cannot write summary.json")?;
+    debug_assert_eq!(summary.steps, clock.step);
+    Ok(summary)
+}
+
+fn summarise(
+    scene: &Scene,
+    sim: &Simulation,
+    samples: &[Sample],
+    particles: usize,
+    wall: f64,
+    failure: Option<droplet_systems::diagnostics::Failure>,
+) -> Summary {
+    let clock = sim.clock();
+    let fluid = &scene.fluid;
+    let g = &scene.geometry;
+    let r_eq = g.radius + 0.5 * g.spacing;
+    let t_r = analysis::rayleigh_period(fluid.density, fluid.surface_tension, g.radius);
+    let t_req = analysis::rayleigh_period(fluid.density, fluid.surface_tension, r_eq);
+    let times: Vec<f64> = samples.iter().map(|s| s.time).collect();
+    let r_x: Vec<f64> = samples.iter().map(|s| s.r_x).collect();
+    let peaks = analysis::maxima(&times, &r_x);
+    let oscillation = analysis::period(&peaks).map(|period| {
+        let gamma = analysis::damping_rate(&peaks, g.radius);
+        Oscillation {
+            period,
+            theory_period_r: t_r,
+            theory_period_req: t_req,
+            period_error_vs_r: period / t_r - 1.0,
+            period_error_vs_req: period / t_req - 1.0,
+            damping_rate: gamma,
+            theory_damping_rate: 4.0 * fluid.kinematic_viscosity() / (g.radius * g.radius),
+            periods_to_5_percent: gamma.filter(|&g| g > 0.0).map(|g| 20f64.ln() / g / period),
+            peaks: peaks.clone(),
+        }
+    });
+    let first_period = oscillation.as_ref().map_or(t_req, |o| o.period);
+    let max_over = |until: f64| {
+        samples.iter().filter(|s| s.time <= until).map(|s| s.max_density_error).fold(0.0, f64::max)
+    };
+    let steps = clock.step;
+    let stage_ms_per_step = sim
+        .timings()
+        .per_stage()
+        .map(|(stage, t)| (stage.name(), 1e3 * t.as_secs_f64() / steps.max(1) as f64))
+        .collect();
+    let outcome = match failure {
+        None => Outcome { status: "completed", class: None, reason: None, step: steps, time: clock.time },
+        Some(f) => Outcome {
+            status: "failed",
+            class: Some(f.reason.class()),
+            reason: Some(f.reason.to_string()),
+            step: f.step,
+            time: f.time,
+        },
+    };
+    Summary {
+        scene: scene.clone(),
+        particles,
+        steps,
+        simulated_time: clock.time,
+        wall_seconds: wall,
+        threads: rayon::current_num_threads(),
+        particle_steps_per_second: particles as f64 * steps as f64 / wall,
+        stage_ms_per_step,
+        outcome,
+        max_density_error: max_over(f64::INFINITY),
+        max_density_error_first_period: max_over(first_period),
+        oscillation,
+        settled: analysis::settled_surface(samples, fluid.surface_tension, fluid.viscosity),
+    }
+}
+
+/// Measures the state now, probing the free surface for every model.
+fn sample(sim: &mut Simulation) -> Sample {
+    sim.probe_surface();
+    let clock = sim.clock();
+    let d = sim.diagnostics().clone();
+    let fluid = sim.discretisation().fluid.clone();
+    let centre = d.centre;
+    let world = &mut sim.world;
+    let mut surface = Vec::new();
+    for (x, flag, kappa) in world.query::<(&Position, &SurfaceFlag, &Curvature)>().iter(world) {
+        if flag.0 {
+            surface.push(((x.0 - centre).length(), kappa.0));
+        }
+    }
+    let n_s = surface.len().max(1) as f64;
+    let surface_radius = surface.iter().map(|s| s.0).sum::<f64>() / n_s;
+    let kappa_rc: Vec<f64> = surface.iter().map(|s| s.1 * surface_radius).collect();
+    let kappa_rc_mean = kappa_rc.iter().sum::<f64>() / n_s;
+    let kappa_rc_std = (kappa_rc.iter().map(|k| (k - kappa_rc_mean).powi(2)).sum::<f64>() / n_s).sqrt();
+    let (mut p_sum, mut p_count) = (0.0, 0usize);
+    for (x, rho) in world.query::<(&Position, &Density)>().iter(world) {
+        if (x.0 - centre).length() < 0.5 * surface_radius {
+            p_sum += fluid.pressure(rho.0);
+            p_count += 1;
+        }
+    }
+    Sample {
+        time: clock.time,
+        step: clock.step,
+        dt: clock.dt,
+        r_x: d.r_x,
+        r_y: d.r_y,
+        kinetic_energy: d.kinetic_energy,
+        max_density_error: d.max_density_error,
+        surface_count: surface.len(),
+        surface_radius,
+        kappa_rc_mean,
+        kappa_rc_std,
+        interior_pressure: p_sum / p_count.max(1) as f64,
+        max_speed: d.max_speed,
+    }
+}
+
+/// One CSV row per particle: position, velocity, density, pressure, surface flag, normal,
+/// curvature.
+fn write_snapshot(sim: &mut Simulation, path: &Path) -> Result<()> {
+    sim.probe_surface();
+    let fluid = sim.discretisation().fluid.clone();
+    let world = &mut sim.world;
+    let mut w =
+        BufWriter::new(fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?);
+    writeln!(w, "x,y,vx,vy,density,pressure,surface,nx,ny,curvature")?;
+    let mut q = world.query::<(&Position, &Velocity, &Density, &SurfaceFlag, &Normal, &Curvature)>();
+    for (x, v, rho, s, n, k) in q.iter(world) {
+        writeln!(
+            w,
+            "{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e}",
+            x.0.x,
+            x.0.y,
+            v.0.x,
+            v.0.y,
+            rho.0,
+            fluid.pressure(rho.0),
+            u8::from(s.0),
+            n.0.x,
+            n.0.y,
+            k.0
+        )?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// timeseries.csv, finished on every outcome so that a failed run keeps what it sampled.
+struct CsvWriter {
+    w: BufWriter<fs::File>,
+    path: PathBuf,
+}
+
+impl CsvWriter {
+    fn create(path: &Path) -> Result<Self> {
+        let file = fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+        let mut w = BufWriter::new(file);
+        writeln!(
+            w,
+            "time,step,dt,r_x,r_y,kinetic_energy,max_density_error,surface_count,surface_radius,kappa_rc_mean,kappa_rc_std,interior_pressure,max_speed"
+        )?;
+        Ok(Self { w, path: path.to_owned() })
+    }
+
+    fn row(&mut self, s: &Sample) -> Result<()> {
+        writeln!(
+            self.w,
+            "{:e},{},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e},{:e},{:e}",
+            s.time,
+            s.step,
+            s.dt,
+            s.r_x,
+            s.r_y,
+            s.kinetic_energy,
+            s.max_density_error,
+            s.surface_count,
+            s.surface_radius,
+            s.kappa_rc_mean,
+            s.kappa_rc_std,
+            s.interior_pressure,
+            s.max_speed
+        )
+        .with_context(|| format!("cannot write {}", self.path.display()))
+    }
+
+    fn finish(mut self) -> Result<()> {
+        self.w.flush().with_context(|| format!("cannot write {}", self.path.display()))
+    }
+}
