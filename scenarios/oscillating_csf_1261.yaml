@@ -4,7 +4,7 @@
 # Reference: Rayleigh's 2D mode-2 period, Eq. 34: T = 2 pi sqrt(rho R^3 / (6 sigma)),
 #   0.02689 s with R = 2 mm, 0.02790 s with the area-equivalent R_eq = R + Δs/2.
 # Expected: period within 1% of T(R_eq); max density deviation below 1% in the first period.
-# Run time: about 10 s (release, 2 threads). This is the scene `droplet` runs by default.
+# Run time: about 16 s (release, 2 threads). This is the scene `droplet` runs by default.
 geometry:
   radius: 2.0e-3            # m
   spacing: 1.0e-4           # m: 21 rings, N = 1261

@@ -5,7 +5,9 @@ use crate::analysis::{self, Peak, Sample, SettledSurface};
 use crate::scene::Scene;
 use anyhow::{Context, Result};
 use droplet_systems::Simulation;
-use droplet_systems::components::{Curvature, Density, Normal, Position, SurfaceFlag, Velocity};
+use droplet_systems::components::{
+    Curvature, Density, Normal, Position, PositionDivergence, SurfaceFlag, Velocity,
+};
 use droplet_systems::packing::{ring_area_per_particle, ring_packing, stretch};
 use droplet_systems::params::Discretisation;
 use serde::Serialize;
@@ -153,7 +155,8 @@ fn summarise(
     let t_req = analysis::rayleigh_period(fluid.density, fluid.surface_tension, r_eq);
     let times: Vec<f64> = samples.iter().map(|s| s.time).collect();
     let r_x: Vec<f64> = samples.iter().map(|s| s.r_x).collect();
-    let peaks = analysis::maxima(&times, &r_x);
+    // Mode-2 analysis only for a stretched start: a static droplet's r_x rings acoustically.
+    let peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &r_x) } else { Vec::new() };
     let oscillation = analysis::period(&peaks).map(|period| {
         let gamma = analysis::damping_rate(&peaks, g.radius);
         Oscillation {
@@ -248,26 +251,28 @@ fn sample(sim: &mut Simulation) -> Sample {
     }
 }
 
-/// One CSV row per particle: position, velocity, density, pressure, surface flag, normal,
-/// curvature.
+/// One CSV row per particle: position, velocity, density, pressure, div r, surface flag,
+/// normal, curvature.
 fn write_snapshot(sim: &mut Simulation, path: &Path) -> Result<()> {
     sim.probe_surface();
     let fluid = sim.discretisation().fluid.clone();
     let world = &mut sim.world;
     let mut w =
         BufWriter::new(fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?);
-    writeln!(w, "x,y,vx,vy,density,pressure,surface,nx,ny,curvature")?;
-    let mut q = world.query::<(&Position, &Velocity, &Density, &SurfaceFlag, &Normal, &Curvature)>();
-    for (x, v, rho, s, n, k) in q.iter(world) {
+    writeln!(w, "x,y,vx,vy,density,pressure,div_r,surface,nx,ny,curvature")?;
+    let mut q = world
+        .query::<(&Position, &Velocity, &Density, &PositionDivergence, &SurfaceFlag, &Normal, &Curvature)>();
+    for (x, v, rho, div, s, n, k) in q.iter(world) {
         writeln!(
             w,
-            "{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e}",
+            "{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e}",
             x.0.x,
             x.0.y,
             v.0.x,
             v.0.y,
             rho.0,
             fluid.pressure(rho.0),
+            div.0,
             u8::from(s.0),
             n.0.x,
             n.0.y,

@@ -183,6 +183,10 @@ fn apply_override(root: &mut serde_yaml::Value, assignment: &str) -> Result<()> 
     let mut node = root;
     for key in path.split('.') {
         ensure!(!key.is_empty(), "--set {assignment}: empty key");
+        if node.is_null() {
+            // An absent section (its defaults) becomes an explicit one.
+            *node = serde_yaml::Value::Mapping(serde_yaml::Mapping::new());
+        }
         let map = node
             .as_mapping_mut()
             .with_context(|| format!("--set {assignment}: `{key}` is not inside a section"))?;

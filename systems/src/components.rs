@@ -37,6 +37,10 @@ pub struct DensityRate(pub f64);
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct Acceleration(pub DVec2);
 
+/// Divergence of position div r (Eq. 27): about 2 with full kernel support.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct PositionDivergence(pub f64);
+
 /// Whether the particle is on the free surface (div r <= threshold, Eq. 27).
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct SurfaceFlag(pub bool);
@@ -60,6 +64,7 @@ pub struct ParticleBundle {
     pub previous_density: PreviousDensity,
     pub density_rate: DensityRate,
     pub acceleration: Acceleration,
+    pub divergence: PositionDivergence,
     pub surface: SurfaceFlag,
     pub normal: Normal,
     pub curvature: Curvature,

@@ -37,7 +37,8 @@ pub enum SphSystems {
     NeighbourGrid,
     /// Reads Position, Velocity; writes DensityRate (Eq. 14).
     Continuity,
-    /// Reads Position, Density; writes SurfaceFlag, Normal, Curvature (Eqs. 27-29).
+    /// Reads Position, Density; writes PositionDivergence, SurfaceFlag, Normal, Curvature
+    /// (Eqs. 27-29).
     FreeSurface,
     /// Reads Position, Velocity, Density; writes Pressure, Acceleration (Eqs. 3, 15).
     Forces,
@@ -110,7 +111,11 @@ pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
         )
             .chain(),
     );
-    add_stage(&mut schedule, SphSystems::NeighbourGrid, (start_stage_clock, neighbours::build_neighbours).chain());
+    add_stage(
+        &mut schedule,
+        SphSystems::NeighbourGrid,
+        (start_stage_clock, neighbours::build_neighbours).chain(),
+    );
     add_stage(&mut schedule, SphSystems::Continuity, continuity::continuity);
     let pressure: ScheduleConfigs<ScheduleSystem> =
         (forces::equation_of_state, forces::pressure_force).chain();
@@ -149,7 +154,13 @@ pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
 fn build_probe() -> Schedule {
     let mut schedule = new_schedule();
     schedule.add_systems(
-        (neighbours::build_neighbours, surface::detect_free_surface, surface::curvature, diagnostics::diagnose).chain(),
+        (
+            neighbours::build_neighbours,
+            surface::detect_free_surface,
+            surface::curvature,
+            diagnostics::diagnose,
+        )
+            .chain(),
     );
     schedule
 }

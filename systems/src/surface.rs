@@ -2,7 +2,9 @@
 //! from the colour gradient (Eq. 28) and curvature (Eq. 29). CSF needs all three every step;
 //! the probe schedule measures them for any model.
 
-use crate::components::{Curvature, Density, Normal, Position, SurfaceFlag, single_table};
+use crate::components::{
+    Curvature, Density, Normal, Position, PositionDivergence, SurfaceFlag, single_table,
+};
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
@@ -17,30 +19,34 @@ const CURVATURE_SCALE: f64 = 0.5 * 2.0;
 /// div r_i <= threshold (Eq. 27). On the surface n_i = grad c_i / |grad c_i| with
 /// grad c_i = sum_j V_j grad_i W_ij, pointing inward (Eq. 28); zero elsewhere.
 pub fn detect_free_surface(
-    mut query: Query<(&Position, &Density, &mut SurfaceFlag, &mut Normal)>,
+    mut query: Query<(&Position, &Density, &mut PositionDivergence, &mut SurfaceFlag, &mut Normal)>,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
 ) {
-    let Some((x, rho, mut flag, mut normal)) = single_table(query.contiguous_iter_mut().expect("dense"))
+    let Some((x, rho, mut div, mut flag, mut normal)) =
+        single_table(query.contiguous_iter_mut().expect("dense"))
     else {
         return;
     };
     let (nb, kernel, m) = (&*neighbours, disc.kernel, disc.mass);
     let threshold = disc.numerics.surface_threshold;
-    flag.par_iter_mut().zip(normal.par_iter_mut()).enumerate().for_each(|(i, (flag, normal))| {
-        let mut div_r = 0.0;
-        let mut grad_c = DVec2::ZERO;
-        for &j in nb.of(i) {
-            let j = j as usize;
-            let r_ij = x[i].0 - x[j].0;
-            let grad_w_ij = kernel.grad_w(r_ij, r_ij.length());
-            let v_j = m / rho[j].0;
-            div_r -= v_j * r_ij.dot(grad_w_ij);
-            grad_c += v_j * grad_w_ij;
-        }
-        flag.0 = div_r <= threshold;
-        normal.0 = if flag.0 { grad_c.normalize_or_zero() } else { DVec2::ZERO };
-    });
+    div.par_iter_mut().zip(flag.par_iter_mut()).zip(normal.par_iter_mut()).enumerate().for_each(
+        |(i, ((div, flag), normal))| {
+            let mut div_r = 0.0;
+            let mut grad_c = DVec2::ZERO;
+            for &j in nb.of(i) {
+                let j = j as usize;
+                let r_ij = x[i].0 - x[j].0;
+                let grad_w_ij = kernel.grad_w(r_ij, r_ij.length());
+                let v_j = m / rho[j].0;
+                div_r -= v_j * r_ij.dot(grad_w_ij);
+                grad_c += v_j * grad_w_ij;
+            }
+            div.0 = div_r;
+            flag.0 = div_r <= threshold;
+            normal.0 = if flag.0 { grad_c.normalize_or_zero() } else { DVec2::ZERO };
+        },
+    );
 }
 
 /// kappa_i = -epsilon d [sum_j V_j (n_i - n_j) . grad_i W_ij] / [sum_j V_j |r_ij| dW/dr],

@@ -1,0 +1,81 @@
+//! Scene files: every shipped scenario runs, bad input is rejected with a named field, and an
+//! unstable run fails with its reason and a non-zero exit code.
+
+use droplet::scene::Scene;
+use std::process::Command;
+
+fn scenario_files() -> Vec<std::path::PathBuf> {
+    let mut files: Vec<_> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    files.sort();
+    files
+}
+
+#[test]
+fn every_scenario_runs_a_few_steps() {
+    let files = scenario_files();
+    assert!(files.len() >= 13, "scenarios: {files:?}");
+    for path in files {
+        // Shortened, as TrixiParticles re-runs its examples: the full runs are the report's.
+        let (scene, text) = Scene::load(&path, &["run={steps: 20}".into()]).unwrap();
+        assert!(text.starts_with('#'), "{} must open with a comment", path.display());
+        let out = tempfile::tempdir().unwrap();
+        let summary = droplet::run::run(&scene, out.path()).unwrap();
+        assert!(summary.completed(), "{}: {:?}", path.display(), summary.outcome);
+        assert_eq!(summary.steps, 20);
+        for file in ["timeseries.csv", "summary.json"] {
+            assert!(out.path().join(file).exists(), "{}: no {file}", path.display());
+        }
+    }
+}
+
+#[test]
+fn unknown_key_is_rejected_with_its_name() {
+    let text = droplet::scene::DEFAULT_SCENE.replace("  radius: 2.0e-3", "  radius: 2.0e-3\n  radiu: 1.0");
+    let err = format!("{:#}", Scene::parse(&text, &[]).unwrap_err());
+    assert!(err.contains("radiu"), "{err}");
+    assert!(err.contains("line"), "the message should give the line: {err}");
+    let err = format!(
+        "{:#}",
+        Scene::parse(droplet::scene::DEFAULT_SCENE, &["numerics.h_over_dxx=1".into()]).unwrap_err()
+    );
+    assert!(err.contains("h_over_dxx"), "{err}");
+}
+
+#[test]
+fn unknown_model_is_rejected_with_the_choices() {
+    let text = droplet::scene::DEFAULT_SCENE.replace("model: csf", "model: vof");
+    let err = format!("{:#}", Scene::parse(&text, &[]).unwrap_err());
+    assert!(err.contains("vof") && err.contains("csf") && err.contains("iif"), "{err}");
+}
+
+#[test]
+fn unstable_run_stops_with_its_reason_and_exit_code_one() {
+    let out = tempfile::tempdir().unwrap();
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/static_csf_331.yaml");
+    // A fixed step 20 times the acoustic limit h/(4 c_s) = 5e-6 s.
+    let status = Command::new(env!("CARGO_BIN_EXE_droplet"))
+        .args(["run", scene, "--set", "numerics.fixed_dt=1.0e-4", "--out"])
+        .arg(out.path())
+        .output()
+        .unwrap();
+    assert_eq!(status.status.code(), Some(1), "{}", String::from_utf8_lossy(&status.stderr));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["outcome"]["status"], "failed");
+    assert_eq!(summary["outcome"]["class"], "diverged");
+    assert!(summary["outcome"]["step"].as_u64().unwrap() > 0);
+    let series = std::fs::read_to_string(out.path().join("timeseries.csv")).unwrap();
+    assert!(series.lines().count() >= 2, "the time series up to the failure is kept");
+}
+
+#[test]
+fn bad_input_exits_with_code_two() {
+    let status =
+        Command::new(env!("CARGO_BIN_EXE_droplet")).args(["run", "no/such/scene.yaml"]).output().unwrap();
+    assert_eq!(status.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&status.stderr).contains("no/such/scene.yaml"));
+}
