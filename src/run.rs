@@ -4,7 +4,9 @@
 use crate::analysis::{self, Peak, Sample, SettledSurface};
 use crate::scene::Scene;
 use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
 use droplet_systems::Simulation;
+use droplet_systems::integrate::SimClock;
 use droplet_systems::components::{
     Curvature, Density, Normal, Position, PositionDivergence, SurfaceFlag, Velocity,
 };
@@ -66,7 +68,7 @@ pub struct Summary {
     pub max_density_error: f64,
     pub max_density_error_first_period: f64,
     pub oscillation: Option<Oscillation>,
-    /// Over the second half of the run.
+    /// For a droplet started circular: the surface over the second half of the run.
     pub settled: Option<SettledSurface>,
 }
 
@@ -99,12 +101,18 @@ pub fn run(scene: &Scene, out: &Path) -> Result<Summary> {
     let mut snapshots = snapshots.into_iter().peekable();
     let mut samples = Vec::new();
     let interval = scene.output.sample_interval;
-    let done = |clock: droplet_systems::integrate::SimClock| match (scene.run.end_time, scene.run.steps) {
-        (Some(t), _) => clock.time >= t * (1.0 - 1e-12),
-        (_, Some(n)) => clock.step >= n,
+    let fraction = |clock: SimClock| match (scene.run.end_time, scene.run.steps) {
+        (Some(t), _) => clock.time / t,
+        (_, Some(n)) => clock.step as f64 / n as f64,
         _ => unreachable!("checked when the scene was parsed"),
     };
+    let done = |clock: SimClock| fraction(clock) >= 1.0 - 1e-12;
 
+    // Drawn on stderr only when it is a terminal.
+    let progress = ProgressBar::new(1000).with_style(
+        ProgressStyle::with_template("{bar:40} {percent:>3}% {msg} [{elapsed_precise} < {eta_precise}]")
+            .expect("valid template"),
+    );
     let started = Instant::now();
     let mut next_sample = 0.0;
     let failure = loop {
@@ -114,6 +122,8 @@ pub fn run(scene: &Scene, out: &Path) -> Result<Summary> {
             let s = sample(&mut sim);
             series.row(&s)?;
             samples.push(s);
+            progress.set_position((1000.0 * fraction(clock)) as u64);
+            progress.set_message(format!("t = {:.4} s", clock.time));
             next_sample += interval * ((clock.time - next_sample) / interval).floor().max(0.0) + interval;
         }
         while snapshots.peek().is_some_and(|&t| clock.time >= t) {
@@ -129,6 +139,7 @@ pub fn run(scene: &Scene, out: &Path) -> Result<Summary> {
         sim.step();
     };
     let wall = started.elapsed().as_secs_f64();
+    progress.finish_and_clear();
     series.finish()?;
 
     let clock = sim.clock();
@@ -204,7 +215,12 @@ fn summarise(
         max_density_error: max_over(f64::INFINITY),
         max_density_error_first_period: max_over(first_period),
         oscillation,
-        settled: analysis::settled_surface(samples, fluid.surface_tension, fluid.viscosity),
+        // Only a droplet started at rest in its equilibrium shape settles.
+        settled: if g.stretch_theta.is_none() {
+            analysis::settled_surface(samples, fluid.surface_tension, fluid.viscosity)
+        } else {
+            None
+        },
     }
 }
 
