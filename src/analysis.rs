@@ -29,11 +29,37 @@ pub struct Sample {
     pub interior_pressure: f64,
     /// m/s
     pub max_speed: f64,
+    /// Mode-2 Fourier amplitude of the surface, a_2 = (1/pi) int r(phi) cos(2 phi) dphi (m),
+    /// about the centre of mass: the pure mode-2 part of the shape.
+    pub mode2_amplitude: f64,
+    /// Fraction of particles whose nearest neighbour is closer than half the initial spacing.
+    pub close_pair_fraction: f64,
 }
 
 /// Eq. 34: T = 2 pi sqrt(rho R^3 / (6 sigma)), the 2D mode-2 period (s).
 pub fn rayleigh_period(density: f64, sigma: f64, radius: f64) -> f64 {
     2.0 * PI * (density * radius.powi(3) / (6.0 * sigma)).sqrt()
+}
+
+/// a_n = (1/pi) int r(phi) cos(n phi) dphi for a closed curve sampled at (phi, r) points in
+/// any order, by the trapezoid rule on the points sorted by angle (they need not be evenly
+/// spaced). `points` is sorted in place.
+pub fn fourier_cosine(points: &mut [(f64, f64)], n: u32) -> f64 {
+    if points.len() < 3 {
+        return 0.0;
+    }
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let k = points.len();
+    let mut sum = 0.0;
+    for i in 0..k {
+        let (phi, r) = points[i];
+        let (next, _) = points[(i + 1) % k];
+        let (prev, _) = points[(i + k - 1) % k];
+        // Half the angular gap to each neighbour, wrapping through 2 pi at the ends.
+        let width = 0.5 * (next - prev).rem_euclid(2.0 * PI);
+        sum += r * (f64::from(n) * phi).cos() * width;
+    }
+    sum / PI
 }
 
 /// A maximum of r_x(t).
@@ -178,6 +204,40 @@ mod tests {
         assert!((p / expected - 1.0).abs() < 1e-4, "period {p} vs {expected}");
         let g = damping_rate(&peaks, base).unwrap();
         assert!((g / gamma_true - 1.0).abs() < 0.05, "gamma {g}");
+    }
+
+    #[test]
+    fn mode_two_amplitude_of_the_paper_ellipse() {
+        // The Eq. 33 ellipse (k = 1.0820, semi-axes kR, R/k) has r = R (A + B cos 2phi)^(-1/2);
+        // its mode-2 coefficient is 0.0782 R to second order in B/A (computed to 1e-4 R here by
+        // a fine, uneven sampling).
+        let (radius, k) = (2.0e-3, (2.0 / (0.55 * PI).sin()).sqrt() * (0.275 * PI).sin());
+        let mut pts: Vec<(f64, f64)> = (0..400)
+            .map(|i| {
+                let phi = 2.0 * PI * (i as f64 + 0.3 * (i as f64 * 0.7).sin()) / 400.0 - PI;
+                let r = radius / ((phi.cos() / k).powi(2) + (k * phi.sin()).powi(2)).sqrt();
+                (phi, r)
+            })
+            .collect();
+        let a2 = fourier_cosine(&mut pts, 2);
+        let exact = exact_ellipse_mode(radius, k, 2);
+        assert!((a2 - exact).abs() < 1e-6 * radius, "a2 {a2} vs {exact}");
+        assert!((a2 / radius - 0.0782).abs() < 1e-3, "a2/R = {}", a2 / radius);
+        let a0 = fourier_cosine(&mut pts, 0) / 2.0;
+        assert!((a0 / radius - 1.0).abs() < 0.01);
+    }
+
+    /// The same coefficient by a very fine even midpoint rule.
+    fn exact_ellipse_mode(radius: f64, k: f64, n: i32) -> f64 {
+        let m = 200_000;
+        (0..m)
+            .map(|i| {
+                let phi = 2.0 * PI * (i as f64 + 0.5) / m as f64;
+                radius / ((phi.cos() / k).powi(2) + (k * phi.sin()).powi(2)).sqrt()
+                    * (f64::from(n) * phi).cos()
+            })
+            .sum::<f64>()
+            * (2.0 / m as f64)
     }
 
     #[test]

@@ -2,5 +2,6 @@
 //! SPEC.md section 4. The physics lives in the `droplet-systems` engine crate.
 
 pub mod analysis;
+pub mod figures;
 pub mod run;
 pub mod scene;

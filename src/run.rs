@@ -4,14 +4,17 @@
 use crate::analysis::{self, Peak, Sample, SettledSurface};
 use crate::scene::Scene;
 use anyhow::{Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
+use bevy_ecs::world::World;
 use droplet_systems::Simulation;
-use droplet_systems::integrate::SimClock;
 use droplet_systems::components::{
     Curvature, Density, Normal, Position, PositionDivergence, SurfaceFlag, Velocity,
 };
+use droplet_systems::integrate::SimClock;
+use droplet_systems::neighbours::Neighbours;
 use droplet_systems::packing::{ring_area_per_particle, ring_packing, stretch};
 use droplet_systems::params::Discretisation;
+use glam::DVec2;
+use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fs;
@@ -231,13 +234,18 @@ fn sample(sim: &mut Simulation) -> Sample {
     let d = sim.diagnostics().clone();
     let fluid = sim.discretisation().fluid.clone();
     let centre = d.centre;
+    let half_spacing = 0.5 * sim.discretisation().spacing;
     let world = &mut sim.world;
     let mut surface = Vec::new();
+    let mut polar = Vec::new();
     for (x, flag, kappa) in world.query::<(&Position, &SurfaceFlag, &Curvature)>().iter(world) {
         if flag.0 {
-            surface.push(((x.0 - centre).length(), kappa.0));
+            let d = x.0 - centre;
+            surface.push((d.length(), kappa.0));
+            polar.push((d.y.atan2(d.x), d.length()));
         }
     }
+    let close_pair_fraction = close_pair_fraction(world, half_spacing);
     let n_s = surface.len().max(1) as f64;
     let surface_radius = surface.iter().map(|s| s.0).sum::<f64>() / n_s;
     let kappa_rc: Vec<f64> = surface.iter().map(|s| s.1 * surface_radius).collect();
@@ -264,7 +272,18 @@ fn sample(sim: &mut Simulation) -> Sample {
         kappa_rc_std,
         interior_pressure: p_sum / p_count.max(1) as f64,
         max_speed: d.max_speed,
+        mode2_amplitude: analysis::fourier_cosine(&mut polar, 2),
+        close_pair_fraction,
     }
+}
+
+/// Fraction of particles with a neighbour closer than `limit`, from the probe's neighbour lists.
+fn close_pair_fraction(world: &mut World, limit: f64) -> f64 {
+    let x: Vec<DVec2> = world.query::<&Position>().iter(world).map(|p| p.0).collect();
+    let nb = world.resource::<Neighbours>();
+    let close =
+        (0..x.len()).filter(|&i| nb.of(i).iter().any(|&j| (x[i] - x[j as usize]).length() < limit)).count();
+    close as f64 / x.len().max(1) as f64
 }
 
 /// One CSV row per particle: position, velocity, density, pressure, div r, surface flag,
@@ -311,7 +330,7 @@ impl CsvWriter {
         let mut w = BufWriter::new(file);
         writeln!(
             w,
-            "time,step,dt,r_x,r_y,kinetic_energy,max_density_error,surface_count,surface_radius,kappa_rc_mean,kappa_rc_std,interior_pressure,max_speed"
+            "time,step,dt,r_x,r_y,kinetic_energy,max_density_error,surface_count,surface_radius,kappa_rc_mean,kappa_rc_std,interior_pressure,max_speed,mode2_amplitude,close_pair_fraction"
         )?;
         Ok(Self { w, path: path.to_owned() })
     }
@@ -319,7 +338,7 @@ impl CsvWriter {
     fn row(&mut self, s: &Sample) -> Result<()> {
         writeln!(
             self.w,
-            "{:e},{},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e},{:e},{:e}",
+            "{:e},{},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e}",
             s.time,
             s.step,
             s.dt,
@@ -332,7 +351,9 @@ impl CsvWriter {
             s.kappa_rc_mean,
             s.kappa_rc_std,
             s.interior_pressure,
-            s.max_speed
+            s.max_speed,
+            s.mode2_amplitude,
+            s.close_pair_fraction
         )
         .with_context(|| format!("cannot write {}", self.path.display()))
     }
