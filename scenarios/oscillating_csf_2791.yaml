@@ -3,12 +3,13 @@
 #   oscillates in mode 2 under surface tension.
 # Reference: Rayleigh's 2D mode-2 period, Eq. 34: T = 2 pi sqrt(rho R^3 / (6 sigma)),
 #   0.02689 s with R = 2 mm, 0.02756 s with the area-equivalent R_eq = R + Δs/2.
-# Expected: period within 1% of T(R_eq); max density deviation below 1% in the first period.
+# Expected: period within 0.5% of T(R_eq); max density deviation below 0.6% in the first period.
 # Run time: about 50 s (release, 2 threads).
 geometry:
   radius: 2.0e-3            # m
   spacing: 6.666666666666667e-5    # m: 31 rings, N = 2791
   stretch_theta: 1.7278759594743862   # rad, 0.55 pi
+  laplace_start: true       # interior starts at sigma/R_eq: no acoustic ringing from the start
 fluid:
   density: 1000.0           # kg/m^3
   viscosity: 1.0e-3         # Pa s (water)

@@ -10,6 +10,7 @@ geometry:
   radius: 2.0e-3            # m
   spacing: 1.0e-4           # m: 21 rings, N = 1261
   stretch_theta: 1.7278759594743862   # rad, 0.55 pi
+  laplace_start: true       # interior starts at sigma/R_eq: no acoustic ringing from the start
 fluid:
   density: 1000.0           # kg/m^3
   viscosity: 1.0e-3         # Pa s (water)

@@ -1,11 +1,13 @@
 # Static droplet, CSF (paper section 4.1, Figure 2), N = 331.
 # Shows: a 1 mm circular droplet at rest settles under surface tension alone.
 # Reference: kappa = 1/R (Eq. 32) and the 2D Laplace jump sigma/R = 72.8 Pa.
-# Expected: kappa R_c within 1% of 1 with a spread near 1%; interior pressure within 5% of sigma/R_c.
+# Expected: kappa R_c within 0.1% of 1 with a spread near 1%; interior pressure at sigma/R_eq
+#   (R_eq = R + Δs/2) within 1%; spurious capillary number below 1e-4.
 # Run time: 3 s (release, 2 threads).
 geometry:
   radius: 1.0e-3            # m
   spacing: 1.0e-4           # m
+  laplace_start: true       # interior starts at sigma/R_eq: no acoustic ringing from the start
 fluid:
   density: 1000.0           # kg/m^3
   viscosity: 1.0e-2         # Pa s (ten times water, as the paper writes)

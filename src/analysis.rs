@@ -152,6 +152,8 @@ pub struct SettledSurface {
     /// Largest particle speed in the window (m/s), and as a capillary number mu |v|/sigma.
     pub max_speed: f64,
     pub capillary_number: f64,
+    /// Mean fraction of particles with a neighbour closer than Δs/2 (clumping).
+    pub close_pair_fraction: f64,
 }
 
 /// The settled surface over the second half of the run.
@@ -179,6 +181,7 @@ pub fn settled_surface(samples: &[Sample], sigma: f64, viscosity: f64) -> Option
         pressure_error: interior_pressure / laplace_pressure - 1.0,
         max_speed,
         capillary_number: viscosity * max_speed / sigma,
+        close_pair_fraction: mean(|s| s.close_pair_fraction),
     })
 }
 

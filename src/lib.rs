@@ -3,5 +3,6 @@
 
 pub mod analysis;
 pub mod figures;
+pub mod report;
 pub mod run;
 pub mod scene;

@@ -28,22 +28,20 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
     },
+    /// Run the paper's cases for both models and write report.md with figures.
+    Report {
+        /// The reduced version: coarsest cases, shorter runs (a few minutes).
+        #[arg(long)]
+        quick: bool,
+        /// Output directory.
+        #[arg(long, default_value = "out/report")]
+        out: PathBuf,
+    },
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    let (scene, out) = match load(cli.command) {
-        Ok(v) => v,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            return ExitCode::from(2);
-        }
-    };
-    match run::run(&scene, &out) {
-        Ok(summary) => {
-            print_summary(&summary, &out);
-            if summary.completed() { ExitCode::SUCCESS } else { ExitCode::from(1) }
-        }
+    match execute(Cli::parse().command) {
+        Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::from(2)
@@ -51,12 +49,12 @@ fn main() -> ExitCode {
     }
 }
 
-fn load(command: Option<Command>) -> Result<(Scene, PathBuf)> {
+fn execute(command: Option<Command>) -> Result<ExitCode> {
     match command {
         None => {
             let scene = Scene::parse(DEFAULT_SCENE, &[])?;
             let out = scene.output.directory.clone().unwrap_or_else(|| PathBuf::from("out/default"));
-            Ok((scene, out))
+            run_scene(&scene, &out)
         }
         Some(Command::Run { scene, out, overrides }) => {
             let (parsed, _) = Scene::load(&scene, &overrides)?;
@@ -64,9 +62,19 @@ fn load(command: Option<Command>) -> Result<(Scene, PathBuf)> {
             let out = out
                 .or_else(|| parsed.output.directory.clone())
                 .unwrap_or_else(|| PathBuf::from("out").join(stem));
-            Ok((parsed, out))
+            run_scene(&parsed, &out)
+        }
+        Some(Command::Report { quick, out }) => {
+            droplet::report::report(quick, &out)?;
+            Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+fn run_scene(scene: &Scene, out: &std::path::Path) -> Result<ExitCode> {
+    let summary = run::run(scene, out)?.summary;
+    print_summary(&summary, out);
+    Ok(if summary.completed() { ExitCode::SUCCESS } else { ExitCode::from(1) })
 }
 
 fn print_summary(s: &Summary, out: &std::path::Path) {
@@ -101,6 +109,16 @@ fn print_summary(s: &Summary, out: &std::path::Path) {
             100.0 * osc.period_error_vs_r,
             osc.theory_period_r
         );
+        if let Some(m) = &osc.mode2 {
+            println!(
+                "mode-2 period     {:.5} s over {} maxima of a_2: {:+.2}% vs R_eq, {:+.2}% vs R; damping {:.3} 1/s",
+                m.period,
+                m.peaks.len(),
+                100.0 * m.period_error_vs_req,
+                100.0 * m.period_error_vs_r,
+                m.damping_rate.unwrap_or(f64::NAN)
+            );
+        }
         if let Some(g) = osc.damping_rate {
             println!(
                 "damping rate      {:.3} 1/s (viscous theory 4 nu/R^2 = {:.3} 1/s)",

@@ -12,7 +12,7 @@ use droplet_systems::components::{
 use droplet_systems::integrate::SimClock;
 use droplet_systems::neighbours::Neighbours;
 use droplet_systems::packing::{ring_area_per_particle, ring_packing, stretch};
-use droplet_systems::params::Discretisation;
+use droplet_systems::params::{Discretisation, Layout};
 use glam::DVec2;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
@@ -50,6 +50,20 @@ pub struct Oscillation {
     pub theory_damping_rate: f64,
     /// Periods until the amplitude falls below 5% of its start, from the fitted rate.
     pub periods_to_5_percent: Option<f64>,
+    /// The same from the maxima of the mode-2 Fourier amplitude a_2(t) of the surface, which
+    /// the higher modes of the elliptic start do not shift.
+    pub mode2: Option<ModeTwo>,
+}
+
+/// Period and damping of the mode-2 amplitude a_2(t).
+#[derive(Clone, Debug, Serialize)]
+pub struct ModeTwo {
+    pub peaks: Vec<Peak>,
+    pub period: f64,
+    pub period_error_vs_r: f64,
+    pub period_error_vs_req: f64,
+    /// Fitted decay rate of the a_2 maxima (1/s).
+    pub damping_rate: Option<f64>,
 }
 
 /// Everything summary.json holds.
@@ -89,12 +103,24 @@ pub fn build(scene: &Scene) -> Simulation {
     if let Some(theta) = g.stretch_theta {
         stretch(&mut x, theta);
     }
-    let disc = Discretisation::new(scene.fluid.clone(), scene.numerics.clone(), g.spacing, area, g.radius);
+    // The Laplace start holds the interior at sigma / R_eq from the first step, so that no
+    // breathing mode is excited by the surface force switching on.
+    let initial_pressure =
+        if g.laplace_start { scene.fluid.surface_tension / (g.radius + 0.5 * g.spacing) } else { 0.0 };
+    let layout = Layout { spacing: g.spacing, area_per_particle: area, radius: g.radius, initial_pressure };
+    let disc = Discretisation::new(scene.fluid.clone(), scene.numerics.clone(), layout);
     Simulation::new(&x, disc, &scene.surface_tension)
 }
 
+/// What a run leaves in memory beside its files.
+pub struct RunRecord {
+    pub summary: Summary,
+    pub samples: Vec<Sample>,
+    pub snapshots: Vec<Snapshot>,
+}
+
 /// Runs `scene`, writing its outputs to `out`.
-pub fn run(scene: &Scene, out: &Path) -> Result<Summary> {
+pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
     fs::create_dir_all(out).with_context(|| format!("cannot create output directory {}", out.display()))?;
     let mut sim = build(scene);
     let particles = sim.world.query::<&Position>().iter(&sim.world).len();
@@ -102,6 +128,7 @@ pub fn run(scene: &Scene, out: &Path) -> Result<Summary> {
     let mut snapshots: Vec<f64> = scene.output.snapshot_times.clone();
     snapshots.sort_by(f64::total_cmp);
     let mut snapshots = snapshots.into_iter().peekable();
+    let mut taken = Vec::new();
     let mut samples = Vec::new();
     let interval = scene.output.sample_interval;
     let fraction = |clock: SimClock| match (scene.run.end_time, scene.run.steps) {
@@ -131,7 +158,9 @@ pub fn run(scene: &Scene, out: &Path) -> Result<Summary> {
         }
         while snapshots.peek().is_some_and(|&t| clock.time >= t) {
             let t = snapshots.next().expect("peeked");
-            write_snapshot(&mut sim, &out.join(format!("snapshot_t{t:.6}.csv")))?;
+            let snapshot = take_snapshot(&mut sim);
+            write_snapshot(&snapshot, &out.join(format!("snapshot_t{t:.6}.csv")))?;
+            taken.push(snapshot);
         }
         if let Some(f) = sim.diagnostics().failure.clone() {
             break Some(f);
@@ -150,7 +179,7 @@ pub fn run(scene: &Scene, out: &Path) -> Result<Summary> {
     let json = serde_json::to_string_pretty(&summary)?;
     fs::write(out.join("summary.json"), json + "\n").context("cannot write summary.json")?;
     debug_assert_eq!(summary.steps, clock.step);
-    Ok(summary)
+    Ok(RunRecord { summary, samples, snapshots: taken })
 }
 
 fn summarise(
@@ -171,6 +200,15 @@ fn summarise(
     let r_x: Vec<f64> = samples.iter().map(|s| s.r_x).collect();
     // Mode-2 analysis only for a stretched start: a static droplet's r_x rings acoustically.
     let peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &r_x) } else { Vec::new() };
+    let a2: Vec<f64> = samples.iter().map(|s| s.mode2_amplitude).collect();
+    let mode2_peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &a2) } else { Vec::new() };
+    let mode2 = analysis::period(&mode2_peaks).map(|period| ModeTwo {
+        period,
+        period_error_vs_r: period / t_r - 1.0,
+        period_error_vs_req: period / t_req - 1.0,
+        damping_rate: analysis::damping_rate(&mode2_peaks, 0.0),
+        peaks: mode2_peaks.clone(),
+    });
     let oscillation = analysis::period(&peaks).map(|period| {
         let gamma = analysis::damping_rate(&peaks, g.radius);
         Oscillation {
@@ -183,6 +221,7 @@ fn summarise(
             theory_damping_rate: 4.0 * fluid.kinematic_viscosity() / (g.radius * g.radius),
             periods_to_5_percent: gamma.filter(|&g| g > 0.0).map(|g| 20f64.ln() / g / period),
             peaks: peaks.clone(),
+            mode2,
         }
     });
     let first_period = oscillation.as_ref().map_or(t_req, |o| o.period);
@@ -286,36 +325,73 @@ fn close_pair_fraction(world: &mut World, limit: f64) -> f64 {
     close as f64 / x.len().max(1) as f64
 }
 
-/// One CSV row per particle: position, velocity, density, pressure, div r, surface flag,
-/// normal, curvature.
-fn write_snapshot(sim: &mut Simulation, path: &Path) -> Result<()> {
+/// The state of one particle in a snapshot.
+#[derive(Clone, Copy, Debug)]
+pub struct ParticleState {
+    pub x: DVec2,
+    pub v: DVec2,
+    pub density: f64,
+    pub pressure: f64,
+    pub div_r: f64,
+    pub surface: bool,
+    pub normal: DVec2,
+    pub curvature: f64,
+}
+
+/// All particles at one time, with the free surface probed.
+#[derive(Clone, Debug)]
+pub struct Snapshot {
+    pub time: f64,
+    pub particles: Vec<ParticleState>,
+}
+
+fn take_snapshot(sim: &mut Simulation) -> Snapshot {
     sim.probe_surface();
+    let time = sim.clock().time;
     let fluid = sim.discretisation().fluid.clone();
     let world = &mut sim.world;
+    let mut q = world
+        .query::<(&Position, &Velocity, &Density, &PositionDivergence, &SurfaceFlag, &Normal, &Curvature)>();
+    let particles = q
+        .iter(world)
+        .map(|(x, v, rho, div, s, n, k)| ParticleState {
+            x: x.0,
+            v: v.0,
+            density: rho.0,
+            pressure: fluid.pressure(rho.0),
+            div_r: div.0,
+            surface: s.0,
+            normal: n.0,
+            curvature: k.0,
+        })
+        .collect();
+    Snapshot { time, particles }
+}
+
+/// One CSV row per particle: position, velocity, density, pressure, div r, surface flag,
+/// normal, curvature.
+fn write_snapshot(snapshot: &Snapshot, path: &Path) -> Result<()> {
     let mut w =
         BufWriter::new(fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?);
     writeln!(w, "x,y,vx,vy,density,pressure,div_r,surface,nx,ny,curvature")?;
-    let mut q = world
-        .query::<(&Position, &Velocity, &Density, &PositionDivergence, &SurfaceFlag, &Normal, &Curvature)>();
-    for (x, v, rho, div, s, n, k) in q.iter(world) {
+    for p in &snapshot.particles {
         writeln!(
             w,
             "{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e}",
-            x.0.x,
-            x.0.y,
-            v.0.x,
-            v.0.y,
-            rho.0,
-            fluid.pressure(rho.0),
-            div.0,
-            u8::from(s.0),
-            n.0.x,
-            n.0.y,
-            k.0
+            p.x.x,
+            p.x.y,
+            p.v.x,
+            p.v.y,
+            p.density,
+            p.pressure,
+            p.div_r,
+            u8::from(p.surface),
+            p.normal.x,
+            p.normal.y,
+            p.curvature
         )?;
     }
-    w.flush()?;
-    Ok(())
+    w.flush().with_context(|| format!("cannot write {}", path.display()))
 }
 
 /// timeseries.csv, finished on every outcome so that a failed run keeps what it sampled.

@@ -37,6 +37,11 @@ pub struct Geometry {
     /// Eccentricity theta of Eq. 33 (rad, in (0, pi)); pi/2 or absent is a circle.
     #[serde(default)]
     pub stretch_theta: Option<f64>,
+    /// Start at the Laplace pressure sigma/R_eq (R_eq = R + Δs/2) instead of at zero: the
+    /// weakly compressible fluid then does not ring acoustically as the surface force
+    /// switches on.
+    #[serde(default)]
+    pub laplace_start: bool,
 }
 
 impl Geometry {

@@ -1,17 +1,26 @@
-//! The oscillating droplet of the paper's section 4.2 against Rayleigh's mode-2 period (Eq. 34).
+//! The oscillating droplet of the paper's section 4.2 against Rayleigh's mode-2 period
+//! (Eq. 34), from the default scene (N = 1261, CSF, three periods).
 
+use droplet::run::Summary;
 use droplet::scene::{DEFAULT_SCENE, Scene};
+use std::sync::OnceLock;
+
+fn default_run() -> &'static Summary {
+    static RUN: OnceLock<Summary> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let scene = Scene::parse(DEFAULT_SCENE, &[]).unwrap();
+        let out = tempfile::tempdir().unwrap();
+        let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
+        assert!(summary.completed(), "{:?}", summary.outcome);
+        summary
+    })
+}
 
 #[test]
 fn period_matches_rayleigh_mode_two_csf() {
-    // The default scene: N = 1261, CSF with the surface-spacing delta, three periods.
-    let scene = Scene::parse(DEFAULT_SCENE, &[]).unwrap();
-    let out = tempfile::tempdir().unwrap();
-    let summary = droplet::run::run(&scene, out.path()).unwrap();
-    assert!(summary.completed(), "{:?}", summary.outcome);
-    let osc = summary.oscillation.expect("an oscillation");
+    let osc = default_run().oscillation.as_ref().expect("an oscillation");
     println!(
-        "period {:.5} s over {} maxima: {:+.3}% vs T(R_eq) = {:.5} s, {:+.3}% vs T(R) = {:.5} s",
+        "period (r_x) {:.5} s over {} maxima: {:+.3}% vs T(R_eq) = {:.5} s, {:+.3}% vs T(R) = {:.5} s",
         osc.period,
         osc.peaks.len(),
         100.0 * osc.period_error_vs_req,
@@ -20,17 +29,44 @@ fn period_matches_rayleigh_mode_two_csf() {
         osc.theory_period_r
     );
     assert!(osc.peaks.len() >= 4, "three full periods expected, got maxima {:?}", osc.peaks);
-    // SPEC.md section 7: the error against T(R) is first order in Δs, and R_eq = R + Δs/2
+    // SPEC.md section 7: the error against T(R) is first order in Δs and R_eq = R + Δs/2
     // absorbs it; the reference implementation gave -0.4% at N = 1261. Claim: within 1%.
     assert!(
         osc.period_error_vs_req.abs() < 0.01,
         "period error vs T(R_eq) {:+.3}%",
         100.0 * osc.period_error_vs_req
     );
-    // Weakly compressible: c_s = 5 m/s keeps density within 1% (paper: 0.6% worst).
-    assert!(
-        summary.max_density_error_first_period < 0.01,
-        "density error {}",
-        summary.max_density_error_first_period
+}
+
+#[test]
+fn mode_two_period_within_paper_accuracy_csf() {
+    let osc = default_run().oscillation.as_ref().expect("an oscillation");
+    let m = osc.mode2.as_ref().expect("mode-2 maxima");
+    println!(
+        "period (a_2) {:.5} s: {:+.3}% vs T(R_eq), {:+.3}% vs T(R)",
+        m.period,
+        100.0 * m.period_error_vs_req,
+        100.0 * m.period_error_vs_r
     );
+    // The paper's 0.5%, against T(R_eq) (measured -0.24%): against T(R) the first-order
+    // radius error, +3.8% here, dominates until N is large (SPEC.md section 7).
+    assert!(m.period_error_vs_req.abs() < 0.005, "{:+.3}%", 100.0 * m.period_error_vs_req);
+}
+
+#[test]
+fn density_deviation_within_paper_first_period_csf() {
+    let d = default_run().max_density_error_first_period;
+    println!("max |rho/rho0 - 1| in the first period: {:.3}%", 100.0 * d);
+    // Paper: 0.6% worst (measured 0.32% with the Laplace start).
+    assert!(d < 0.006, "{d}");
+}
+
+#[test]
+fn mode_two_damping_within_a_factor_two_of_viscous_theory_csf() {
+    let m = default_run().oscillation.as_ref().and_then(|o| o.mode2.as_ref()).expect("mode-2 maxima");
+    let gamma = m.damping_rate.expect("a damping fit");
+    println!("gamma {gamma:.3} 1/s against 4 nu / R^2 = 1 1/s");
+    // Viscous theory: 1.0 1/s. The SPH damps faster at every resolution (1.3-1.5 1/s, see the
+    // report), so the claim is a factor of two: tens of oscillations, as the paper finds.
+    assert!(gamma > 0.5 && gamma < 2.0, "gamma {gamma}");
 }

@@ -23,7 +23,7 @@ fn every_scenario_runs_a_few_steps() {
         let (scene, text) = Scene::load(&path, &["run={steps: 20}".into()]).unwrap();
         assert!(text.starts_with('#'), "{} must open with a comment", path.display());
         let out = tempfile::tempdir().unwrap();
-        let summary = droplet::run::run(&scene, out.path()).unwrap();
+        let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
         assert!(summary.completed(), "{}: {:?}", path.display(), summary.outcome);
         assert_eq!(summary.steps, 20);
         for file in ["timeseries.csv", "summary.json"] {

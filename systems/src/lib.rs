@@ -173,12 +173,12 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Particles at rest at `positions` with density rho0.
+    /// Particles at rest at `positions` with the initial density.
     pub fn new(positions: &[DVec2], mut disc: Discretisation, model: &SurfaceTension) -> Self {
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
-        let rho0 = disc.fluid.density;
-        world.spawn_batch(positions.iter().map(|&x| ParticleBundle::at_rest(x, rho0)));
+        let rho = disc.initial_density;
+        world.spawn_batch(positions.iter().map(|&x| ParticleBundle::at_rest(x, rho)));
         let viscous = disc.fluid.viscosity > 0.0;
         world.insert_resource(disc);
         world.insert_resource(Neighbours::default());

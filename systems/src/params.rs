@@ -37,6 +37,11 @@ impl Fluid {
         self.stiffness() * ((rho / self.density).powi(TAIT_GAMMA) - 1.0)
     }
 
+    /// Density at pressure p, the inverse of Eq. 3 (kg/m^3).
+    pub fn density_at(&self, p: f64) -> f64 {
+        self.density * (1.0 + p / self.stiffness()).powf(1.0 / TAIT_GAMMA as f64)
+    }
+
     /// Kinematic viscosity nu = mu / rho0 (m^2/s).
     pub fn kinematic_viscosity(&self) -> f64 {
         self.viscosity / self.density
@@ -107,18 +112,35 @@ pub struct Discretisation {
     pub radius: f64,
     /// Initial centre of mass (m), the centre of the escape box.
     pub centre: DVec2,
+    /// Density every particle starts with (kg/m^3).
+    pub initial_density: f64,
     pub kernel: Wendland2D,
 }
 
+/// The scalars of an initial particle layout.
+#[derive(Clone, Copy, Debug)]
+pub struct Layout {
+    /// Initial particle spacing Δs (m).
+    pub spacing: f64,
+    /// Area each particle fills (m^2).
+    pub area_per_particle: f64,
+    /// Nominal droplet radius R (m).
+    pub radius: f64,
+    /// Uniform initial pressure (Pa); the density follows from Eq. 3 and the mass from it.
+    pub initial_pressure: f64,
+}
+
 impl Discretisation {
-    pub fn new(fluid: Fluid, numerics: Numerics, spacing: f64, area_per_particle: f64, radius: f64) -> Self {
-        let kernel = Wendland2D::new(numerics.h_over_dx * spacing);
+    pub fn new(fluid: Fluid, numerics: Numerics, layout: Layout) -> Self {
+        let kernel = Wendland2D::new(numerics.h_over_dx * layout.spacing);
+        let initial_density = fluid.density_at(layout.initial_pressure);
         Self {
-            mass: fluid.density * area_per_particle,
+            mass: initial_density * layout.area_per_particle,
+            initial_density,
             fluid,
             numerics,
-            spacing,
-            radius,
+            spacing: layout.spacing,
+            radius: layout.radius,
             centre: DVec2::ZERO,
             kernel,
         }
