@@ -38,10 +38,12 @@ const IIF_REFERENCE_STRENGTH: f64 = 0.001;
 const IIF_PAPER_STRENGTH: f64 = 0.012;
 /// Radii of the two-radius Laplace calibration (m).
 const CALIBRATION_RADII: [f64; 2] = [1.0e-3, 2.0e-3];
-/// Viscosity of the calibration runs (Pa s): it does not enter the Laplace pressure, and at
-/// ten times the static case it damps the breathing mode, whose ringing (tens of Pa) would
-/// otherwise swamp the pressure difference between the radii (a few Pa).
-const CALIBRATION_VISCOSITY: f64 = 0.1;
+/// Kinematic viscosity of the calibration runs, as a multiple of c_s h (m^2/s). Viscosity
+/// does not enter the Laplace pressure; it damps the breathing mode, whose ringing (tens of
+/// Pa) would swamp the pressure difference between the radii (a few Pa). The leapfrog update
+/// (Eq. 17) is unstable on the viscous term between its Euler steps, so nu is held at
+/// lambda dt = 3.1 nu dt / h^2 ~ 0.05 (runs at 0.155 clumped within 300 steps).
+const CALIBRATION_NU_OVER_CH: f64 = 0.06;
 
 /// What to run.
 struct Plan {
@@ -87,6 +89,14 @@ impl Plan {
             }
         }
     }
+}
+
+/// One run of the error budget, compared with the CSF case at its spacing.
+struct BudgetRow {
+    factor: &'static str,
+    value: &'static str,
+    spacing: f64,
+    record: RunRecord,
 }
 
 /// One finished case.
@@ -155,17 +165,27 @@ fn calibrate(runner: &Runner, plan: &Plan, spacing: f64, sigma: f64) -> Result<C
                 format!("geometry.radius={radius:e}"),
                 format!("geometry.spacing={spacing:e}"),
                 "geometry.laplace_start=false".into(),
-                format!("fluid.viscosity={CALIBRATION_VISCOSITY}"),
+                format!("fluid.viscosity={:e}", calibration_viscosity(spacing)),
                 format!("fluid.sound_speed={IIF_SOUND_SPEED}"),
                 format!("surface_tension={{model: iif, strength: {IIF_REFERENCE_STRENGTH}}}"),
                 format!("run.end_time={}", plan.calibration_end),
             ],
         )?;
+        anyhow::ensure!(
+            record.summary.completed(),
+            "calibration run {name} failed: {}",
+            record.summary.outcome.reason.clone().unwrap_or_default()
+        );
         pressures[k] = record.summary.settled.as_ref().map_or(f64::NAN, |s| s.interior_pressure);
     }
     let r_eq = CALIBRATION_RADII.map(|r| r + 0.5 * spacing);
     let sigma_eff = (pressures[0] - pressures[1]) / (1.0 / r_eq[0] - 1.0 / r_eq[1]);
     Ok(Calibration { spacing, pressures, sigma_eff, strength: IIF_REFERENCE_STRENGTH * sigma / sigma_eff })
+}
+
+/// Dynamic viscosity of the calibration runs at `spacing` (Pa s), for h = Δs.
+fn calibration_viscosity(spacing: f64) -> f64 {
+    1000.0 * CALIBRATION_NU_OVER_CH * IIF_SOUND_SPEED * spacing
 }
 
 /// Runs everything and writes the report into `out`.
@@ -177,11 +197,15 @@ pub fn report(quick: bool, out: &Path) -> Result<()> {
     let sigma = Scene::parse(STATIC_BASE, &[])?.fluid.surface_tension;
 
     eprintln!("IIF calibration");
-    let calibrations: Vec<Calibration> = plan
-        .calibration_spacings
+    // A calibration that fails is reported, and the others serve.
+    let attempts: Vec<(f64, Result<Calibration>)> =
+        plan.calibration_spacings.iter().map(|&dx| (dx, calibrate(&runner, &plan, dx, sigma))).collect();
+    let failed: Vec<String> = attempts
         .iter()
-        .map(|&dx| calibrate(&runner, &plan, dx, sigma))
-        .collect::<Result<_>>()?;
+        .filter_map(|(dx, r)| r.as_ref().err().map(|e| format!("Δs = {:.4} mm: {e:#}", dx * 1e3)))
+        .collect();
+    let calibrations: Vec<Calibration> = attempts.into_iter().filter_map(|(_, r)| r.ok()).collect();
+    anyhow::ensure!(!calibrations.is_empty(), "every IIF calibration failed: {}", failed.join("; "));
     let strength_for = |dx: f64| {
         calibrations
             .iter()
@@ -246,21 +270,32 @@ pub fn report(quick: bool, out: &Path) -> Result<()> {
 
     let budget = if plan.budget {
         eprintln!("error budget of the period");
-        let factors: [(&str, &str, String); 5] = [
-            ("start", "p = 0, the paper's (instead of sigma/R_eq)", "geometry.laplace_start=false".into()),
-            ("sound speed", "c_s = 10 m/s", "fluid.sound_speed=10".into()),
-            ("time step", "dt safety 0.125", "numerics.dt_safety=0.125".into()),
+        let coarse = 1.0e-4;
+        // The smoothing length twice: whether its effect shrinks with Δs tells a
+        // discretisation error at fixed h/Δs from one that converges.
+        let factors: [(&str, &str, f64, String); 6] = [
+            (
+                "start",
+                "p = 0, the paper's (instead of sigma/R_eq)",
+                coarse,
+                "geometry.laplace_start=false".into(),
+            ),
+            ("sound speed", "c_s = 10 m/s", coarse, "fluid.sound_speed=10".into()),
+            ("time step", "dt safety 0.125", coarse, "numerics.dt_safety=0.125".into()),
             (
                 "amplitude",
                 "theta = 0.525 pi (a_2 x 0.55)",
+                coarse,
                 format!("geometry.stretch_theta={}", 0.525 * std::f64::consts::PI),
             ),
-            ("smoothing length", "h/Δs = 1.2", "numerics.h_over_dx=1.2".into()),
+            ("smoothing length", "h/Δs = 1.2", coarse, "numerics.h_over_dx=1.2".into()),
+            ("smoothing length", "h/Δs = 1.2", 2.0e-3 / 30.0, "numerics.h_over_dx=1.2".into()),
         ];
         let mut rows = Vec::new();
-        for (i, (factor, value, o)) in factors.into_iter().enumerate() {
-            let record = runner.run(&format!("budget_{i}"), OSCILLATING_BASE, &[o, end.clone()])?;
-            rows.push((factor, value, record));
+        for (i, (factor, value, dx, o)) in factors.into_iter().enumerate() {
+            let overrides = [format!("geometry.spacing={dx:e}"), o, end.clone()];
+            let record = runner.run(&format!("budget_{i}"), OSCILLATING_BASE, &overrides)?;
+            rows.push(BudgetRow { factor, value, spacing: dx, record });
         }
         rows
     } else {
@@ -276,7 +311,7 @@ pub fn report(quick: bool, out: &Path) -> Result<()> {
     ctx.static_section(&mut md, &statics)?;
     ctx.oscillating_section(&mut md, &oscillating, &literal)?;
     ctx.clumping_section(&mut md, &statics, &oscillating)?;
-    ctx.calibration_section(&mut md, &calibrations, &paper_iif, &oscillating);
+    ctx.calibration_section(&mut md, &calibrations, &failed, &paper_iif, &oscillating);
     ctx.convergence_section(&mut md, &statics, &oscillating)?;
     ctx.budget_section(&mut md, &oscillating, &literal, &budget);
     fs::write(out.join("report.md"), md).context("cannot write report.md")?;
@@ -457,15 +492,15 @@ impl ReportWriter<'_> {
         );
         let _ = writeln!(
             md,
-            "| model | N | κ R_c mean | spread (std) | R_c (mm) | interior p (Pa) | vs σ/R_c | vs σ/R_eq | max speed (m/s) | Ca |"
+            "| model | N | κ R_c mean | spread (std) | R_c (mm) | interior p (Pa) | vs σ/R_c | vs σ/R_eq | max speed (m/s) | Ca | outcome |"
         );
-        let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|");
         for c in statics {
             if let Some(s) = &c.record.summary.settled {
                 let r_eq = 1.0e-3 + 0.5 * c.spacing;
                 let _ = writeln!(
                     md,
-                    "| {} | {} | {:.4} | {:.2}% | {:.4} | {:.2} | {} | {} | {:.2e} | {:.1e} |",
+                    "| {} | {} | {:.4} | {:.2}% | {:.4} | {:.2} | {} | {} | {:.2e} | {:.1e} | {} |",
                     c.model,
                     c.particles(),
                     s.kappa_rc_mean,
@@ -475,10 +510,11 @@ impl ReportWriter<'_> {
                     pct(s.pressure_error),
                     pct(s.interior_pressure / (self.sigma / r_eq) - 1.0),
                     s.max_speed,
-                    s.capillary_number
+                    s.capillary_number,
+                    outcome(c)
                 );
             } else {
-                let _ = writeln!(md, "| {} | {} | {} | | | | | | | |", c.model, c.particles(), outcome(c));
+                let _ = writeln!(md, "| {} | {} | | | | | | | | | {} |", c.model, c.particles(), outcome(c));
             }
         }
         md.push('\n');
@@ -767,6 +803,7 @@ impl ReportWriter<'_> {
         &self,
         md: &mut String,
         calibrations: &[Calibration],
+        failed: &[String],
         paper: &RunRecord,
         oscillating: &[Case],
     ) {
@@ -776,7 +813,7 @@ impl ReportWriter<'_> {
             "Eq. 35's strength s_ij has no unit or rule in the paper. A static droplet's interior pressure under IIF is \
              p(R) = σ_eff/R + P_v, where P_v, the bulk virial of the pair force, does not depend on R and dominates: a \
              single radius cannot measure σ. Two radii at the same spacing (R = 1 and 2 mm, R_eq = R + Δs/2, \
-             s = {IIF_REFERENCE_STRENGTH} N/m, c_s = {IIF_SOUND_SPEED} m/s, μ = {CALIBRATION_VISCOSITY} Pa s to damp the \
+             s = {IIF_REFERENCE_STRENGTH} N/m, c_s = {IIF_SOUND_SPEED} m/s, ν = {CALIBRATION_NU_OVER_CH} c_s h to damp the \
              breathing mode) give σ_eff = (p_1 − p_2)/(1/R_1 − 1/R_2); \
              σ_eff is linear in s, so s_water = s σ/σ_eff.\n"
         );
@@ -796,6 +833,9 @@ impl ReportWriter<'_> {
                 c.sigma_eff,
                 c.strength
             );
+        }
+        for f in failed {
+            let _ = writeln!(md, "\nCalibration failed at {f}; the nearest calibrated spacing serves there.");
         }
         let check: Vec<String> = oscillating
             .iter()
@@ -901,19 +941,10 @@ impl ReportWriter<'_> {
         Ok(())
     }
 
-    fn budget_section(
-        &self,
-        md: &mut String,
-        oscillating: &[Case],
-        literal: &Case,
-        budget: &[(&str, &str, RunRecord)],
-    ) {
+    fn budget_section(&self, md: &mut String, oscillating: &[Case], literal: &Case, budget: &[BudgetRow]) {
         let Some(base) = oscillating.iter().find(|c| c.model == "CSF") else { return };
-        let _ = writeln!(
-            md,
-            "## Error budget of the period (CSF, N = {}, one factor at a time)\n",
-            base.particles()
-        );
+        let _ = writeln!(md, "## Error budget of the period (CSF, one factor at a time)\n");
+        let _ = writeln!(md, "Each change is against the CSF case at the same N.\n");
         let period = |r: &RunRecord| {
             let o = r.summary.oscillation.as_ref();
             (
@@ -921,28 +952,27 @@ impl ReportWriter<'_> {
                 o.and_then(|o| o.mode2.as_ref()).map_or(f64::NAN, |m| m.period),
             )
         };
-        let (b_rx, b_a2) = period(&base.record);
         let _ = writeln!(
             md,
-            "| factor | change | T from a_2 (s) | change of T | T from r_x (s) | change of T | outcome |"
+            "| factor | change | N | T from a_2 (s) | change of T | T from r_x (s) | change of T | outcome |"
         );
-        let _ = writeln!(md, "|---|---|---|---|---|---|---|");
-        let _ = writeln!(
-            md,
-            "| base | as the scene | {} | — | {} | — | {} |",
-            num(b_a2, 5),
-            num(b_rx, 5),
-            outcome(base)
-        );
-        let literal_row = ("surface delta", "literal 1/Δs", &literal.record);
-        for (factor, value, r) in
-            budget.iter().map(|(f, v, r)| (*f, *v, r)).chain(std::iter::once(literal_row))
+        let _ = writeln!(md, "|---|---|---|---|---|---|---|---|");
+        let literal_row = ("surface delta", "literal 1/Δs", literal.spacing, &literal.record);
+        for (factor, value, dx, r) in budget
+            .iter()
+            .map(|b| (b.factor, b.value, b.spacing, &b.record))
+            .chain(std::iter::once(literal_row))
         {
+            let Some(base) = oscillating.iter().find(|c| c.model == "CSF" && c.spacing == dx) else {
+                continue;
+            };
+            let (b_rx, b_a2) = period(&base.record);
             let (rx, a2) = period(r);
             let o = &r.summary.outcome;
             let _ = writeln!(
                 md,
-                "| {factor} | {value} | {} | {} | {} | {} | {}{} |",
+                "| {factor} | {value} | {} | {} | {} | {} | {} | {}{} |",
+                base.particles(),
                 num(a2, 5),
                 pct(a2 / b_a2 - 1.0),
                 num(rx, 5),
@@ -959,10 +989,11 @@ impl ReportWriter<'_> {
             .map_or(f64::NAN, |o| o.theory_period_req / o.theory_period_r - 1.0);
         let _ = writeln!(
             md,
-            "| radius definition | R_eq = R + Δs/2 instead of R in Eq. 34 | — | theory {} | — | — | — |",
+            "| radius definition | R_eq = R + Δs/2 instead of R in Eq. 34 | {} | — | theory {} | — | — | — |",
+            base.particles(),
             pct(r_def)
         );
-        let _ = writeln!(md, "| resolution | see the convergence table | | | | | |\n");
+        let _ = writeln!(md, "| resolution | see the convergence table | | | | | | |\n");
     }
 }
 
