@@ -2,7 +2,9 @@
 //! SPEC.md section 4. The physics lives in the `droplet-systems` engine crate.
 
 pub mod analysis;
+pub mod bench;
 pub mod figures;
+pub mod heap;
 pub mod report;
 pub mod run;
 pub mod scene;

@@ -8,6 +8,9 @@ use droplet::scene::{DEFAULT_SCENE, Scene};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+#[global_allocator]
+static HEAP: droplet::heap::CountingAllocator = droplet::heap::CountingAllocator;
+
 #[derive(Parser)]
 #[command(version, about = "2D SPH droplet with CSF or IIF surface tension (Ehigiamusoe et al. 2018)")]
 struct Cli {
@@ -27,6 +30,15 @@ enum Command {
         /// Override a scene field, e.g. --set numerics.h_over_dx=1.2 (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
+    },
+    /// Measure particle-steps per second by model, size and thread count.
+    Bench {
+        /// Only N = 1261 and 4921.
+        #[arg(long)]
+        quick: bool,
+        /// Output directory for bench.csv and the charts.
+        #[arg(long, default_value = "out/bench")]
+        out: PathBuf,
     },
     /// Run the paper's cases for both models and write report.md with figures.
     Report {
@@ -63,6 +75,10 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
                 .or_else(|| parsed.output.directory.clone())
                 .unwrap_or_else(|| PathBuf::from("out").join(stem));
             run_scene(&parsed, &out)
+        }
+        Some(Command::Bench { quick, out }) => {
+            droplet::bench::bench(quick, &out)?;
+            Ok(ExitCode::SUCCESS)
         }
         Some(Command::Report { quick, out }) => {
             droplet::report::report(quick, &out)?;

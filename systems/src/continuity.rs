@@ -15,15 +15,13 @@ pub fn continuity(
     let Some((x, v, mut rate)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
-    let (nb, kernel, m) = (&*neighbours, disc.kernel, disc.mass);
+    let (nb, m) = (&*neighbours, disc.mass);
     rate.par_iter_mut().enumerate().for_each(|(i, out)| {
         let mut sum = 0.0;
-        for &j in nb.of(i) {
-            let j = j as usize;
-            let r_ij = x[i].0 - x[j].0;
-            let grad_w_ij = kernel.grad_w(r_ij, r_ij.length());
-            sum += m * (v[i].0 - v[j].0).dot(grad_w_ij);
+        for (j, f_ij) in nb.pairs(i) {
+            let grad_w_ij = f_ij * (x[i].0 - x[j].0);
+            sum += (v[i].0 - v[j].0).dot(grad_w_ij);
         }
-        out.0 = sum;
+        out.0 = m * sum;
     });
 }

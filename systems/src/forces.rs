@@ -25,39 +25,35 @@ pub fn pressure_force(
     let Some((x, rho, p, mut acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
-    let (nb, kernel, m) = (&*neighbours, disc.kernel, disc.mass);
+    let (nb, m) = (&*neighbours, disc.mass);
     acc.par_iter_mut().enumerate().for_each(|(i, out)| {
         let p_i = p[i].0 / (rho[i].0 * rho[i].0);
         let mut sum = glam::DVec2::ZERO;
-        for &j in nb.of(i) {
-            let j = j as usize;
-            let r_ij = x[i].0 - x[j].0;
-            let grad_w_ij = kernel.grad_w(r_ij, r_ij.length());
-            sum -= m * (p_i + p[j].0 / (rho[j].0 * rho[j].0)) * grad_w_ij;
+        for (j, f_ij) in nb.pairs(i) {
+            let grad_w_ij = f_ij * (x[i].0 - x[j].0);
+            sum -= (p_i + p[j].0 / (rho[j].0 * rho[j].0)) * grad_w_ij;
         }
-        out.0 = sum;
+        out.0 = m * sum;
     });
 }
 
 /// Morris viscosity, a_i += sum_j m_j (mu_i + mu_j)/(rho_i rho_j) v_ij (1/r_ij) dW/dr
 /// (Eq. 15, second term). Scheduled only for a viscous fluid.
 pub fn viscous_force(
-    mut query: Query<(&Position, &Velocity, &Density, &mut Acceleration)>,
+    mut query: Query<(&Velocity, &Density, &mut Acceleration)>,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
 ) {
-    let Some((x, v, rho, mut acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
+    let Some((v, rho, mut acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
-    let (nb, kernel) = (&*neighbours, disc.kernel);
+    let nb = &*neighbours;
     let m_mu_sum = disc.mass * 2.0 * disc.fluid.viscosity;
     acc.par_iter_mut().enumerate().for_each(|(i, out)| {
         let mut sum = glam::DVec2::ZERO;
-        for &j in nb.of(i) {
-            let j = j as usize;
-            let r = (x[i].0 - x[j].0).length();
-            sum += (m_mu_sum / (rho[i].0 * rho[j].0) * kernel.dw_dr_over_r(r)) * (v[i].0 - v[j].0);
+        for (j, f_ij) in nb.pairs(i) {
+            sum += (f_ij / rho[j].0) * (v[i].0 - v[j].0);
         }
-        out.0 += sum;
+        out.0 += (m_mu_sum / rho[i].0) * sum;
     });
 }

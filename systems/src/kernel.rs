@@ -56,13 +56,8 @@ impl Wendland2D {
         self.dw_norm * s * t * t * t
     }
 
-    /// grad_i W_ij for r_ij = x_i - x_j at distance r = |r_ij| > 0: dW/dr r_ij / r.
-    #[inline]
-    pub fn grad_w(&self, r_ij: DVec2, r: f64) -> DVec2 {
-        r_ij * (self.dw_dr(r) / r)
-    }
-
-    /// (1/r) dW/dr, finite as r -> 0 (the Morris viscosity weight, Eq. 15).
+    /// F(r) = (1/r) dW/dr, finite as r -> 0: grad_i W_ij = F r_ij for r_ij = x_i - x_j, and
+    /// the Morris viscosity weight (Eq. 15).
     #[inline]
     pub fn dw_dr_over_r(&self, r: f64) -> f64 {
         let s = r / self.support;
@@ -124,7 +119,7 @@ mod tests {
             assert!((k.dw_dr(r) - fd).abs() <= 1e-6 * fd.abs().max(1.0), "r {r}: {} vs {fd}", k.dw_dr(r));
             assert!(k.dw_dr(r) < 0.0);
             let r_ij = DVec2::new(r, 0.0);
-            assert!(k.grad_w(r_ij, r).x < 0.0, "grad_i W_ij must point from i towards j");
+            assert!((k.dw_dr_over_r(r) * r_ij).x < 0.0, "grad_i W_ij must point from i towards j");
             assert!((k.dw_dr_over_r(r) - k.dw_dr(r) / r).abs() <= 1e-12 * k.dw_dr_over_r(r).abs());
         }
     }

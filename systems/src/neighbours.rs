@@ -2,9 +2,12 @@
 //!
 //! Each particle's neighbours are stored in a fixed-stride row, so the search fills rows in
 //! parallel with no locks. A row that would overflow grows the stride and the pass is redone:
-//! no neighbour is ever dropped.
+//! no neighbour is ever dropped. Beside each neighbour j the row keeps the kernel factor
+//! F_ij = (1/r) dW/dr, computed once per step for every pair loop that follows
+//! (grad_i W_ij = F_ij r_ij).
 
 use crate::components::{Position, single_table};
+use crate::kernel::Wendland2D;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
 use rayon::prelude::*;
@@ -16,6 +19,7 @@ pub struct Neighbours {
     stride: usize,
     count: Vec<u32>,
     list: Vec<u32>,
+    factor: Vec<f64>,
     /// Distance of the closest pair (m); infinite with fewer than two particles in range.
     pub min_distance: f64,
     cell_start: Vec<u32>,
@@ -30,6 +34,13 @@ impl Neighbours {
         &self.list[i * self.stride..i * self.stride + self.count[i] as usize]
     }
 
+    /// (j, F_ij) for every neighbour j of i, with F_ij = (1/r_ij) dW/dr (1/m^4).
+    #[inline]
+    pub fn pairs(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
+        let row = i * self.stride..i * self.stride + self.count[i] as usize;
+        self.list[row.clone()].iter().zip(&self.factor[row]).map(|(&j, &f)| (j as usize, f))
+    }
+
     /// Number of particles the lists were built for.
     pub fn len(&self) -> usize {
         self.count.len()
@@ -39,8 +50,9 @@ impl Neighbours {
         self.count.is_empty()
     }
 
-    /// Rebuilds the lists for positions `x` and search radius `radius`.
-    pub fn rebuild(&mut self, x: &[Position], radius: f64) {
+    /// Rebuilds the lists for positions `x` within the support of `kernel`.
+    pub fn rebuild(&mut self, x: &[Position], kernel: &Wendland2D) {
+        let radius = kernel.support();
         let n = x.len();
         self.count.resize(n, 0);
         self.min_distance = f64::INFINITY;
@@ -54,15 +66,17 @@ impl Neighbours {
         }
         loop {
             self.list.resize(n * self.stride, 0);
+            self.factor.resize(n * self.stride, 0.0);
             let stride = self.stride;
             let (cell_start, cell_items, cell_of) = (&self.cell_start, &self.cell_items, &self.cell_of);
             let r2_max = radius * radius;
             let (nearest2, most) = self
                 .list
                 .par_chunks_mut(stride)
+                .zip(self.factor.par_chunks_mut(stride))
                 .zip(self.count.par_iter_mut())
                 .enumerate()
-                .map(|(i, (row, count))| {
+                .map(|(i, ((row, factors), count))| {
                     let x_i = x[i].0;
                     let (cx, cy) = grid.coords(cell_of[i]);
                     let mut c = 0usize;
@@ -79,6 +93,7 @@ impl Neighbours {
                                 if r2 < r2_max {
                                     if c < stride {
                                         row[c] = j;
+                                        factors[c] = kernel.dw_dr_over_r(r2.sqrt());
                                     }
                                     c += 1;
                                     nearest2 = nearest2.min(r2);
@@ -165,7 +180,7 @@ pub fn build_neighbours(
     mut neighbours: ResMut<Neighbours>,
 ) {
     let x: &[Position] = single_table(query.contiguous_iter().expect("Position is dense")).unwrap_or(&[]);
-    neighbours.rebuild(x, disc.kernel.support());
+    neighbours.rebuild(x, &disc.kernel);
 }
 
 #[cfg(test)]
@@ -204,14 +219,18 @@ mod tests {
         // Exactly on cell edges.
         x.push(DVec2::new(3.0, 3.0));
         x.push(DVec2::new(6.0, 3.0));
-        let radius = 3.0;
+        let kernel = Wendland2D::new(1.0);
+        let radius = kernel.support();
         let mut nb = Neighbours::default();
-        nb.rebuild(&x.iter().map(|&p| Position(p)).collect::<Vec<_>>(), radius);
+        nb.rebuild(&x.iter().map(|&p| Position(p)).collect::<Vec<_>>(), &kernel);
         let expected = brute_force(&x, radius);
         for (i, exp) in expected.iter().enumerate() {
             let mut got = nb.of(i).to_vec();
             got.sort();
             assert_eq!(&got, exp, "particle {i}");
+            for (j, f) in nb.pairs(i) {
+                assert_eq!(f, kernel.dw_dr_over_r((x[i] - x[j]).length()), "factor of pair {i} {j}");
+            }
         }
         let nearest = (0..x.len())
             .flat_map(|i| (0..i).map(move |j| (i, j)))

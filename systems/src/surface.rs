@@ -28,16 +28,15 @@ pub fn detect_free_surface(
     else {
         return;
     };
-    let (nb, kernel, m) = (&*neighbours, disc.kernel, disc.mass);
+    let (nb, m) = (&*neighbours, disc.mass);
     let threshold = disc.numerics.surface_threshold;
     div.par_iter_mut().zip(flag.par_iter_mut()).zip(normal.par_iter_mut()).enumerate().for_each(
         |(i, ((div, flag), normal))| {
             let mut div_r = 0.0;
             let mut grad_c = DVec2::ZERO;
-            for &j in nb.of(i) {
-                let j = j as usize;
+            for (j, f_ij) in nb.pairs(i) {
                 let r_ij = x[i].0 - x[j].0;
-                let grad_w_ij = kernel.grad_w(r_ij, r_ij.length());
+                let grad_w_ij = f_ij * r_ij;
                 let v_j = m / rho[j].0;
                 div_r -= v_j * r_ij.dot(grad_w_ij);
                 grad_c += v_j * grad_w_ij;
@@ -61,24 +60,22 @@ pub fn curvature(
     else {
         return;
     };
-    let (nb, kernel, m) = (&*neighbours, disc.kernel, disc.mass);
+    let (nb, m) = (&*neighbours, disc.mass);
     kappa.par_iter_mut().enumerate().for_each(|(i, out)| {
         out.0 = 0.0;
         if !flag[i].0 {
             return;
         }
         let (mut num, mut den) = (0.0, 0.0);
-        for &j in nb.of(i) {
-            let j = j as usize;
+        for (j, f_ij) in nb.pairs(i) {
             if !flag[j].0 {
                 continue;
             }
             let r_ij = x[i].0 - x[j].0;
-            let r = r_ij.length();
             let v_j = m / rho[j].0;
-            let dw_dr = kernel.dw_dr(r);
-            num += v_j * (normal[i].0 - normal[j].0).dot(r_ij * (dw_dr / r));
-            den += v_j * r * dw_dr;
+            // |r_ij| dW/dr = F_ij r^2.
+            num += v_j * f_ij * (normal[i].0 - normal[j].0).dot(r_ij);
+            den += v_j * f_ij * r_ij.length_squared();
         }
         if den != 0.0 {
             out.0 = -CURVATURE_SCALE * num / den;

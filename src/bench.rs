@@ -1,0 +1,209 @@
+//! `droplet bench`: throughput of the oscillating droplet (particle-steps per second), per
+//! model, size and thread count, with the wall time per stage and the peak heap per
+//! particle. Larger droplets keep the spacing (Δs = 0.1 mm), so Δt and the work per particle
+//! stay those of the paper's N = 1261 case.
+
+use crate::figures::{LineChart, Series, SeriesStyle};
+use crate::heap;
+use crate::run::build;
+use crate::scene::{DEFAULT_SCENE, Scene};
+use anyhow::{Context, Result};
+use droplet_systems::SphSystems;
+use droplet_systems::components::Position;
+use std::fmt::Write as _;
+use std::fs;
+use std::path::Path;
+use std::time::Instant;
+
+/// Target sizes; each is rounded to the nearest ring packing.
+const FULL_SIZES: [usize; 5] = [1261, 4921, 20_000, 100_000, 1_000_000];
+const QUICK_SIZES: [usize; 2] = [1261, 4921];
+/// Work per measurement, in particle-steps: enough to time, small enough for 1M particles.
+const PARTICLE_STEPS: usize = 40_000_000;
+const MIN_STEPS: usize = 10;
+const WARMUP_STEPS: usize = 3;
+const SPACING: f64 = 1.0e-4;
+
+/// One measurement.
+struct Row {
+    model: &'static str,
+    threads: usize,
+    particles: usize,
+    steps: usize,
+    wall: f64,
+    peak_heap: usize,
+    stage_ms: Vec<(SphSystems, f64)>,
+}
+
+impl Row {
+    fn throughput(&self) -> f64 {
+        (self.particles * self.steps) as f64 / self.wall
+    }
+}
+
+/// Rings of the packing whose N = 1 + 3 Nc (Nc - 1) is nearest `target`.
+fn rings_for(target: usize) -> usize {
+    let nc = (3.0 + (9.0 + 12.0 * (target as f64 - 1.0)).sqrt()) / 6.0;
+    (nc.round() as usize).max(2)
+}
+
+fn scene(model: &str, target: usize) -> Result<Scene> {
+    let radius = SPACING * (rings_for(target) - 1) as f64;
+    let mut overrides = vec![format!("geometry.radius={radius:e}"), format!("geometry.spacing={SPACING:e}")];
+    if model == "iif" {
+        // The strength of the report's calibration order; the cost does not depend on it.
+        overrides.extend([
+            "geometry.laplace_start=false".into(),
+            "fluid.sound_speed=10".into(),
+            "surface_tension={model: iif, strength: 0.01}".into(),
+        ]);
+    }
+    Scene::parse(DEFAULT_SCENE, &overrides)
+}
+
+fn measure(model: &'static str, target: usize, threads: usize) -> Result<Row> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("thread pool")?;
+    let scene = scene(model, target)?;
+    pool.install(|| {
+        heap::reset_peak();
+        let mut sim = build(&scene);
+        let particles = sim.world.query::<&Position>().iter(&sim.world).count();
+        for _ in 0..WARMUP_STEPS {
+            sim.step();
+        }
+        let before = sim.timings().total;
+        let steps = (PARTICLE_STEPS / particles.max(1)).max(MIN_STEPS);
+        let started = Instant::now();
+        for _ in 0..steps {
+            sim.step();
+        }
+        let wall = started.elapsed().as_secs_f64();
+        anyhow::ensure!(sim.diagnostics().failure.is_none(), "{model} N = {particles} failed while timed");
+        let after = sim.timings().total;
+        let stage_ms = SphSystems::ALL
+            .into_iter()
+            .map(|s| (s, 1e3 * (after[s as usize] - before[s as usize]).as_secs_f64() / steps as f64))
+            .filter(|(_, ms)| *ms > 0.0)
+            .collect();
+        Ok(Row { model, threads, particles, steps, wall, peak_heap: heap::peak(), stage_ms })
+    })
+}
+
+/// Runs the benchmark and writes bench.csv and the charts into `out`.
+pub fn bench(quick: bool, out: &Path) -> Result<()> {
+    fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let all = rayon::current_num_threads();
+    let mut threads = vec![1, all];
+    threads.dedup();
+    let sizes: &[usize] = if quick { &QUICK_SIZES } else { &FULL_SIZES };
+    let mut rows = Vec::new();
+    println!(
+        "model threads        N  steps  particle-steps/s  ns/particle-step  heap B/particle  ms per step by stage"
+    );
+    for model in ["csf", "iif"] {
+        for &target in sizes {
+            for &t in &threads {
+                let row = measure(model, target, t)?;
+                let stages: Vec<String> =
+                    row.stage_ms.iter().map(|(s, ms)| format!("{} {ms:.3}", s.name())).collect();
+                println!(
+                    "{:5} {:7} {:8} {:6} {:17.3e} {:17.1} {:16.0}  {}",
+                    row.model,
+                    row.threads,
+                    row.particles,
+                    row.steps,
+                    row.throughput(),
+                    1e9 / row.throughput(),
+                    row.peak_heap as f64 / row.particles as f64,
+                    stages.join(", ")
+                );
+                rows.push(row);
+            }
+        }
+    }
+    write_csv(&rows, &out.join("bench.csv"))?;
+    let series = |f: fn(&Row) -> f64| -> Vec<Series> {
+        let mut out = Vec::new();
+        for model in ["csf", "iif"] {
+            for &t in &threads {
+                let points = rows
+                    .iter()
+                    .filter(|r| r.model == model && r.threads == t)
+                    .map(|r| (r.particles as f64, f(r)))
+                    .collect();
+                out.push(Series {
+                    label: format!("{} {t} thread{}", model.to_uppercase(), if t == 1 { "" } else { "s" }),
+                    points,
+                    style: SeriesStyle::LineAndMarkers,
+                });
+            }
+        }
+        out
+    };
+    let throughput = series(Row::throughput);
+    LineChart {
+        title: "Throughput, oscillating droplet",
+        x_label: "N",
+        y_label: "particle-steps per second",
+        series: &throughput,
+        log_x: true,
+        log_y: true,
+    }
+    .write(&out.join("throughput"))?;
+    let per_step = series(|r| 1e3 * r.wall / r.steps as f64);
+    LineChart {
+        title: "Wall time per step",
+        x_label: "N",
+        y_label: "ms per step",
+        series: &per_step,
+        log_x: true,
+        log_y: true,
+    }
+    .write(&out.join("time_per_step"))?;
+    println!("written {}", out.join("bench.csv").display());
+    Ok(())
+}
+
+fn write_csv(rows: &[Row], path: &Path) -> Result<()> {
+    let mut text = String::from(
+        "model,threads,particles,steps,wall_seconds,particle_steps_per_second,peak_heap_bytes_per_particle",
+    );
+    for s in SphSystems::ALL {
+        let _ = write!(text, ",{}_ms_per_step", s.name());
+    }
+    text.push('\n');
+    for r in rows {
+        let _ = write!(
+            text,
+            "{},{},{},{},{:e},{:e},{:.1}",
+            r.model,
+            r.threads,
+            r.particles,
+            r.steps,
+            r.wall,
+            r.throughput(),
+            r.peak_heap as f64 / r.particles as f64
+        );
+        for s in SphSystems::ALL {
+            let ms = r.stage_ms.iter().find(|(x, _)| *x == s).map_or(0.0, |x| x.1);
+            let _ = write!(text, ",{ms:e}");
+        }
+        text.push('\n');
+    }
+    fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ring_counts_round_to_the_packing() {
+        for (target, n) in
+            [(1261, 1261), (4921, 4921), (20_000, 1 + 3 * 82 * 81), (1_000_000, 1 + 3 * 578 * 577)]
+        {
+            let nc = rings_for(target);
+            assert_eq!(1 + 3 * nc * (nc - 1), n, "target {target}");
+        }
+    }
+}
