@@ -2,7 +2,6 @@
 //!
 //! With s = r/(3h): W = 7/(9 pi h^2) (1-s)^4 (1+4s), dW/dr = -(140/(27 pi h^3)) s (1-s)^3.
 
-use glam::DVec2;
 use std::f64::consts::PI;
 
 /// Wendland C2 kernel of smoothing length `h`; support radius `3h` (Eq. 13).
@@ -72,6 +71,7 @@ impl Wendland2D {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::DVec2;
 
     /// Midpoint-rule integral over the support disc of f(x, y), on a grid of n x n cells.
     fn integrate(k: &Wendland2D, n: usize, f: impl Fn(DVec2) -> f64) -> f64 {
