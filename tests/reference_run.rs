@@ -2,10 +2,13 @@
 //! IIF variant, particle by particle. The fixtures were written by the engine before any
 //! speed work (issue 4); an optimisation may change round-off, never results.
 //! Regenerate (only for a deliberate change of the physics) with
-//! `cargo test --release --test reference_run -- --ignored`.
+//! `cargo test --release --test reference_run -- --ignored`. The fixtures list particles
+//! in the ring packing's order; the engine stores them in its own (spatial) order, so the
+//! comparison matches particles by their initial position.
 
 use droplet::scene::{DEFAULT_SCENE, Scene};
 use droplet_systems::components::{Density, Position, Velocity};
+use droplet_systems::packing::{ring_packing, stretch};
 use std::fmt::Write as _;
 
 const STEPS: usize = 100;
@@ -28,15 +31,28 @@ fn variants() -> [(&'static str, Vec<String>); 2] {
 fn state(overrides: &[String]) -> Vec<[f64; 5]> {
     let scene = Scene::parse(DEFAULT_SCENE, overrides).unwrap();
     let mut sim = droplet::run::build(&scene);
+    let start = positions(&mut sim);
     for _ in 0..STEPS {
         sim.step();
     }
     assert!(sim.diagnostics().failure.is_none());
     let w = &mut sim.world;
-    w.query::<(&Position, &Velocity, &Density)>()
+    let stored: Vec<[f64; 5]> = w
+        .query::<(&Position, &Velocity, &Density)>()
         .iter(w)
         .map(|(x, v, r)| [x.0.x, x.0.y, v.0.x, v.0.y, r.0])
+        .collect();
+    // Back to the order of the ring packing, matching the initial positions exactly.
+    let mut x = ring_packing(scene.geometry.radius, scene.geometry.rings());
+    stretch(&mut x, scene.geometry.stretch_theta.expect("the default scene is stretched"));
+    x.iter()
+        .map(|p| stored[start.iter().position(|q| q == p).expect("every packed particle is stored")])
         .collect()
+}
+
+fn positions(sim: &mut droplet_systems::Simulation) -> Vec<glam::DVec2> {
+    let w = &mut sim.world;
+    w.query::<&Position>().iter(w).map(|x| x.0).collect()
 }
 
 fn fixture(name: &str) -> std::path::PathBuf {

@@ -173,12 +173,14 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Particles at rest at `positions` with the initial density.
+    /// Particles at rest at `positions` with the initial density, spawned (so stored) in
+    /// Z-order: neighbours in space are then neighbours in memory for the pair loops.
     pub fn new(positions: &[DVec2], mut disc: Discretisation, model: &SurfaceTension) -> Self {
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let rho = disc.initial_density;
-        world.spawn_batch(positions.iter().map(|&x| ParticleBundle::at_rest(x, rho)));
+        let order = packing::spatial_order(positions, disc.kernel.support());
+        world.spawn_batch(order.into_iter().map(|i| ParticleBundle::at_rest(positions[i], rho)));
         let viscous = disc.fluid.viscosity > 0.0;
         world.insert_resource(disc);
         world.insert_resource(Neighbours::default());

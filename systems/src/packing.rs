@@ -33,6 +33,29 @@ pub fn stretch(points: &mut [DVec2], theta: f64) {
     }
 }
 
+/// The order that visits `points` along a Z-order (Morton) curve through cells of size
+/// `cell`: neighbours in space become neighbours in memory.
+pub fn spatial_order(points: &[DVec2], cell: f64) -> Vec<usize> {
+    let lo = points.iter().fold(DVec2::splat(f64::INFINITY), |a, p| a.min(*p));
+    let key = |p: DVec2| {
+        let c = ((p - lo) / cell).as_uvec2();
+        spread_bits(c.x) | (spread_bits(c.y) << 1)
+    };
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by_key(|&i| (key(points[i]), i));
+    order
+}
+
+/// The bits of `v` at the even positions of a u64.
+fn spread_bits(v: u32) -> u64 {
+    let mut x = u64::from(v);
+    x = (x | (x << 16)) & 0x0000_ffff_0000_ffff;
+    x = (x | (x << 8)) & 0x00ff_00ff_00ff_00ff;
+    x = (x | (x << 4)) & 0x0f0f_0f0f_0f0f_0f0f;
+    x = (x | (x << 2)) & 0x3333_3333_3333_3333;
+    (x | (x << 1)) & 0x5555_5555_5555_5555
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -45,6 +68,34 @@ mod tests {
             let outer = x.iter().map(|p| p.length()).fold(0.0, f64::max);
             assert!((outer - 1.0e-3).abs() < 1e-15);
         }
+    }
+
+    #[test]
+    fn spatial_order_is_a_permutation_that_keeps_cells_together() {
+        let x = ring_packing(1.0e-3, 21);
+        let order = spatial_order(&x, 1.0e-4);
+        let mut seen = order.clone();
+        seen.sort();
+        assert_eq!(seen, (0..x.len()).collect::<Vec<_>>());
+        // Neighbours in space sit closer in memory: the mean index distance of the pairs
+        // within 3 spacings is smaller than in the ring order, where radial neighbours are
+        // a ring (6b particles) apart.
+        let mut rank = vec![0; x.len()];
+        for (k, &i) in order.iter().enumerate() {
+            rank[i] = k;
+        }
+        let (mut ring_gap, mut z_gap, mut pairs) = (0usize, 0usize, 0usize);
+        for i in 0..x.len() {
+            for j in 0..i {
+                if (x[i] - x[j]).length() < 3.0e-4 {
+                    ring_gap += i - j;
+                    z_gap += rank[i].abs_diff(rank[j]);
+                    pairs += 1;
+                }
+            }
+        }
+        println!("mean index gap: ring {}, Z-order {}", ring_gap / pairs, z_gap / pairs);
+        assert!(z_gap < ring_gap);
     }
 
     #[test]
