@@ -9,6 +9,8 @@ use std::f64::consts::PI;
 pub struct Wendland2D {
     h: f64,
     support: f64,
+    /// 1/(3h): a multiply in place of a divide in every pair.
+    inv_support: f64,
     w_norm: f64,
     dw_norm: f64,
 }
@@ -18,6 +20,7 @@ impl Wendland2D {
         Self {
             h,
             support: 3.0 * h,
+            inv_support: 1.0 / (3.0 * h),
             w_norm: 7.0 / (9.0 * PI * h * h),
             dw_norm: -140.0 / (27.0 * PI * h * h * h),
         }
@@ -36,7 +39,7 @@ impl Wendland2D {
     /// W(r) (1/m^2), Eq. 13.
     #[inline]
     pub fn w(&self, r: f64) -> f64 {
-        let s = r / self.support;
+        let s = r * self.inv_support;
         if s >= 1.0 {
             return 0.0;
         }
@@ -47,7 +50,7 @@ impl Wendland2D {
     /// dW/dr (1/m^3), never positive.
     #[inline]
     pub fn dw_dr(&self, r: f64) -> f64 {
-        let s = r / self.support;
+        let s = r * self.inv_support;
         if s >= 1.0 {
             return 0.0;
         }
@@ -59,12 +62,12 @@ impl Wendland2D {
     /// the Morris viscosity weight (Eq. 15).
     #[inline]
     pub fn dw_dr_over_r(&self, r: f64) -> f64 {
-        let s = r / self.support;
+        let s = r * self.inv_support;
         if s >= 1.0 {
             return 0.0;
         }
         let t = 1.0 - s;
-        self.dw_norm * t * t * t / self.support
+        self.dw_norm * self.inv_support * t * t * t
     }
 }
 

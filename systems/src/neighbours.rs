@@ -80,26 +80,27 @@ impl Neighbours {
                     let x_i = x[i].0;
                     let (cx, cy) = grid.coords(cell_of[i]);
                     let mut c = 0usize;
-                    let mut nearest2 = f64::INFINITY;
+                    let (x_lo, x_hi) = (cx.saturating_sub(1), (cx + 1).min(grid.nx - 1));
                     for ny in cy.saturating_sub(1)..=(cy + 1).min(grid.ny - 1) {
-                        for nx in cx.saturating_sub(1)..=(cx + 1).min(grid.nx - 1) {
-                            let cell = ny * grid.nx + nx;
-                            let items = &cell_items[cell_start[cell] as usize..cell_start[cell + 1] as usize];
-                            for &j in items {
-                                if j as usize == i {
-                                    continue;
-                                }
-                                let r2 = (x_i - x[j as usize].0).length_squared();
-                                if r2 < r2_max {
-                                    if c < stride {
-                                        row[c] = j;
-                                        factors[c] = kernel.dw_dr_over_r(r2.sqrt());
-                                    }
-                                    c += 1;
-                                    nearest2 = nearest2.min(r2);
-                                }
+                        // The cells of one row of the 3x3 block are consecutive in the sort.
+                        let first = cell_start[ny * grid.nx + x_lo] as usize;
+                        let last = cell_start[ny * grid.nx + x_hi + 1] as usize;
+                        for &j in &cell_items[first..last] {
+                            let r2 = (x_i - x[j as usize].0).length_squared();
+                            // Branch-free: about a third of the candidates are kept, an
+                            // unpredictable branch; the slot is written every time and kept
+                            // by advancing past it.
+                            if c < stride {
+                                row[c] = j;
                             }
+                            c += usize::from(r2 < r2_max && j as usize != i);
                         }
+                    }
+                    let mut nearest2 = f64::INFINITY;
+                    for (&j, f) in row.iter().zip(factors.iter_mut()).take(c) {
+                        let r2 = (x_i - x[j as usize].0).length_squared();
+                        *f = kernel.dw_dr_over_r(r2.sqrt());
+                        nearest2 = nearest2.min(r2);
                     }
                     *count = c as u32;
                     (nearest2, c)
