@@ -113,6 +113,24 @@ fn refine(t: &[f64], y: &[f64], k: usize) -> Peak {
     Peak { time: t[k] + offset * h, value: y1 - 0.25 * (y0 - y2) * offset }
 }
 
+/// The first minimum of `y(t)` after it first turns negative, for a signal that starts
+/// positive: the first trough of a released oscillation, at half its damped period even when
+/// the damping leaves no second maximum. Refined by a parabola; None while still falling.
+pub fn first_trough(t: &[f64], y: &[f64]) -> Option<Peak> {
+    if y.first().is_none_or(|&y0| y0 <= 0.0) {
+        return None;
+    }
+    let start = y.iter().position(|&v| v < 0.0)?;
+    let end = y[start..].iter().position(|&v| v > 0.0).map_or(y.len(), |k| start + k);
+    let k = (start..end).min_by(|&a, &b| y[a].total_cmp(&y[b]))?;
+    if k + 1 >= y.len() {
+        return None;
+    }
+    let negated: Vec<f64> = y[k - 1..=k + 1].iter().map(|v| -v).collect();
+    let p = refine(&t[k - 1..=k + 1], &negated, 1);
+    Some(Peak { time: p.time, value: -p.value })
+}
+
 /// Mean spacing of successive maxima (s).
 pub fn period(peaks: &[Peak]) -> Option<f64> {
     (peaks.len() >= 2).then(|| (peaks[peaks.len() - 1].time - peaks[0].time) / (peaks.len() - 1) as f64)
@@ -241,6 +259,21 @@ mod tests {
             })
             .sum::<f64>()
             * (2.0 / m as f64)
+    }
+
+    #[test]
+    fn first_trough_of_an_overdamped_looking_oscillation() {
+        // A strongly damped cosine: no second maximum above the band, one clear trough.
+        let (period_true, gamma) = (0.026, 150.0);
+        let t: Vec<f64> = (0..300).map(|k| k as f64 * 1.0e-4).collect();
+        let y: Vec<f64> =
+            t.iter().map(|&t| (-gamma * t).exp() * (2.0 * PI * t / period_true).cos()).collect();
+        let trough = first_trough(&t, &y).unwrap();
+        // d/dt [e^{-gt} cos(wt)] = 0 gives tan(wt) = -g/w: the trough is at (pi - atan(g/w))/w.
+        let w = 2.0 * PI / period_true;
+        let expected = (PI - (gamma / w).atan()) / w;
+        assert!((trough.time / expected - 1.0).abs() < 1e-3, "{} vs {expected}", trough.time);
+        assert!(trough.value < 0.0);
     }
 
     #[test]

@@ -29,9 +29,13 @@ const TARGET_DAMPING_ERROR: f64 = 0.1;
 const TARGET_CAPILLARY_NUMBER: f64 = 1e-4;
 
 /// IIF needs a stiffer equation of state than CSF: at the calibrated strength the bulk
-/// virial of the pair force compresses the fluid by several percent at c_s = 5 m/s, which
-/// fails the 10% density limit within the first millisecond.
-const IIF_SOUND_SPEED: f64 = 10.0;
+/// virial of the pair force (about 2 kPa) compresses the fluid by several percent and fails
+/// the 10% density limit within the first millisecond at c_s = 5 m/s, and at N >= 1261 at
+/// c_s = 10 m/s.
+const IIF_SOUND_SPEED: f64 = 20.0;
+/// Sound speed of the calibration runs: at their small strength 10 m/s keeps the fluid
+/// within 1%, at half the cost of IIF_SOUND_SPEED.
+const CALIBRATION_SOUND_SPEED: f64 = 10.0;
 /// Strength of the calibration runs (N/m): small, so that the response is linear in it.
 const IIF_REFERENCE_STRENGTH: f64 = 0.001;
 /// The paper's "0.012 for water", evaluated as given (as N/m, with the paper's c_s).
@@ -166,7 +170,7 @@ fn calibrate(runner: &Runner, plan: &Plan, spacing: f64, sigma: f64) -> Result<C
                 format!("geometry.spacing={spacing:e}"),
                 "geometry.laplace_start=false".into(),
                 format!("fluid.viscosity={:e}", calibration_viscosity(spacing)),
-                format!("fluid.sound_speed={IIF_SOUND_SPEED}"),
+                format!("fluid.sound_speed={CALIBRATION_SOUND_SPEED}"),
                 format!("surface_tension={{model: iif, strength: {IIF_REFERENCE_STRENGTH}}}"),
                 format!("run.end_time={}", plan.calibration_end),
             ],
@@ -185,7 +189,7 @@ fn calibrate(runner: &Runner, plan: &Plan, spacing: f64, sigma: f64) -> Result<C
 
 /// Dynamic viscosity of the calibration runs at `spacing` (Pa s), for h = Δs.
 fn calibration_viscosity(spacing: f64) -> f64 {
-    1000.0 * CALIBRATION_NU_OVER_CH * IIF_SOUND_SPEED * spacing
+    1000.0 * CALIBRATION_NU_OVER_CH * CALIBRATION_SOUND_SPEED * spacing
 }
 
 /// Runs everything and writes the report into `out`.
@@ -383,7 +387,7 @@ impl ReportWriter<'_> {
             .fold(0.0, f64::max);
         let iif_kappa_err = statics
             .iter()
-            .filter(|c| c.model == "IIF")
+            .filter(|c| c.model == "IIF" && c.record.summary.completed())
             .filter_map(|c| c.record.summary.settled.as_ref())
             .map(|s| (s.kappa_rc_mean - 1.0).abs())
             .fold(0.0, f64::max);
@@ -496,7 +500,7 @@ impl ReportWriter<'_> {
         );
         let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|");
         for c in statics {
-            if let Some(s) = &c.record.summary.settled {
+            if let Some(s) = c.record.summary.settled.as_ref().filter(|_| c.record.summary.completed()) {
                 let r_eq = 1.0e-3 + 0.5 * c.spacing;
                 let _ = writeln!(
                     md,
@@ -558,9 +562,9 @@ impl ReportWriter<'_> {
         );
         let _ = writeln!(
             md,
-            "| model | N | T from r_x (s) | vs T(R) | vs T(R_eq) | T from a_2 (s) | vs T(R) | vs T(R_eq) | γ (1/s) | periods to 5% | max δρ/ρ0, 1st period | outcome |"
+            "| model | N | T from r_x (s) | vs T(R) | vs T(R_eq) | T from a_2 (s) | vs T(R) | vs T(R_eq) | 2 × first trough of a_2 (s) | vs T(R_eq) | γ (1/s) | periods to 5% | max δρ/ρ0, 1st period | outcome |"
         );
-        let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
         for c in oscillating.iter().chain(std::iter::once(literal)) {
             let s = &c.record.summary;
             let (t, er, ereq) = s.oscillation.as_ref().map_or((f64::NAN, f64::NAN, f64::NAN), |o| {
@@ -569,7 +573,7 @@ impl ReportWriter<'_> {
             let m = s.oscillation.as_ref().and_then(|o| o.mode2.clone());
             let _ = writeln!(
                 md,
-                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2}% | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2}% | {} |",
                 c.model,
                 c.particles(),
                 num(t, 5),
@@ -578,6 +582,8 @@ impl ReportWriter<'_> {
                 num(m.as_ref().map_or(f64::NAN, |m| m.period), 5),
                 pct(m.as_ref().map_or(f64::NAN, |m| m.period_error_vs_r)),
                 pct(m.as_ref().map_or(f64::NAN, |m| m.period_error_vs_req)),
+                num(s.mode2_trough_period.as_ref().map_or(f64::NAN, |t| t.period), 5),
+                pct(s.mode2_trough_period.as_ref().map_or(f64::NAN, |t| t.period_error_vs_req)),
                 num(m.as_ref().and_then(|m| m.damping_rate).unwrap_or(f64::NAN), 2),
                 num(s.oscillation.as_ref().and_then(|o| o.periods_to_5_percent).unwrap_or(f64::NAN), 0),
                 100.0 * s.max_density_error_first_period,
@@ -813,7 +819,7 @@ impl ReportWriter<'_> {
             "Eq. 35's strength s_ij has no unit or rule in the paper. A static droplet's interior pressure under IIF is \
              p(R) = σ_eff/R + P_v, where P_v, the bulk virial of the pair force, does not depend on R and dominates: a \
              single radius cannot measure σ. Two radii at the same spacing (R = 1 and 2 mm, R_eq = R + Δs/2, \
-             s = {IIF_REFERENCE_STRENGTH} N/m, c_s = {IIF_SOUND_SPEED} m/s, ν = {CALIBRATION_NU_OVER_CH} c_s h to damp the \
+             s = {IIF_REFERENCE_STRENGTH} N/m, c_s = {CALIBRATION_SOUND_SPEED} m/s, ν = {CALIBRATION_NU_OVER_CH} c_s h to damp the \
              breathing mode) give σ_eff = (p_1 − p_2)/(1/R_1 − 1/R_2); \
              σ_eff is linear in s, so s_water = s σ/σ_eff.\n"
         );
@@ -841,12 +847,13 @@ impl ReportWriter<'_> {
             .iter()
             .filter(|c| c.model == "IIF")
             .map(|c| {
-                let m = c.record.summary.oscillation.as_ref().and_then(|o| o.mode2.clone());
+                let t = c.record.summary.mode2_trough_period.as_ref();
                 format!(
-                    "N = {}: period (a_2) {} vs T(R_eq) ({})",
+                    "N = {}: 2 × first trough of a_2 = {} s, {} vs T(R_eq) ({})",
                     c.particles(),
-                    num(m.as_ref().map_or(f64::NAN, |m| m.period), 5),
-                    pct(m.as_ref().map_or(f64::NAN, |m| m.period_error_vs_req))
+                    num(t.map_or(f64::NAN, |t| t.period), 5),
+                    pct(t.map_or(f64::NAN, |t| t.period_error_vs_req)),
+                    outcome(c)
                 )
             })
             .collect();

@@ -66,6 +66,14 @@ pub struct ModeTwo {
     pub damping_rate: Option<f64>,
 }
 
+/// A period from the first trough of a_2(t).
+#[derive(Clone, Debug, Serialize)]
+pub struct TroughPeriod {
+    pub trough: Peak,
+    pub period: f64,
+    pub period_error_vs_req: f64,
+}
+
 /// Everything summary.json holds.
 #[derive(Clone, Debug, Serialize)]
 pub struct Summary {
@@ -85,6 +93,9 @@ pub struct Summary {
     pub max_density_error: f64,
     pub max_density_error_first_period: f64,
     pub oscillation: Option<Oscillation>,
+    /// For a stretched start: twice the time of the first trough of a_2(t), the period of an
+    /// oscillation too damped for a second maximum (IIF), against Eq. 34 with R_eq.
+    pub mode2_trough_period: Option<TroughPeriod>,
     /// For a droplet started circular: the surface over the second half of the run.
     pub settled: Option<SettledSurface>,
 }
@@ -224,6 +235,12 @@ fn summarise(
             mode2,
         }
     });
+    let mode2_trough_period =
+        g.stretch_theta.and_then(|_| analysis::first_trough(&times, &a2)).map(|trough| TroughPeriod {
+            trough,
+            period: 2.0 * trough.time,
+            period_error_vs_req: 2.0 * trough.time / t_req - 1.0,
+        });
     let first_period = oscillation.as_ref().map_or(t_req, |o| o.period);
     let max_over = |until: f64| {
         samples.iter().filter(|s| s.time <= until).map(|s| s.max_density_error).fold(0.0, f64::max)
@@ -257,6 +274,7 @@ fn summarise(
         max_density_error: max_over(f64::INFINITY),
         max_density_error_first_period: max_over(first_period),
         oscillation,
+        mode2_trough_period,
         // Only a droplet started at rest in its equilibrium shape settles.
         settled: if g.stretch_theta.is_none() {
             analysis::settled_surface(samples, fluid.surface_tension, fluid.viscosity)
