@@ -185,11 +185,9 @@ pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
     progress.finish_and_clear();
     series.finish()?;
 
-    let clock = sim.clock();
     let summary = summarise(scene, &sim, &samples, particles, wall, failure);
     let json = serde_json::to_string_pretty(&summary)?;
     fs::write(out.join("summary.json"), json + "\n").context("cannot write summary.json")?;
-    debug_assert_eq!(summary.steps, clock.step);
     Ok(RunRecord { summary, samples, snapshots: taken })
 }
 

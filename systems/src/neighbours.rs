@@ -1,16 +1,24 @@
-//! Cell-linked neighbour search (cell size = support radius 3h), rebuilt every step.
+//! Neighbour lists from a cell-linked search (cell size = support 3h plus a skin) that is
+//! redone only when some particle has moved half the skin since the last search; every
+//! step selects from those candidates the pairs within the support.
 //!
-//! Each particle's neighbours are stored in a fixed-stride row, so the search fills rows in
-//! parallel with no locks. A row that would overflow grows the stride and the pass is redone:
-//! no neighbour is ever dropped. Beside each neighbour j the row keeps the kernel factor
-//! F_ij = (1/r) dW/dr, computed once per step for every pair loop that follows
+//! Each particle's neighbours are stored in a fixed-stride row, so the passes fill rows in
+//! parallel with no locks. A row that would overflow grows the stride and the search is
+//! redone: no neighbour is ever dropped. Beside each neighbour j the row keeps the kernel
+//! factor F_ij = (1/r) dW/dr, computed once per step for every pair loop that follows
 //! (grad_i W_ij = F_ij r_ij).
 
 use crate::components::{Position, single_table};
 use crate::kernel::Wendland2D;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
+use glam::DVec2;
 use rayon::prelude::*;
+
+/// Skin of the candidate lists, as a fraction of the support: a pair farther apart than
+/// (1 + SKIN) 3h at the search cannot come within 3h before a particle has moved SKIN 3h / 2.
+/// At 0.1 the search runs every few tens of steps and the selection reads 21% more pairs.
+const SKIN: f64 = 0.1;
 
 /// Neighbour lists of the current step: for particle i (its row in the particle table), every
 /// j != i with |x_i - x_j| < 3h, in a deterministic order.
@@ -22,6 +30,11 @@ pub struct Neighbours {
     factor: Vec<f64>,
     /// Distance of the closest pair (m); infinite with fewer than two particles in range.
     pub min_distance: f64,
+    /// Cell searches run so far.
+    pub searches: u64,
+    candidate_count: Vec<u32>,
+    candidates: Vec<u32>,
+    searched_at: Vec<DVec2>,
     cell_start: Vec<u32>,
     cell_items: Vec<u32>,
     cell_of: Vec<u32>,
@@ -50,33 +63,45 @@ impl Neighbours {
         self.count.is_empty()
     }
 
-    /// Rebuilds the lists for positions `x` within the support of `kernel`.
+    /// Brings the lists to positions `x` within the support of `kernel`.
     pub fn rebuild(&mut self, x: &[Position], kernel: &Wendland2D) {
-        let radius = kernel.support();
+        let support = kernel.support();
+        let skin = SKIN * support;
+        let limit2 = (0.5 * skin) * (0.5 * skin);
+        let stale = self.searched_at.len() != x.len()
+            || x.par_iter().zip(&self.searched_at).any(|(p, q)| (p.0 - *q).length_squared() > limit2);
+        if stale {
+            self.search(x, support + skin);
+        }
+        self.select(x, kernel);
+    }
+
+    /// Cell search: every pair within `radius` becomes a candidate.
+    fn search(&mut self, x: &[Position], radius: f64) {
         let n = x.len();
-        self.count.resize(n, 0);
-        self.min_distance = f64::INFINITY;
+        self.searches += 1;
+        self.searched_at.clear();
+        self.searched_at.extend(x.iter().map(|p| p.0));
+        self.candidate_count.resize(n, 0);
         if n == 0 {
             return;
         }
         let grid = CellGrid::bin(x, radius, &mut self.cell_of, &mut self.cell_start, &mut self.cell_items);
         if self.stride == 0 {
-            // Room for twice the neighbours of a full support on a square lattice of spacing 3h/3.
+            // Room for about twice the candidates of a full support at h = Δs.
             self.stride = 64;
         }
         loop {
-            self.list.resize(n * self.stride, 0);
-            self.factor.resize(n * self.stride, 0.0);
+            self.candidates.resize(n * self.stride, 0);
             let stride = self.stride;
             let (cell_start, cell_items, cell_of) = (&self.cell_start, &self.cell_items, &self.cell_of);
             let r2_max = radius * radius;
-            let (nearest2, most) = self
-                .list
+            let most = self
+                .candidates
                 .par_chunks_mut(stride)
-                .zip(self.factor.par_chunks_mut(stride))
-                .zip(self.count.par_iter_mut())
+                .zip(self.candidate_count.par_iter_mut())
                 .enumerate()
-                .map(|(i, ((row, factors), count))| {
+                .map(|(i, (row, count))| {
                     let x_i = x[i].0;
                     let (cx, cy) = grid.coords(cell_of[i]);
                     let mut c = 0usize;
@@ -96,22 +121,51 @@ impl Neighbours {
                             c += usize::from(r2 < r2_max && j as usize != i);
                         }
                     }
-                    let mut nearest2 = f64::INFINITY;
-                    for (&j, f) in row.iter().zip(factors.iter_mut()).take(c) {
-                        let r2 = (x_i - x[j as usize].0).length_squared();
-                        *f = kernel.dw_dr_over_r(r2.sqrt());
-                        nearest2 = nearest2.min(r2);
-                    }
                     *count = c as u32;
-                    (nearest2, c)
+                    c
                 })
-                .reduce(|| (f64::INFINITY, 0), |a, b| (a.0.min(b.0), a.1.max(b.1)));
+                .max()
+                .unwrap_or(0);
             if most <= stride {
-                self.min_distance = nearest2.sqrt();
                 return;
             }
             self.stride = most.next_multiple_of(16);
         }
+    }
+
+    /// Keeps the candidates within the support, with their kernel factors.
+    fn select(&mut self, x: &[Position], kernel: &Wendland2D) {
+        let n = x.len();
+        let stride = self.stride;
+        self.count.resize(n, 0);
+        self.list.resize(n * stride, 0);
+        self.factor.resize(n * stride, 0.0);
+        let r2_max = kernel.support() * kernel.support();
+        let (candidates, candidate_count) = (&self.candidates, &self.candidate_count);
+        let nearest2 = self
+            .list
+            .par_chunks_mut(stride.max(1))
+            .zip(self.factor.par_chunks_mut(stride.max(1)))
+            .zip(self.count.par_iter_mut())
+            .enumerate()
+            .map(|(i, ((row, factors), count))| {
+                let x_i = x[i].0;
+                let mut c = 0;
+                let mut nearest2 = f64::INFINITY;
+                for &j in &candidates[i * stride..i * stride + candidate_count[i] as usize] {
+                    let r2 = (x_i - x[j as usize].0).length_squared();
+                    // Branch-free as in the search; a row holds at most its candidates.
+                    row[c] = j;
+                    factors[c] = kernel.dw_dr_over_r(r2.sqrt());
+                    let inside = r2 < r2_max;
+                    c += usize::from(inside);
+                    nearest2 = if inside { nearest2.min(r2) } else { nearest2 };
+                }
+                *count = c as u32;
+                nearest2
+            })
+            .reduce(|| f64::INFINITY, f64::min);
+        self.min_distance = nearest2.sqrt();
     }
 }
 
@@ -238,5 +292,34 @@ mod tests {
             .map(|(i, j)| (x[i] - x[j]).length())
             .fold(f64::INFINITY, f64::min);
         assert_eq!(nb.min_distance, nearest);
+        assert_eq!(nb.searches, 1);
+    }
+
+    #[test]
+    fn candidates_serve_until_a_particle_moves_half_the_skin() {
+        let kernel = Wendland2D::new(1.0);
+        let mut x: Vec<DVec2> =
+            (0..20).flat_map(|a| (0..20).map(move |b| DVec2::new(a as f64, b as f64))).collect();
+        let mut nb = Neighbours::default();
+        let check = |nb: &Neighbours, x: &[DVec2]| {
+            for (i, exp) in brute_force(x, kernel.support()).iter().enumerate() {
+                let mut got = nb.of(i).to_vec();
+                got.sort();
+                assert_eq!(&got, exp, "particle {i}");
+            }
+        };
+        let positions = |x: &[DVec2]| x.iter().map(|&p| Position(p)).collect::<Vec<_>>();
+        nb.rebuild(&positions(&x), &kernel);
+        // Pairs at exactly 3 apart enter the support when two particles close in by 0.14
+        // (each less than half the skin, 0.15): no new search, yet the lists are exact.
+        x[0].x += 0.07;
+        x[60].x -= 0.07;
+        nb.rebuild(&positions(&x), &kernel);
+        check(&nb, &x);
+        assert_eq!(nb.searches, 1);
+        x[5].y += 0.2;
+        nb.rebuild(&positions(&x), &kernel);
+        check(&nb, &x);
+        assert_eq!(nb.searches, 2);
     }
 }
