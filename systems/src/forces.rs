@@ -1,11 +1,12 @@
 //! Pressure and viscous accelerations of the momentum equation (Eq. 15), and the equation of
-//! state that feeds them (Eq. 3). The pressure system sets the acceleration; every later
-//! force (viscosity, surface tension) adds to it.
+//! state that feeds them (Eq. 3). The momentum system sets the acceleration; the surface
+//! tension stage adds to it.
 
 use crate::components::{Acceleration, Density, Position, Pressure, Velocity, single_table};
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
+use glam::DVec2;
 use rayon::prelude::*;
 
 /// p = B ((rho/rho0)^7 - 1), Eq. 3.
@@ -15,45 +16,29 @@ pub fn equation_of_state(mut query: Query<(&Density, &mut Pressure)>, disc: Res<
     }
 }
 
-/// a_i = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij (Eq. 15, first term). Sets
-/// [`Acceleration`].
-pub fn pressure_force(
-    mut query: Query<(&Position, &Density, &Pressure, &mut Acceleration)>,
+/// Eq. 15 without the surface force: a_i = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij,
+/// plus, for a viscous fluid (VISCOUS), the Morris term
+/// sum_j m_j (mu_i + mu_j)/(rho_i rho_j) v_ij (1/r_ij) dW/dr, in one pass over the pairs.
+/// Sets [`Acceleration`].
+pub fn momentum<const VISCOUS: bool>(
+    mut query: Query<(&Position, &Velocity, &Density, &Pressure, &mut Acceleration)>,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
 ) {
-    let Some((x, rho, p, mut acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
+    let Some((x, v, rho, p, mut acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
     let (nb, m) = (&*neighbours, disc.mass);
+    let two_mu = 2.0 * disc.fluid.viscosity;
     acc.par_iter_mut().enumerate().for_each(|(i, out)| {
         let p_i = p[i].0 / (rho[i].0 * rho[i].0);
-        let mut sum = glam::DVec2::ZERO;
+        let (mut pressure, mut viscous) = (DVec2::ZERO, DVec2::ZERO);
         for (j, f_ij) in nb.pairs(i) {
-            let grad_w_ij = f_ij * (x[i].0 - x[j].0);
-            sum -= (p_i + p[j].0 / (rho[j].0 * rho[j].0)) * grad_w_ij;
+            pressure -= (f_ij * (p_i + p[j].0 / (rho[j].0 * rho[j].0))) * (x[i].0 - x[j].0);
+            if VISCOUS {
+                viscous += (f_ij / rho[j].0) * (v[i].0 - v[j].0);
+            }
         }
-        out.0 = m * sum;
-    });
-}
-
-/// Morris viscosity, a_i += sum_j m_j (mu_i + mu_j)/(rho_i rho_j) v_ij (1/r_ij) dW/dr
-/// (Eq. 15, second term). Scheduled only for a viscous fluid.
-pub fn viscous_force(
-    mut query: Query<(&Velocity, &Density, &mut Acceleration)>,
-    neighbours: Res<Neighbours>,
-    disc: Res<Discretisation>,
-) {
-    let Some((v, rho, mut acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
-        return;
-    };
-    let nb = &*neighbours;
-    let m_mu_sum = disc.mass * 2.0 * disc.fluid.viscosity;
-    acc.par_iter_mut().enumerate().for_each(|(i, out)| {
-        let mut sum = glam::DVec2::ZERO;
-        for (j, f_ij) in nb.pairs(i) {
-            sum += (f_ij / rho[j].0) * (v[i].0 - v[j].0);
-        }
-        out.0 += (m_mu_sum / rho[i].0) * sum;
+        out.0 = m * pressure + (m * two_mu / rho[i].0) * viscous;
     });
 }

@@ -19,7 +19,7 @@ pub mod params;
 pub mod surface;
 
 use bevy_ecs::prelude::*;
-use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, ScheduleConfigs, SingleThreadedExecutor};
+use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, SingleThreadedExecutor};
 use bevy_ecs::system::ScheduleSystem;
 use components::ParticleBundle;
 use csf::{CsfDelta, CsfSystems};
@@ -117,12 +117,19 @@ pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
         (start_stage_clock, neighbours::build_neighbours).chain(),
     );
     add_stage(&mut schedule, SphSystems::Continuity, continuity::continuity);
-    let pressure: ScheduleConfigs<ScheduleSystem> =
-        (forces::equation_of_state, forces::pressure_force).chain();
+    // Viscosity is compiled into the momentum pass only for a viscous fluid.
     if viscous {
-        add_stage(&mut schedule, SphSystems::Forces, (pressure, forces::viscous_force).chain());
+        add_stage(
+            &mut schedule,
+            SphSystems::Forces,
+            (forces::equation_of_state, forces::momentum::<true>).chain(),
+        );
     } else {
-        add_stage(&mut schedule, SphSystems::Forces, pressure);
+        add_stage(
+            &mut schedule,
+            SphSystems::Forces,
+            (forces::equation_of_state, forces::momentum::<false>).chain(),
+        );
     }
     match model {
         SurfaceTension::None => {}

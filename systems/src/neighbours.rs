@@ -151,17 +151,18 @@ impl Neighbours {
             .map(|(i, ((row, factors), count))| {
                 let x_i = x[i].0;
                 let mut c = 0;
-                let mut nearest2 = f64::INFINITY;
                 for &j in &candidates[i * stride..i * stride + candidate_count[i] as usize] {
-                    let r2 = (x_i - x[j as usize].0).length_squared();
                     // Branch-free as in the search; a row holds at most its candidates.
                     row[c] = j;
-                    factors[c] = kernel.dw_dr_over_r(r2.sqrt());
-                    let inside = r2 < r2_max;
-                    c += usize::from(inside);
-                    nearest2 = if inside { nearest2.min(r2) } else { nearest2 };
+                    c += usize::from((x_i - x[j as usize].0).length_squared() < r2_max);
                 }
                 *count = c as u32;
+                let mut nearest2 = f64::INFINITY;
+                for (&j, f) in row[..c].iter().zip(factors.iter_mut()) {
+                    let r2 = (x_i - x[j as usize].0).length_squared();
+                    *f = kernel.dw_dr_over_r(r2.sqrt());
+                    nearest2 = nearest2.min(r2);
+                }
                 nearest2
             })
             .reduce(|| f64::INFINITY, f64::min);
