@@ -20,6 +20,9 @@ use rayon::prelude::*;
 /// At 0.1 the search runs every few tens of steps and the selection reads 21% more pairs.
 const SKIN: f64 = 0.1;
 
+/// Spare slots per row beyond the largest candidate count of the last search.
+const ROW_MARGIN: usize = 8;
+
 /// Neighbour lists of the current step: for particle i (its row in the particle table), every
 /// j != i with |x_i - x_j| < 3h, in a deterministic order.
 #[derive(Resource, Debug, Default)]
@@ -88,7 +91,7 @@ impl Neighbours {
         }
         let grid = CellGrid::bin(x, radius, &mut self.cell_of, &mut self.cell_start, &mut self.cell_items);
         if self.stride == 0 {
-            // Room for about twice the candidates of a full support at h = Δs.
+            // A first guess: about twice the candidates of a full support at h = Δs.
             self.stride = 64;
         }
         loop {
@@ -126,10 +129,13 @@ impl Neighbours {
                 })
                 .max()
                 .unwrap_or(0);
-            if most <= stride {
+            // Rows fit the largest count with a margin: grown when one overflows, tightened
+            // (one more search) when they are far too wide, since they are most of the memory.
+            let fitted = (most + ROW_MARGIN).next_multiple_of(8);
+            if most <= stride && fitted + ROW_MARGIN >= stride {
                 return;
             }
-            self.stride = most.next_multiple_of(16);
+            self.stride = fitted;
         }
     }
 
