@@ -61,7 +61,8 @@ fn scene(model: &str, target: usize) -> Result<Scene> {
     Scene::parse(DEFAULT_SCENE, &overrides)
 }
 
-fn measure(model: &'static str, target: usize, threads: usize) -> Result<Row> {
+/// Times `work` particle-steps (at least MIN_STEPS steps) of `model` at about `target` particles.
+fn measure(model: &'static str, target: usize, threads: usize, work: usize) -> Result<Row> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("thread pool")?;
     let scene = scene(model, target)?;
     pool.install(|| {
@@ -72,7 +73,7 @@ fn measure(model: &'static str, target: usize, threads: usize) -> Result<Row> {
             sim.step();
         }
         let before = sim.timings().total;
-        let steps = (PARTICLE_STEPS / particles.max(1)).max(MIN_STEPS);
+        let steps = (work / particles.max(1)).max(MIN_STEPS);
         let started = Instant::now();
         for _ in 0..steps {
             sim.step();
@@ -103,7 +104,7 @@ pub fn bench(quick: bool, out: &Path) -> Result<()> {
     for model in ["csf", "iif"] {
         for &target in sizes {
             for &t in &threads {
-                let row = measure(model, target, t)?;
+                let row = measure(model, target, t, PARTICLE_STEPS)?;
                 let stages: Vec<String> =
                     row.stage_ms.iter().map(|(s, ms)| format!("{} {ms:.3}", s.name())).collect();
                 println!(
@@ -196,6 +197,23 @@ fn write_csv(rows: &[Row], path: &Path) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_measurement_times_every_stage_of_both_models() {
+        for model in ["csf", "iif"] {
+            let row = measure(model, 331, 1, 0).unwrap();
+            assert_eq!(row.particles, 331);
+            assert!(row.steps == MIN_STEPS && row.throughput() > 0.0);
+            let stages: Vec<&str> = row.stage_ms.iter().map(|(s, _)| s.name()).collect();
+            for stage in
+                ["neighbour_grid", "continuity", "forces", "surface_tension", "integrate", "diagnostics"]
+            {
+                assert!(stages.contains(&stage), "{model}: {stage} not timed in {stages:?}");
+            }
+            // Only CSF needs the free surface every step.
+            assert_eq!(stages.contains(&"free_surface"), model == "csf");
+        }
+    }
 
     #[test]
     fn ring_counts_round_to_the_packing() {
