@@ -614,41 +614,38 @@ impl ReportWriter<'_> {
             .write(stem)
         })?);
 
-        // Figure 6: decay of the mode-2 maxima, with the fitted and the viscous rates.
+        // Figure 6: decay of the mode-2 maxima on a log scale, ln(A_k / A_0), against the
+        // viscous rate; slopes are the decay rates.
         let mut decay = Vec::new();
+        let mut theory_rate = f64::NAN;
         for c in oscillating.iter().filter(|c| c.model == "CSF") {
-            let Some(m) = c.record.summary.oscillation.as_ref().and_then(|o| o.mode2.clone()) else {
-                continue;
-            };
+            let Some(o) = c.record.summary.oscillation.as_ref() else { continue };
+            let Some(m) = o.mode2.as_ref() else { continue };
+            let a0 = m.peaks[0].value;
+            theory_rate = o.theory_damping_rate;
             decay.push(Series {
                 label: format!("a_2 maxima N={}", c.particles()),
-                points: m.peaks.iter().map(|p| (p.time, 1e3 * p.value)).collect(),
+                points: m.peaks.iter().map(|p| (p.time, (p.value / a0).ln())).collect(),
                 style: SeriesStyle::LineAndMarkers,
             });
         }
-        if let Some(first) = decay.first().and_then(|s| s.points.first().copied()) {
-            let end = oscillating.first().map_or(0.1, |c| c.record.summary.simulated_time);
-            let gamma = 1.0;
-            decay.push(Series {
-                label: "viscous theory exp(-4 nu t / R^2)".into(),
-                points: (0..=20)
-                    .map(|k| end * k as f64 / 20.0)
-                    .map(|t| (t, first.1 * (-gamma * t).exp()))
-                    .collect(),
-                style: SeriesStyle::Dashed,
-            });
-        }
+        let end = oscillating.first().map_or(0.1, |c| c.record.summary.simulated_time);
+        decay.push(Series {
+            label: "viscous theory -4 nu t / R^2".into(),
+            points: vec![(0.0, 0.0), (end, -theory_rate * end)],
+            style: SeriesStyle::Dashed,
+        });
         md.push_str(&self.figure(
             "fig6_decay",
-            "Figure 6: decay of the mode-2 amplitude (CSF) against viscous theory",
+            "Figure 6: decay of the mode-2 amplitude maxima (CSF), ln(A_k/A_0), against viscous theory",
             |stem| {
                 LineChart {
-                    title: "Mode-2 amplitude maxima",
+                    title: "Mode-2 amplitude decay",
                     x_label: "t (s)",
-                    y_label: "a_2 (mm)",
+                    y_label: "ln(A_k / A_0)",
                     series: &decay,
                     log_x: false,
-                    log_y: true,
+                    log_y: false,
                 }
                 .write(stem)
             },
