@@ -11,9 +11,11 @@ use rayon::prelude::*;
 
 /// p = B ((rho/rho0)^7 - 1), Eq. 3.
 pub fn equation_of_state(mut query: Query<(&Density, &mut Pressure)>, disc: Res<Discretisation>) {
-    for (rho, mut p) in &mut query {
-        p.0 = disc.fluid.pressure(rho.0);
-    }
+    let Some((rho, mut p)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
+        return;
+    };
+    let fluid = &disc.fluid;
+    p.par_iter_mut().zip(rho.par_iter()).for_each(|(p, rho)| p.0 = fluid.pressure(rho.0));
 }
 
 /// Eq. 15 without the surface force: a_i = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij,

@@ -1,11 +1,13 @@
 //! Time step (Eqs. 21-24 with the capillary and viscous limits) and the leapfrog-style Verlet
 //! update (Eqs. 16-18) with a forward Euler step every M steps (Eqs. 19, 20).
 
+use crate::components::single_table;
 use crate::components::{
     Acceleration, Density, DensityRate, Position, PreviousDensity, PreviousVelocity, Velocity,
 };
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
+use rayon::prelude::*;
 use std::f64::consts::PI;
 
 /// Coefficient of the capillary wave limit dt <= 0.25 sqrt(rho h^3 / (2 pi sigma))
@@ -64,25 +66,37 @@ type IntegrateQuery<'w, 's> = Query<
 
 /// Stage `Integrate`: advances x, v and rho by one step and the clock by Δt.
 pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock: ResMut<SimClock>) {
-    let max_acceleration = query.iter().map(|q| q.5.0.length()).fold(0.0, f64::max);
+    let Some((mut x, mut v, mut v_prev, mut rho, mut rho_prev, a, drho)) =
+        single_table(query.contiguous_iter_mut().expect("dense"))
+    else {
+        return;
+    };
+    let max_acceleration = a.par_iter().map(|a| a.0.length()).reduce(|| 0.0, f64::max);
     let dt = time_step(&disc, max_acceleration);
     let euler = clock.step.is_multiple_of(u64::from(disc.numerics.euler_interval));
-    for (mut x, mut v, mut v_prev, mut rho, mut rho_prev, a, drho) in &mut query {
-        let (v_n, rho_n) = (v.0, rho.0);
-        // Eq. 18.
-        x.0 += v_n * dt + 0.5 * dt * dt * a.0;
-        if euler {
-            // Eqs. 19, 20.
-            v.0 = v_n + dt * a.0;
-            rho.0 = rho_n + dt * drho.0;
-        } else {
-            // Eqs. 16, 17.
-            v.0 = v_prev.0 + 2.0 * dt * a.0;
-            rho.0 = rho_prev.0 + 2.0 * dt * drho.0;
-        }
-        v_prev.0 = v_n;
-        rho_prev.0 = rho_n;
-    }
+    x.par_iter_mut()
+        .zip(v.par_iter_mut())
+        .zip(v_prev.par_iter_mut())
+        .zip(rho.par_iter_mut())
+        .zip(rho_prev.par_iter_mut())
+        .zip(a.par_iter())
+        .zip(drho.par_iter())
+        .for_each(|((((((x, v), v_prev), rho), rho_prev), a), drho)| {
+            let (v_n, rho_n) = (v.0, rho.0);
+            // Eq. 18.
+            x.0 += v_n * dt + 0.5 * dt * dt * a.0;
+            if euler {
+                // Eqs. 19, 20.
+                v.0 = v_n + dt * a.0;
+                rho.0 = rho_n + dt * drho.0;
+            } else {
+                // Eqs. 16, 17.
+                v.0 = v_prev.0 + 2.0 * dt * a.0;
+                rho.0 = rho_prev.0 + 2.0 * dt * drho.0;
+            }
+            v_prev.0 = v_n;
+            rho_prev.0 = rho_n;
+        });
     clock.dt = dt;
     clock.time += dt;
     clock.step += 1;
