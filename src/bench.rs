@@ -51,11 +51,12 @@ fn scene(model: &str, target: usize) -> Result<Scene> {
     let radius = SPACING * (rings_for(target) - 1) as f64;
     let mut overrides = vec![format!("geometry.radius={radius:e}"), format!("geometry.spacing={SPACING:e}")];
     if model == "iif" {
-        // The strength of the report's calibration order; the cost does not depend on it.
+        // The cost does not depend on the strength; at the calibrated one the larger
+        // droplets clump within a few thousand steps, at this one they stay stable.
         overrides.extend([
             "geometry.laplace_start=false".into(),
             "fluid.sound_speed=10".into(),
-            "surface_tension={model: iif, strength: 0.01}".into(),
+            "surface_tension={model: iif, strength: 0.001}".into(),
         ]);
     }
     Scene::parse(DEFAULT_SCENE, &overrides)
