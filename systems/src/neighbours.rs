@@ -57,15 +57,6 @@ impl Neighbours {
         self.list[row.clone()].iter().zip(&self.factor[row]).map(|(&j, &f)| (j as usize, f))
     }
 
-    /// Number of particles the lists were built for.
-    pub fn len(&self) -> usize {
-        self.count.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.count.is_empty()
-    }
-
     /// Brings the lists to positions `x` within the support of `kernel`.
     pub fn rebuild(&mut self, x: &[Position], kernel: &Wendland2D) {
         let support = kernel.support();
