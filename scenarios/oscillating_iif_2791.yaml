@@ -3,9 +3,9 @@
 #   oscillates in mode 2 under surface tension.
 # Reference: Rayleigh's 2D mode-2 period, Eq. 34: T = 2 pi sqrt(rho R^3 / (6 sigma)),
 #   0.02689 s with R = 2 mm, 0.02756 s with the area-equivalent R_eq = R + Δs/2.
-# Expected: an oscillation whose period depends on the tuned strength s_ij, damped within a
-#   few periods (paper: 4), with clumping at the surface.
-# Run time: about 50 s (release, 2 threads).
+# Expected: an oscillation damped within about a period (paper: 4), its first trough near
+#   T(R_eq)/2 at N = 1261; at finer N the calibrated droplet relaxes without oscillating.
+# Run time: about 3 min (release, 2 threads).
 geometry:
   radius: 2.0e-3            # m
   spacing: 6.666666666666667e-5    # m: 31 rings, N = 2791
@@ -14,12 +14,12 @@ fluid:
   density: 1000.0           # kg/m^3
   viscosity: 1.0e-3         # Pa s (water)
   surface_tension: 0.0728   # N/m
-  sound_speed: 5.0          # m/s
+  sound_speed: 20.0         # m/s: the pair force's bulk virial (~2 kPa) needs a stiff fluid
 numerics:
   h_over_dx: 1.0
 surface_tension:
   model: iif
-  strength: 0.001           # N/m, s_ij: uncalibrated (see the static IIF scenes)
+  strength: 0.0165             # N/m, s_ij calibrated for sigma = 0.0728 N/m (droplet report, two-radius Laplace)
 run:
   end_time: 0.095           # s: three periods, and the fall after the fourth maximum
 output:
