@@ -481,7 +481,7 @@ impl ReportWriter<'_> {
         );
         let _ = writeln!(
             md,
-            "| spurious capillary number μ|v|max/σ, static | — | {ca:.1e} | — | — | < 1e-4 | {} |\n",
+            "| spurious capillary number μ v_max / σ, static | — | {ca:.1e} | — | — | < 1e-4 | {} |\n",
             yes_no(ca < TARGET_CAPILLARY_NUMBER)
         );
     }
@@ -876,11 +876,11 @@ impl ReportWriter<'_> {
         let osc_csf: Vec<&Case> = oscillating.iter().filter(|c| c.model == "CSF").collect();
         let settled = |c: &&Case| c.record.summary.settled.clone().map(|s| (c.spacing / 1.0e-3, s));
         rows.push((
-            "static |κR_c − 1|",
+            "static κR_c error",
             static_csf.iter().filter_map(settled).map(|(x, s)| (x, (s.kappa_rc_mean - 1.0).abs())).collect(),
         ));
         rows.push((
-            "static |p/(σ/R_eq) − 1|",
+            "static p error vs σ/R_eq",
             static_csf
                 .iter()
                 .filter_map(|c| {
@@ -901,16 +901,16 @@ impl ReportWriter<'_> {
                 .map(|m| (c.spacing / 2.0e-3, m))
         };
         rows.push((
-            "period (a_2) |error vs T(R)|",
+            "period (a_2) error vs T(R)",
             osc_csf.iter().filter_map(mode2).map(|(x, m)| (x, m.period_error_vs_r.abs())).collect(),
         ));
         rows.push((
-            "period (a_2) |error vs T(R_eq)|",
+            "period (a_2) error vs T(R_eq)",
             osc_csf.iter().filter_map(mode2).map(|(x, m)| (x, m.period_error_vs_req.abs())).collect(),
         ));
         let _ = writeln!(
             md,
-            "Errors against Δs/R; the observed order between successive resolutions is log(e_1/e_2)/log(Δs_1/Δs_2).\n"
+            "Absolute errors against Δs/R; the observed order between successive resolutions is log(e_1/e_2)/log(Δs_1/Δs_2).\n"
         );
         let _ = writeln!(md, "| quantity | Δs/R: error | observed orders |");
         let _ = writeln!(md, "|---|---|---|");
