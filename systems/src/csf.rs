@@ -23,7 +23,7 @@ pub enum CsfDelta {
 }
 
 /// Parameters of the CSF model.
-#[derive(Resource, Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CsfParams {
     pub delta: CsfDelta,

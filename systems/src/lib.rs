@@ -194,10 +194,10 @@ impl Simulation {
         world.insert_resource(SimClock::default());
         world.insert_resource(Diagnostics::default());
         world.insert_resource(StageTimings::default());
-        match model {
-            SurfaceTension::None => {}
-            SurfaceTension::Csf(p) => world.insert_resource(p.clone()),
-            SurfaceTension::Iif(p) => world.insert_resource(p.clone()),
+        // CSF's only parameter (the delta form) picks its systems; IIF's strength is read
+        // by its force system.
+        if let SurfaceTension::Iif(p) = model {
+            world.insert_resource(p.clone());
         }
         Self { world, step: build_schedule(model, viscous), probe: build_probe() }
     }
