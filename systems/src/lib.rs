@@ -204,12 +204,16 @@ impl Simulation {
 
     /// Advances one time step.
     pub fn step(&mut self) {
-        self.step.run(&mut self.world);
+        // On a pool thread the stages' parallel loops fork in place; from outside the pool
+        // each of them would be injected and waited for (about 15 us each, measured).
+        let (schedule, world) = (&mut self.step, &mut self.world);
+        rayon::scope(|_| schedule.run(world));
     }
 
     /// Refreshes SurfaceFlag, Normal, Curvature and the diagnostics at the current positions.
     pub fn probe_surface(&mut self) {
-        self.probe.run(&mut self.world);
+        let (schedule, world) = (&mut self.probe, &mut self.world);
+        rayon::scope(|_| schedule.run(world));
     }
 
     pub fn diagnostics(&self) -> &Diagnostics {

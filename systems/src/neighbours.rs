@@ -2,11 +2,11 @@
 //! redone only when some particle has moved half the skin since the last search; every
 //! step selects from those candidates the pairs within the support.
 //!
-//! Each particle's neighbours are stored in a fixed-stride row, so the passes fill rows in
+//! Each particle's candidates are stored in a fixed-stride row, so the passes fill rows in
 //! parallel with no locks. A row that would overflow grows the stride and the search is
-//! redone: no neighbour is ever dropped. Beside each neighbour j the row keeps the kernel
-//! factor F_ij = (1/r) dW/dr, computed once per step for every pair loop that follows
-//! (grad_i W_ij = F_ij r_ij).
+//! redone: no neighbour is ever dropped. Every step partitions each row in place, the pairs
+//! within the support first, and keeps beside each the kernel factor F_ij = (1/r) dW/dr,
+//! computed once per step for every pair loop that follows (grad_i W_ij = F_ij r_ij).
 
 use crate::components::{Position, single_table};
 use crate::kernel::Wendland2D;
@@ -29,7 +29,6 @@ const ROW_MARGIN: usize = 8;
 pub struct Neighbours {
     stride: usize,
     count: Vec<u32>,
-    list: Vec<u32>,
     factor: Vec<f64>,
     /// Distance of the closest pair (m); infinite with fewer than two particles in range.
     pub min_distance: f64,
@@ -47,14 +46,14 @@ impl Neighbours {
     /// Neighbours j of particle i.
     #[inline]
     pub fn of(&self, i: usize) -> &[u32] {
-        &self.list[i * self.stride..i * self.stride + self.count[i] as usize]
+        &self.candidates[i * self.stride..i * self.stride + self.count[i] as usize]
     }
 
     /// (j, F_ij) for every neighbour j of i, with F_ij = (1/r_ij) dW/dr (1/m^4).
     #[inline]
     pub fn pairs(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
         let row = i * self.stride..i * self.stride + self.count[i] as usize;
-        self.list[row.clone()].iter().zip(&self.factor[row]).map(|(&j, &f)| (j as usize, f))
+        self.candidates[row.clone()].iter().zip(&self.factor[row]).map(|(&j, &f)| (j as usize, f))
     }
 
     /// Brings the lists to positions `x` within the support of `kernel`.
@@ -130,35 +129,40 @@ impl Neighbours {
         }
     }
 
-    /// Keeps the candidates within the support, with their kernel factors.
+    /// Moves the candidates within the support to the front of their rows (in their order),
+    /// with their kernel factors.
     fn select(&mut self, x: &[Position], kernel: &Wendland2D) {
         let n = x.len();
-        let stride = self.stride;
+        let stride = self.stride.max(1);
         self.count.resize(n, 0);
-        self.list.resize(n * stride, 0);
-        self.factor.resize(n * stride, 0.0);
+        self.factor.resize(n * self.stride, 0.0);
         let r2_max = kernel.support() * kernel.support();
-        let (candidates, candidate_count) = (&self.candidates, &self.candidate_count);
         let nearest2 = self
-            .list
-            .par_chunks_mut(stride.max(1))
-            .zip(self.factor.par_chunks_mut(stride.max(1)))
+            .candidates
+            .par_chunks_mut(stride)
+            .zip(self.factor.par_chunks_mut(stride))
             .zip(self.count.par_iter_mut())
+            .zip(self.candidate_count.par_iter())
             .enumerate()
-            .map(|(i, ((row, factors), count))| {
+            .map(|(i, (((row, factors), count), &candidates))| {
                 let x_i = x[i].0;
                 let mut c = 0;
-                for &j in &candidates[i * stride..i * stride + candidate_count[i] as usize] {
-                    // Branch-free as in the search; a row holds at most its candidates.
+                for k in 0..candidates as usize {
+                    // Branch-free as in the search: the swap is undone in effect when the
+                    // pair is out of range, as the slot is overwritten by the next one. The
+                    // factor slot holds r^2 until the kernel pass below.
+                    let j = row[k];
+                    let r2 = (x_i - x[j as usize].0).length_squared();
+                    row[k] = row[c];
                     row[c] = j;
-                    c += usize::from((x_i - x[j as usize].0).length_squared() < r2_max);
+                    factors[c] = r2;
+                    c += usize::from(r2 < r2_max);
                 }
                 *count = c as u32;
                 let mut nearest2 = f64::INFINITY;
-                for (&j, f) in row[..c].iter().zip(factors.iter_mut()) {
-                    let r2 = (x_i - x[j as usize].0).length_squared();
-                    *f = kernel.dw_dr_over_r(r2.sqrt());
-                    nearest2 = nearest2.min(r2);
+                for f in &mut factors[..c] {
+                    nearest2 = nearest2.min(*f);
+                    *f = kernel.dw_dr_over_r(f.sqrt());
                 }
                 nearest2
             })
