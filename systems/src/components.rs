@@ -17,9 +17,15 @@ pub struct Velocity(pub DVec2);
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct Density(pub f64);
 
-/// Pressure p (Pa) from the equation of state at the start of the step (Eq. 3).
+/// Particle volume m / rho (m^2), kept with the density: the pair loops read it instead of
+/// dividing by rho_j per pair.
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
-pub struct Pressure(pub f64);
+pub struct Volume(pub f64);
+
+/// p / rho^2 (m^5 / (kg s^2)) from the equation of state (Eq. 3): the per-particle factor
+/// of the pressure gradient (Eq. 15), once per particle instead of a division per pair.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct PressureTerm(pub f64);
 
 /// Velocity at step n-1, for the leapfrog update (Eq. 17).
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
@@ -59,7 +65,8 @@ pub struct ParticleBundle {
     pub position: Position,
     pub velocity: Velocity,
     pub density: Density,
-    pub pressure: Pressure,
+    pub volume: Volume,
+    pub pressure_term: PressureTerm,
     pub previous_velocity: PreviousVelocity,
     pub previous_density: PreviousDensity,
     pub density_rate: DensityRate,
@@ -71,11 +78,12 @@ pub struct ParticleBundle {
 }
 
 impl ParticleBundle {
-    /// A particle at rest at `x` with density `rho`.
-    pub fn at_rest(x: DVec2, rho: f64) -> Self {
+    /// A particle of mass `m` at rest at `x` with density `rho`.
+    pub fn at_rest(x: DVec2, m: f64, rho: f64) -> Self {
         Self {
             position: Position(x),
             density: Density(rho),
+            volume: Volume(m / rho),
             previous_density: PreviousDensity(rho),
             ..Default::default()
         }

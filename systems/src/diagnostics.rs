@@ -1,12 +1,13 @@
 //! Per-step diagnostics and the failure checks of SPEC.md section 5, plus wall time per stage.
 
 use crate::SphSystems;
-use crate::components::{Density, Position, Velocity};
+use crate::components::{Density, Position, Velocity, single_table};
 use crate::integrate::SimClock;
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
+use rayon::prelude::*;
 use std::fmt;
 use std::time::{Duration, Instant};
 
@@ -90,67 +91,114 @@ pub struct Diagnostics {
     pub failure: Option<Failure>,
 }
 
+/// Particles per partial sum: fixed, so that the sums (and so the diagnostics) do not depend
+/// on the thread count.
+const CHUNK: usize = 1024;
+
+/// Sums and extremes over one chunk of particles.
+#[derive(Clone, Debug)]
+pub(crate) struct Partial {
+    momentum: DVec2,
+    kinetic_energy: f64,
+    max_density_error: f64,
+    max_speed: f64,
+    moment: DVec2,
+    lo: DVec2,
+    hi: DVec2,
+    non_finite: Option<FailureReason>,
+    escaped: Option<FailureReason>,
+}
+
 /// Stage `Diagnostics`: refreshes [`Diagnostics`] and records the first failure.
-pub fn diagnose(
+pub(crate) fn diagnose(
     query: Query<(&Position, &Velocity, &Density)>,
     disc: Res<Discretisation>,
     neighbours: Res<Neighbours>,
     clock: Res<SimClock>,
     mut diag: ResMut<Diagnostics>,
+    mut partials: Local<Vec<Partial>>,
 ) {
-    let m = disc.mass;
-    let rho0 = disc.fluid.density;
+    let Some((x, v, rho)) = single_table(query.contiguous_iter().expect("dense")) else {
+        return;
+    };
+    let (m, rho0) = (disc.mass, disc.fluid.density);
+    let n = &disc.numerics;
+    let box_half = n.escape_radii * disc.radius;
+    x.par_chunks(CHUNK)
+        .zip(v.par_chunks(CHUNK))
+        .zip(rho.par_chunks(CHUNK))
+        .enumerate()
+        .map(|(c, ((x, v), rho))| {
+            let mut p = Partial {
+                momentum: DVec2::ZERO,
+                kinetic_energy: 0.0,
+                max_density_error: 0.0,
+                max_speed: 0.0,
+                moment: DVec2::ZERO,
+                lo: DVec2::splat(f64::INFINITY),
+                hi: DVec2::splat(f64::NEG_INFINITY),
+                non_finite: None,
+                escaped: None,
+            };
+            for (k, ((x, v), rho)) in x.iter().zip(v).zip(rho).enumerate() {
+                let particle = c * CHUNK + k;
+                if p.non_finite.is_none() {
+                    p.non_finite = [
+                        ("position", x.0.is_finite()),
+                        ("velocity", v.0.is_finite()),
+                        ("density", rho.0.is_finite()),
+                    ]
+                    .into_iter()
+                    .find(|(_, ok)| !ok)
+                    .map(|(quantity, _)| FailureReason::NonFinite { quantity, particle });
+                }
+                let off = (x.0 - disc.centre).abs().max_element();
+                if p.escaped.is_none() && off > box_half {
+                    p.escaped = Some(FailureReason::Escaped { particle, distance: off, limit: box_half });
+                }
+                p.momentum += m * v.0;
+                p.kinetic_energy += 0.5 * m * v.0.length_squared();
+                p.max_density_error = p.max_density_error.max((rho.0 / rho0 - 1.0).abs());
+                p.max_speed = p.max_speed.max(v.0.length());
+                p.moment += m * x.0;
+                p.lo = p.lo.min(x.0);
+                p.hi = p.hi.max(x.0);
+            }
+            p
+        })
+        .collect_into_vec(&mut partials);
     let mut d = Diagnostics {
         failure: diag.failure.take(),
         min_pair_distance: neighbours.min_distance,
+        mass: m * x.len() as f64,
         ..Default::default()
     };
     let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
-    let mut first_bad = None;
-    for (i, (x, v, rho)) in query.iter().enumerate() {
-        if first_bad.is_none() {
-            first_bad = [
-                ("position", x.0.is_finite()),
-                ("velocity", v.0.is_finite()),
-                ("density", rho.0.is_finite()),
-            ]
-            .into_iter()
-            .find(|(_, ok)| !ok)
-            .map(|(quantity, _)| FailureReason::NonFinite { quantity, particle: i });
-        }
-        d.mass += m;
-        d.momentum += m * v.0;
-        d.kinetic_energy += 0.5 * m * v.0.length_squared();
-        d.max_density_error = d.max_density_error.max((rho.0 / rho0 - 1.0).abs());
-        d.max_speed = d.max_speed.max(v.0.length());
-        d.centre += m * x.0;
-        lo = lo.min(x.0);
-        hi = hi.max(x.0);
+    let (mut non_finite, mut escaped) = (None, None);
+    for p in partials.iter() {
+        d.momentum += p.momentum;
+        d.kinetic_energy += p.kinetic_energy;
+        d.max_density_error = d.max_density_error.max(p.max_density_error);
+        d.max_speed = d.max_speed.max(p.max_speed);
+        d.centre += p.moment;
+        lo = lo.min(p.lo);
+        hi = hi.max(p.hi);
+        non_finite = non_finite.or_else(|| p.non_finite.clone());
+        escaped = escaped.or_else(|| p.escaped.clone());
     }
     d.centre /= d.mass;
     d.r_x = 0.5 * (hi.x - lo.x);
     d.r_y = 0.5 * (hi.y - lo.y);
     if d.failure.is_none() {
-        let n = &disc.numerics;
-        let box_half = n.escape_radii * disc.radius;
         let clump = n.clump_fraction * disc.spacing;
-        let reason = first_bad
+        let reason = non_finite
             .or_else(|| {
                 (d.max_density_error > n.density_limit).then_some(FailureReason::DensityLimit {
                     max_error: d.max_density_error,
                     limit: n.density_limit,
                 })
             })
-            .or_else(|| {
-                query.iter().enumerate().find_map(|(i, (x, _, _))| {
-                    let off = (x.0 - disc.centre).abs().max_element();
-                    (off > box_half).then_some(FailureReason::Escaped {
-                        particle: i,
-                        distance: off,
-                        limit: box_half,
-                    })
-                })
-            })
+            .or(escaped)
             .or_else(|| {
                 (d.min_pair_distance < clump)
                     .then_some(FailureReason::Clumped { distance: d.min_pair_distance, limit: clump })

@@ -3,7 +3,7 @@
 
 use crate::components::single_table;
 use crate::components::{
-    Acceleration, Density, DensityRate, Position, PreviousDensity, PreviousVelocity, Velocity,
+    Acceleration, Density, DensityRate, Position, PreviousDensity, PreviousVelocity, Volume, Velocity,
 };
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
@@ -59,6 +59,7 @@ type IntegrateQuery<'w, 's> = Query<
         &'static mut PreviousVelocity,
         &'static mut Density,
         &'static mut PreviousDensity,
+        &'static mut Volume,
         &'static Acceleration,
         &'static DensityRate,
     ),
@@ -66,22 +67,24 @@ type IntegrateQuery<'w, 's> = Query<
 
 /// Stage `Integrate`: advances x, v and rho by one step and the clock by Δt.
 pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock: ResMut<SimClock>) {
-    let Some((mut x, mut v, mut v_prev, mut rho, mut rho_prev, a, drho)) =
+    let Some((mut x, mut v, mut v_prev, mut rho, mut rho_prev, mut volume, a, drho)) =
         single_table(query.contiguous_iter_mut().expect("dense"))
     else {
         return;
     };
     let max_acceleration = a.par_iter().map(|a| a.0.length()).reduce(|| 0.0, f64::max);
     let dt = time_step(&disc, max_acceleration);
+    let m = disc.mass;
     let euler = clock.step.is_multiple_of(u64::from(disc.numerics.euler_interval));
     x.par_iter_mut()
         .zip(v.par_iter_mut())
         .zip(v_prev.par_iter_mut())
         .zip(rho.par_iter_mut())
         .zip(rho_prev.par_iter_mut())
+        .zip(volume.par_iter_mut())
         .zip(a.par_iter())
         .zip(drho.par_iter())
-        .for_each(|((((((x, v), v_prev), rho), rho_prev), a), drho)| {
+        .for_each(|(((((((x, v), v_prev), rho), rho_prev), volume), a), drho)| {
             let (v_n, rho_n) = (v.0, rho.0);
             // Eq. 18.
             x.0 += v_n * dt + 0.5 * dt * dt * a.0;
@@ -96,6 +99,7 @@ pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock
             }
             v_prev.0 = v_n;
             rho_prev.0 = rho_n;
+            volume.0 = m / rho.0;
         });
     clock.dt = dt;
     clock.time += dt;

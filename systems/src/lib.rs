@@ -37,15 +37,15 @@ pub enum SphSystems {
     NeighbourGrid,
     /// Reads Position, Velocity; writes DensityRate (Eq. 14).
     Continuity,
-    /// Reads Position, Density; writes PositionDivergence, SurfaceFlag, Normal, Curvature
+    /// Reads Position, Volume; writes PositionDivergence, SurfaceFlag, Normal, Curvature
     /// (Eqs. 27-29).
     FreeSurface,
-    /// Reads Position, Velocity, Density; writes Pressure, Acceleration (Eqs. 3, 15).
+    /// Reads Position, Velocity, Density, Volume; writes PressureTerm, Acceleration (Eqs. 3, 15).
     Forces,
     /// Reads Position and the model's inputs; adds to Acceleration (Eq. 25 or 35).
     SurfaceTension,
     /// Reads Acceleration, DensityRate; writes Position, Velocity, Density and their
-    /// previous values, and the [`SimClock`] (Eqs. 16-24).
+    /// previous values, Volume, and the [`SimClock`] (Eqs. 16-24).
     Integrate,
     /// Reads Position, Velocity, Density; writes [`Diagnostics`].
     Diagnostics,
@@ -185,9 +185,9 @@ impl Simulation {
     pub fn new(positions: &[DVec2], mut disc: Discretisation, model: &SurfaceTension) -> Self {
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
-        let rho = disc.initial_density;
+        let (m, rho) = (disc.mass, disc.initial_density);
         let order = packing::spatial_order(positions, disc.kernel.support());
-        world.spawn_batch(order.into_iter().map(|i| ParticleBundle::at_rest(positions[i], rho)));
+        world.spawn_batch(order.into_iter().map(|i| ParticleBundle::at_rest(positions[i], m, rho)));
         let viscous = disc.fluid.viscosity > 0.0;
         world.insert_resource(disc);
         world.insert_resource(Neighbours::default());

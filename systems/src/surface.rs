@@ -3,7 +3,7 @@
 //! the probe schedule measures them for any model.
 
 use crate::components::{
-    Curvature, Density, Normal, Position, PositionDivergence, SurfaceFlag, single_table,
+    Curvature, Normal, Position, PositionDivergence, SurfaceFlag, Volume, single_table,
 };
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
@@ -19,16 +19,16 @@ const CURVATURE_SCALE: f64 = 0.5 * 2.0;
 /// div r_i <= threshold (Eq. 27). On the surface n_i = grad c_i / |grad c_i| with
 /// grad c_i = sum_j V_j grad_i W_ij, pointing inward (Eq. 28); zero elsewhere.
 pub fn detect_free_surface(
-    mut query: Query<(&Position, &Density, &mut PositionDivergence, &mut SurfaceFlag, &mut Normal)>,
+    mut query: Query<(&Position, &Volume, &mut PositionDivergence, &mut SurfaceFlag, &mut Normal)>,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
 ) {
-    let Some((x, rho, mut div, mut flag, mut normal)) =
+    let Some((x, vol, mut div, mut flag, mut normal)) =
         single_table(query.contiguous_iter_mut().expect("dense"))
     else {
         return;
     };
-    let (nb, m) = (&*neighbours, disc.mass);
+    let nb = &*neighbours;
     let threshold = disc.numerics.surface_threshold;
     div.par_iter_mut().zip(flag.par_iter_mut()).zip(normal.par_iter_mut()).enumerate().for_each(
         |(i, ((div, flag), normal))| {
@@ -37,7 +37,7 @@ pub fn detect_free_surface(
             for (j, f_ij) in nb.pairs(i) {
                 let r_ij = x[i].0 - x[j].0;
                 let grad_w_ij = f_ij * r_ij;
-                let v_j = m / rho[j].0;
+                let v_j = vol[j].0;
                 div_r -= v_j * r_ij.dot(grad_w_ij);
                 grad_c += v_j * grad_w_ij;
             }
@@ -52,15 +52,14 @@ pub fn detect_free_surface(
 /// both sums over surface neighbours j only (Eq. 29 as SPEC.md reads it); zero off the
 /// surface or with no surface neighbour.
 pub fn curvature(
-    mut query: Query<(&Position, &Density, &SurfaceFlag, &Normal, &mut Curvature)>,
+    mut query: Query<(&Position, &Volume, &SurfaceFlag, &Normal, &mut Curvature)>,
     neighbours: Res<Neighbours>,
-    disc: Res<Discretisation>,
 ) {
-    let Some((x, rho, flag, normal, mut kappa)) = single_table(query.contiguous_iter_mut().expect("dense"))
+    let Some((x, vol, flag, normal, mut kappa)) = single_table(query.contiguous_iter_mut().expect("dense"))
     else {
         return;
     };
-    let (nb, m) = (&*neighbours, disc.mass);
+    let nb = &*neighbours;
     kappa.par_iter_mut().enumerate().for_each(|(i, out)| {
         out.0 = 0.0;
         if !flag[i].0 {
@@ -72,7 +71,7 @@ pub fn curvature(
                 continue;
             }
             let r_ij = x[i].0 - x[j].0;
-            let v_j = m / rho[j].0;
+            let v_j = vol[j].0;
             // |r_ij| dW/dr = F_ij r^2.
             num += v_j * f_ij * (normal[i].0 - normal[j].0).dot(r_ij);
             den += v_j * f_ij * r_ij.length_squared();
