@@ -15,7 +15,9 @@ pub fn equation_of_state(mut query: Query<(&Density, &mut PressureTerm)>, disc: 
         return;
     };
     let fluid = &disc.fluid;
-    term.par_iter_mut().zip(rho.par_iter()).for_each(|(t, rho)| t.0 = fluid.pressure(rho.0) / (rho.0 * rho.0));
+    term.par_iter_mut()
+        .zip(rho.par_iter())
+        .for_each(|(t, rho)| t.0 = fluid.pressure(rho.0) / (rho.0 * rho.0));
 }
 
 /// Eq. 15 without the surface force: a_i = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij,

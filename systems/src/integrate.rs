@@ -3,7 +3,7 @@
 
 use crate::components::single_table;
 use crate::components::{
-    Acceleration, Density, DensityRate, Position, PreviousDensity, PreviousVelocity, Volume, Velocity,
+    Acceleration, Density, DensityRate, Position, PreviousDensity, PreviousVelocity, Velocity, Volume,
 };
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;

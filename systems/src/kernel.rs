@@ -62,11 +62,8 @@ impl Wendland2D {
     /// the Morris viscosity weight (Eq. 15).
     #[inline]
     pub fn dw_dr_over_r(&self, r: f64) -> f64 {
-        let s = r * self.inv_support;
-        if s >= 1.0 {
-            return 0.0;
-        }
-        let t = 1.0 - s;
+        // Branch-free (zero from t = 0 beyond the support), so a loop over pairs vectorises.
+        let t = (1.0 - r * self.inv_support).max(0.0);
         self.dw_norm * self.inv_support * t * t * t
     }
 }

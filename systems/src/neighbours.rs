@@ -147,6 +147,7 @@ impl Neighbours {
             .map(|(i, (((row, factors), count), &candidates))| {
                 let x_i = x[i].0;
                 let mut c = 0;
+                let mut nearest2 = f64::INFINITY;
                 for k in 0..candidates as usize {
                     // Branch-free as in the search: the swap is undone in effect when the
                     // pair is out of range, as the slot is overwritten by the next one. The
@@ -156,12 +157,13 @@ impl Neighbours {
                     row[k] = row[c];
                     row[c] = j;
                     factors[c] = r2;
-                    c += usize::from(r2 < r2_max);
+                    let inside = r2 < r2_max;
+                    nearest2 = nearest2.min(if inside { r2 } else { f64::INFINITY });
+                    c += usize::from(inside);
                 }
                 *count = c as u32;
-                let mut nearest2 = f64::INFINITY;
+                // A pure map over the row: vectorised.
                 for f in &mut factors[..c] {
-                    nearest2 = nearest2.min(*f);
                     *f = kernel.dw_dr_over_r(f.sqrt());
                 }
                 nearest2

@@ -2,9 +2,7 @@
 //! from the colour gradient (Eq. 28) and curvature (Eq. 29). CSF needs all three every step;
 //! the probe schedule measures them for any model.
 
-use crate::components::{
-    Curvature, Normal, Position, PositionDivergence, SurfaceFlag, Volume, single_table,
-};
+use crate::components::{Curvature, Normal, Position, PositionDivergence, SurfaceFlag, Volume, single_table};
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
