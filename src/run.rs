@@ -11,8 +11,7 @@ use droplet_systems::components::{
 };
 use droplet_systems::integrate::SimClock;
 use droplet_systems::neighbours::Neighbours;
-use droplet_systems::packing::{ring_area_per_particle, ring_packing, stretch};
-use droplet_systems::params::{Discretisation, Layout};
+use droplet_systems::packing::{ring_packing, stretch};
 use glam::DVec2;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
@@ -110,17 +109,10 @@ impl Summary {
 pub fn build(scene: &Scene) -> Simulation {
     let g = &scene.geometry;
     let mut x = ring_packing(g.radius, g.rings());
-    let area = ring_area_per_particle(g.radius, g.spacing, x.len());
     if let Some(theta) = g.stretch_theta {
         stretch(&mut x, theta);
     }
-    // The Laplace start holds the interior at sigma / R_eq from the first step, so that no
-    // breathing mode is excited by the surface force switching on.
-    let initial_pressure =
-        if g.laplace_start { scene.fluid.surface_tension / (g.radius + 0.5 * g.spacing) } else { 0.0 };
-    let layout = Layout { spacing: g.spacing, area_per_particle: area, radius: g.radius, initial_pressure };
-    let disc = Discretisation::new(scene.fluid.clone(), scene.numerics.clone(), layout);
-    Simulation::new(&x, disc, &scene.surface_tension)
+    Simulation::new(&x, scene.discretisation(), &scene.surface_tension)
 }
 
 /// What a run leaves in memory beside its files.

@@ -56,9 +56,10 @@ fn unknown_model_is_rejected_with_the_choices() {
 fn unstable_run_stops_with_its_reason_and_exit_code_one() {
     let out = tempfile::tempdir().unwrap();
     let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/static_csf_331.yaml");
-    // A fixed step 20 times the acoustic limit h/(4 c_s) = 5e-6 s.
+    // A fixed step 20 times the acoustic limit h/(4 c_s) = 5e-6 s, allowed explicitly.
     let status = Command::new(env!("CARGO_BIN_EXE_droplet"))
-        .args(["run", scene, "--set", "numerics.fixed_dt=1.0e-4", "--out"])
+        .args(["run", scene, "--set", "numerics.fixed_dt=1.0e-4", "--set", "numerics.allow_unstable_dt=true"])
+        .arg("--out")
         .arg(out.path())
         .output()
         .unwrap();

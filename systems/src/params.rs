@@ -60,6 +60,9 @@ pub struct Numerics {
     pub dt_safety: f64,
     /// Fixed time step (s) in place of the adaptive one.
     pub fixed_dt: Option<f64>,
+    /// Accept a `fixed_dt` above the stability limit of [`crate::integrate::time_step`]
+    /// (the stability map runs there on purpose); scene loaders reject it otherwise.
+    pub allow_unstable_dt: bool,
     /// Every this many steps (and on the first) the Verlet update is a forward Euler step
     /// (Eqs. 19, 20).
     pub euler_interval: u32,
@@ -79,6 +82,7 @@ impl Default for Numerics {
             surface_threshold: 1.5,
             dt_safety: 0.25,
             fixed_dt: None,
+            allow_unstable_dt: false,
             euler_interval: 50,
             density_limit: 0.1,
             clump_fraction: 0.2,

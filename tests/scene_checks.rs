@@ -1,0 +1,232 @@
+//! Bad scenes are rejected before anything runs: unknown keys, wrong types, missing fields
+//! and non-physical values, each with the field, where its value came from (line and column
+//! of the text, or the `--set` that gave it), the value and what is allowed.
+
+use droplet::scene::{DEFAULT_SCENE, Origin, Problem, Scene, SceneError};
+
+/// The default scene (oscillating, CSF): it has every section, numerics included.
+const SCENE: &str = DEFAULT_SCENE;
+const IIF: &str = include_str!("../scenarios/static_iif_331.yaml");
+
+fn rejection(text: &str, overrides: &[&str]) -> SceneError {
+    let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let err = Scene::parse(text, &overrides).expect_err("the scene must be rejected");
+    err.downcast_ref::<SceneError>().cloned().unwrap_or_else(|| panic!("not a SceneError: {err:#}"))
+}
+
+/// `text` with the first `from` replaced by `to`, which must be there.
+fn edit(text: &str, from: &str, to: &str) -> String {
+    assert!(text.contains(from), "{from:?} is not in the scene");
+    text.replacen(from, to, 1)
+}
+
+/// Line and column (from 1) of `value` inside the first line that contains `line`.
+fn position(text: &str, line: &str, value: &str) -> Origin {
+    let (index, l) = text.lines().enumerate().find(|(_, l)| l.contains(line)).expect("line in text");
+    let column = l.find(line).unwrap() + line.find(value).expect("value in line") + 1;
+    Origin::Text { line: index + 1, column }
+}
+
+/// Replaces `key: old` by `key: new` (keeping indentation) and checks that the rejection
+/// names `field`, the new value's position and the value as shown, and says what is allowed.
+fn check_value(text: &str, key_and_old: &str, new: &str, field: &str, shown: &str, allowed: &str) {
+    let key = key_and_old.split(':').next().unwrap();
+    let replacement = format!("{key}: {new}");
+    let edited = edit(text, key_and_old, &replacement);
+    let e = rejection(&edited, &[]);
+    assert_eq!(e.field, field, "{e}");
+    assert_eq!(e.origin, position(&edited, &replacement, new), "{e}");
+    match &e.problem {
+        Problem::Value { value, allowed: a } => {
+            assert_eq!(value, shown, "{e}");
+            assert!(a.contains(allowed), "{e}: expected the range {allowed:?}");
+        }
+        other => panic!("{field}: not a value problem: {other:?}"),
+    }
+}
+
+#[test]
+fn non_physical_geometry_is_rejected_with_field_position_value_and_range() {
+    let r = "radius: 2.0e-3";
+    check_value(SCENE, r, "-2.0e-3", "geometry.radius", "-0.002", "(0, inf) m");
+    check_value(SCENE, r, "0", "geometry.radius", "0", "(0, inf) m");
+    check_value(SCENE, r, ".nan", "geometry.radius", "NaN", "(0, inf) m");
+    check_value(SCENE, r, ".inf", "geometry.radius", "inf", "(0, inf) m");
+    let s = "spacing: 1.0e-4";
+    check_value(SCENE, s, "0.0", "geometry.spacing", "0", "(0, inf) m");
+    check_value(SCENE, s, "3.0e-3", "geometry.spacing", "0.003", "below geometry.radius = 0.002 m");
+    check_value(SCENE, s, "2.0e-3", "geometry.spacing", "0.002", "below geometry.radius");
+    check_value(SCENE, s, "3.0e-4", "geometry.spacing", "0.0003", "whole number");
+    check_value(SCENE, s, "1.0e-7", "geometry.spacing", "0.0000001", "at most 1e7 are allowed");
+    let t = "stretch_theta: 1.7278759594743862";
+    check_value(SCENE, t, "0", "geometry.stretch_theta", "0", "(0, pi) rad");
+    check_value(SCENE, t, "-1", "geometry.stretch_theta", "-1", "(0, pi) rad");
+    check_value(SCENE, t, "3.141592653589793", "geometry.stretch_theta", "3.141592653589793", "(0, pi) rad");
+    check_value(SCENE, t, "4", "geometry.stretch_theta", "4", "(0, pi) rad");
+    // Inside (0, pi) but stretched beyond the escape box: the run would fail at once.
+    check_value(SCENE, t, "0.01", "geometry.stretch_theta", "0.01", "inside the escape box");
+}
+
+#[test]
+fn non_physical_fluid_is_rejected_with_field_position_value_and_range() {
+    check_value(SCENE, "density: 1000.0", "0", "fluid.density", "0", "(0, inf) kg/m^3");
+    check_value(SCENE, "density: 1000.0", "-1000", "fluid.density", "-1000", "(0, inf) kg/m^3");
+    check_value(SCENE, "viscosity: 1.0e-3", "-1.0e-3", "fluid.viscosity", "-0.001", "[0, inf) Pa s");
+    check_value(SCENE, "surface_tension: 0.0728", "0", "fluid.surface_tension", "0", "(0, inf) N/m");
+    check_value(SCENE, "surface_tension: 0.0728", "-0.07", "fluid.surface_tension", "-0.07", "(0, inf) N/m");
+    check_value(SCENE, "sound_speed: 5.0", "0", "fluid.sound_speed", "0", "(0, inf) m/s");
+    check_value(SCENE, "sound_speed: 5.0", "-.inf", "fluid.sound_speed", "-inf", "(0, inf) m/s");
+    check_value(IIF, "strength: 0.0274", "-0.01", "surface_tension.strength", "-0.01", "(0, inf) N/m");
+}
+
+#[test]
+fn non_physical_numerics_run_and_output_are_rejected() {
+    let h = "h_over_dx: 1.0";
+    check_value(SCENE, h, "0.4", "numerics.h_over_dx", "0.4", "[0.5, 3]");
+    check_value(SCENE, h, "3.5", "numerics.h_over_dx", "3.5", "[0.5, 3]");
+    let numerics = |line: &str| edit(SCENE, "  h_over_dx: 1.0", &format!("  h_over_dx: 1.0\n  {line}"));
+    for (line, new, field, shown, allowed) in [
+        ("surface_threshold: 1.5", "2.0", "numerics.surface_threshold", "2", "(0, 2)"),
+        ("dt_safety: 0.25", "0", "numerics.dt_safety", "0", "(0, 1]"),
+        ("dt_safety: 0.25", "1.5", "numerics.dt_safety", "1.5", "(0, 1]"),
+        ("euler_interval: 50", "0", "numerics.euler_interval", "0", ">= 1"),
+        ("density_limit: 0.1", "0", "numerics.density_limit", "0", "(0, 1]"),
+        ("clump_fraction: 0.2", "1.0", "numerics.clump_fraction", "1", "[0, 1)"),
+        ("escape_radii: 4.0", "1.0", "numerics.escape_radii", "1", "(1, 10] R"),
+        ("escape_radii: 4.0", "100", "numerics.escape_radii", "100", "(1, 10] R"),
+        ("fixed_dt: 1.0e-6", "-1.0e-6", "numerics.fixed_dt", "-0.000001", "(0, inf) s"),
+    ] {
+        check_value(&numerics(line), line, new, field, shown, allowed);
+    }
+    check_value(SCENE, "end_time: 0.095", "0", "run.end_time", "0", "(0, inf) s");
+    check_value(SCENE, "end_time: 0.095", ".nan", "run.end_time", "NaN", "(0, inf) s");
+    check_value(&edit(SCENE, "end_time: 0.095", "steps: 10"), "steps: 10", "0", "run.steps", "0", ">= 1");
+    check_value(SCENE, "sample_interval: 1.0e-4", "0", "output.sample_interval", "0", "(0, inf) s");
+    let snapshots =
+        edit(SCENE, "  sample_interval: 1.0e-4", "  sample_interval: 1.0e-4\n  snapshot_times: [0.0, -1]");
+    let e = rejection(&snapshots, &[]);
+    assert_eq!(e.field, "output.snapshot_times[1]", "{e}");
+    assert_eq!(e.origin, position(&snapshots, "snapshot_times: [0.0, -1]", "-1"), "{e}");
+}
+
+#[test]
+fn fixed_dt_above_the_stability_limit_needs_the_explicit_override() {
+    let scene = Scene::parse(SCENE, &[]).unwrap();
+    // h = Δs = 1e-4 m, c_s = 5 m/s: the acoustic limit h/(4 c_s) = 5e-6 s is the smallest.
+    let limit = scene.stability_limit();
+    assert!((limit - 5.0e-6).abs() < 1e-18, "{limit}");
+    Scene::parse(SCENE, &[format!("numerics.fixed_dt={limit:e}")]).unwrap();
+    let above = format!("numerics.fixed_dt={:e}", 1.01 * limit);
+    let e = rejection(SCENE, &[&above]);
+    assert_eq!(e.field, "numerics.fixed_dt");
+    assert_eq!(e.origin, Origin::Set(above.clone()));
+    assert!(e.to_string().contains("stability limit 5.0000e-6 s"), "{e}");
+    assert!(e.to_string().contains("numerics.allow_unstable_dt"), "{e}");
+    let allowed = Scene::parse(SCENE, &[above, "numerics.allow_unstable_dt=true".into()]).unwrap();
+    assert!(allowed.numerics.allow_unstable_dt);
+}
+
+#[test]
+fn the_ranges_include_their_closed_ends() {
+    for o in [
+        "numerics.h_over_dx=0.5",
+        "numerics.h_over_dx=3",
+        "numerics.dt_safety=1",
+        "numerics.clump_fraction=0",
+        "numerics.density_limit=1",
+        "numerics.escape_radii=10",
+        "fluid.viscosity=0",
+        "output.snapshot_times=[0]",
+    ] {
+        Scene::parse(SCENE, &[o.into()]).unwrap_or_else(|e| panic!("{o}: {e:#}"));
+    }
+}
+
+#[test]
+fn the_message_names_field_position_value_and_range() {
+    let text = edit(SCENE, "sound_speed: 5.0", "sound_speed: -5.0");
+    let message = rejection(&text, &[]).to_string();
+    assert_eq!(
+        message,
+        "fluid.sound_speed = -5 at line 17, column 16: must be a finite number in (0, inf) m/s"
+    );
+    let message = rejection(SCENE, &["fluid.viscosity=-1"]).to_string();
+    assert_eq!(
+        message,
+        "fluid.viscosity = -1 from --set fluid.viscosity=-1: must be a finite number in [0, inf) Pa s"
+    );
+}
+
+#[test]
+fn unknown_keys_wrong_types_and_missing_fields_name_field_and_position() {
+    let text = edit(SCENE, "  radius: 2.0e-3", "  radius: 2.0e-3\n  radiu: 1.0");
+    let e = rejection(&text, &[]);
+    assert_eq!(e.field, "geometry.radiu");
+    assert_eq!(e.origin, position(&text, "radiu: 1.0", "1.0"));
+    assert!(e.to_string().contains("unknown field `radiu`, expected one of `radius`"), "{e}");
+
+    let text = edit(SCENE, "density: 1000.0", "density: heavy");
+    let e = rejection(&text, &[]);
+    assert_eq!(e.field, "fluid.density");
+    assert_eq!(e.origin, position(&text, "density: heavy", "heavy"));
+    assert!(e.to_string().contains("invalid type: string \"heavy\", expected f64"), "{e}");
+
+    let text = edit(SCENE, "  sound_speed: 5.0", "");
+    let e = rejection(&text, &[]);
+    assert_eq!(e.field, "fluid");
+    assert!(matches!(e.origin, Origin::Text { .. }), "{e}");
+    assert!(e.to_string().contains("missing field `sound_speed`"), "{e}");
+
+    // Inside the tagged model section the parser's position is the section's.
+    let text = edit(SCENE, "  delta: surface_spacing", "  delta: surface_spacing\n  colour: 3");
+    let e = rejection(&text, &[]);
+    assert_eq!(e.field, "surface_tension");
+    assert_eq!(e.origin, position(&text, "model: csf", "model"));
+    assert!(e.to_string().contains("unknown field `colour`"), "{e}");
+
+    let e = rejection(&edit(SCENE, "end_time: 0.095", "end_time: 0.095\n  steps: 10"), &[]);
+    assert_eq!(e.field, "run");
+    assert!(e.to_string().contains("exactly one of end_time (s) and steps"), "{e}");
+
+    let e = rejection("", &[]);
+    assert!(e.to_string().contains("missing field `geometry`"), "{e}");
+    let e = rejection("geometry: [1, 2\n", &[]);
+    assert!(matches!(e.origin, Origin::Text { line: 1, .. }), "{e}");
+}
+
+#[test]
+fn set_overrides_go_through_the_same_checks_and_say_where_they_came_from() {
+    for (set, field) in [
+        ("fluid.density=-1", "fluid.density"),
+        ("fluid.colour=3", "fluid.colour"),
+        ("fluid.density=heavy", "fluid.density"),
+        ("geometry.spacing=3e-4", "geometry.spacing"),
+        ("numerics.h_over_dx=.nan", "numerics.h_over_dx"),
+        ("surface_tension={model: iif, strength: abc}", "surface_tension"),
+        ("surface_tension={model: iif}", "surface_tension"),
+        ("surface_tension={model: vof}", "surface_tension.model"),
+        ("run={steps: 0}", "run.steps"),
+        ("run.steps=10", "run"),
+        ("output.snapshot_times=[-1]", "output.snapshot_times[0]"),
+    ] {
+        let e = rejection(SCENE, &[set]);
+        assert_eq!(e.field, field, "--set {set}: {e}");
+        assert_eq!(e.origin, Origin::Set(set.into()), "--set {set}: {e}");
+    }
+    // A bad value in the text is still placed in the text when an override is given.
+    let text = edit(SCENE, "viscosity: 1.0e-3", "viscosity: -1.0e-3");
+    let e = rejection(&text, &["fluid.density=1000"]);
+    assert_eq!(e.origin, position(&text, "viscosity: -1.0e-3", "-1.0e-3"), "{e}");
+    for bad in ["fluid.density", "fluid..density=1", "geometry.radius.x=1", "fluid.density=[1,"] {
+        let e = rejection(SCENE, &[bad]);
+        assert_eq!(e.origin, Origin::Set(bad.into()), "--set {bad}: {e}");
+    }
+}
+
+#[test]
+fn every_shipped_scene_passes_the_checks() {
+    for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios")).unwrap() {
+        let path = entry.unwrap().path();
+        Scene::load(&path, &[]).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
+    }
+}
