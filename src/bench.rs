@@ -5,6 +5,7 @@
 
 use crate::figures::{LineChart, Series, SeriesStyle};
 use crate::heap;
+use crate::output::write_atomic;
 use crate::run::build;
 use crate::scene::{DEFAULT_SCENE, Scene};
 use anyhow::{Context, Result};
@@ -12,6 +13,7 @@ use droplet_systems::SphSystems;
 use droplet_systems::components::Position;
 use std::fmt::Write as _;
 use std::fs;
+use std::io::{self, Write as _};
 use std::path::Path;
 use std::time::Instant;
 
@@ -99,16 +101,20 @@ pub fn bench(quick: bool, out: &Path) -> Result<()> {
     threads.dedup();
     let sizes: &[usize] = if quick { &QUICK_SIZES } else { &FULL_SIZES };
     let mut rows = Vec::new();
-    println!(
+    // Rows print as they are measured; a closed stdout ends the benchmark, as it would a pipe.
+    let mut stdout = io::stdout().lock();
+    writeln!(
+        stdout,
         "model threads        N  steps  particle-steps/s  ns/particle-step  heap B/particle  ms per step by stage"
-    );
+    )?;
     for model in ["csf", "iif"] {
         for &target in sizes {
             for &t in &threads {
                 let row = measure(model, target, t, PARTICLE_STEPS)?;
                 let stages: Vec<String> =
                     row.stage_ms.iter().map(|(s, ms)| format!("{} {ms:.3}", s.name())).collect();
-                println!(
+                writeln!(
+                    stdout,
                     "{:5} {:7} {:8} {:6} {:17.3e} {:17.1} {:16.0}  {}",
                     row.model,
                     row.threads,
@@ -118,7 +124,7 @@ pub fn bench(quick: bool, out: &Path) -> Result<()> {
                     1e9 / row.throughput(),
                     row.peak_heap as f64 / row.particles as f64,
                     stages.join(", ")
-                );
+                )?;
                 rows.push(row);
             }
         }
@@ -162,7 +168,7 @@ pub fn bench(quick: bool, out: &Path) -> Result<()> {
         log_y: true,
     }
     .write(&out.join("time_per_step"))?;
-    println!("written {}", out.join("bench.csv").display());
+    writeln!(stdout, "written {}", out.join("bench.csv").display())?;
     Ok(())
 }
 
@@ -192,7 +198,7 @@ fn write_csv(rows: &[Row], path: &Path) -> Result<()> {
         }
         text.push('\n');
     }
-    fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+    write_atomic(path, text.as_bytes())
 }
 
 #[cfg(test)]

@@ -5,6 +5,7 @@ use std::ffi::OsString;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
+use crate::output::render_atomic;
 use anyhow::anyhow;
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
@@ -325,10 +326,13 @@ trait Figure {
 /// Writes `stem.png` and `stem.svg` of the figure.
 fn write_png_and_svg(figure: &impl Figure, stem: &Path) -> anyhow::Result<()> {
     let size = figure.size();
-    let png = with_suffix(stem, ".png");
-    render(figure, BitMapBackend::new(&png, size).into_drawing_area(), &png)?;
-    let svg = with_suffix(stem, ".svg");
-    render(figure, SVGBackend::new(&svg, size).into_drawing_area(), &svg)
+    // Each file is drawn into a temporary file and renamed, so none is ever half-drawn.
+    render_atomic(&with_suffix(stem, ".png"), |png| {
+        render(figure, BitMapBackend::new(png, size).into_drawing_area(), png)
+    })?;
+    render_atomic(&with_suffix(stem, ".svg"), |svg| {
+        render(figure, SVGBackend::new(svg, size).into_drawing_area(), svg)
+    })
 }
 
 /// Appends the extension rather than replacing one, so a stem like "run.v2" keeps its dot.

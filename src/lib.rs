@@ -5,6 +5,7 @@ pub mod analysis;
 pub mod bench;
 pub mod figures;
 pub mod heap;
+pub mod output;
 pub mod report;
 pub mod run;
 pub mod scene;

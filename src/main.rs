@@ -1,12 +1,27 @@
 //! Command line: `droplet` runs the embedded default scene; `droplet run SCENE.yaml` runs a
-//! scene file. Exit codes: 0 completed, 1 the run failed (unstable), 2 bad input.
+//! scene file. Exit codes: 0 completed, 1 the run failed (unstable), 2 bad input (a scene
+//! rejected, an output directory that holds results without `--force`), 130 interrupted
+//! (Ctrl-C). Output to a closed pipe (`droplet ... | head`) ends the printing quietly.
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
+use droplet::output::{claim_directory, is_broken_pipe};
 use droplet::run::{self, Summary};
 use droplet::scene::{DEFAULT_SCENE, Scene};
-use std::path::PathBuf;
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Set by Ctrl-C: the run stops before its next step and writes what it has.
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+/// Exit code of an interrupted run: 128 + SIGINT, as shells report it.
+const EXIT_INTERRUPTED: u8 = 130;
+
+/// Where `droplet` with no arguments writes. It is the demo's own directory: each such run
+/// replaces it, so that the README's first command works on a fresh clone and when re-run.
+const DEFAULT_OUT: &str = "out/default";
 
 #[global_allocator]
 static HEAP: droplet::heap::CountingAllocator = droplet::heap::CountingAllocator;
@@ -30,6 +45,9 @@ enum Command {
         /// Override a scene field, e.g. --set numerics.h_over_dx=1.2 (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
+        /// Replace the results an earlier run left in the output directory.
+        #[arg(long)]
+        force: bool,
     },
     /// Measure particle-steps per second by model, size and thread count.
     Bench {
@@ -39,6 +57,9 @@ enum Command {
         /// Output directory for bench.csv and the charts.
         #[arg(long, default_value = "out/bench")]
         out: PathBuf,
+        /// Replace the results of an earlier benchmark in the output directory.
+        #[arg(long)]
+        force: bool,
     },
     /// Run the paper's cases for both models and write report.md with figures.
     Report {
@@ -48,14 +69,19 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out/report")]
         out: PathBuf,
+        /// Replace the results of an earlier report in the output directory.
+        #[arg(long)]
+        force: bool,
     },
 }
 
 fn main() -> ExitCode {
     match execute(Cli::parse().command) {
         Ok(code) => code,
+        // The reader of the output has gone: nothing left to say.
+        Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            let _ = writeln!(io::stderr(), "error: {e:#}");
             ExitCode::from(2)
         }
     }
@@ -65,58 +91,83 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
     match command {
         None => {
             let scene = Scene::parse(DEFAULT_SCENE, &[])?;
-            let out = scene.output.directory.clone().unwrap_or_else(|| PathBuf::from("out/default"));
-            run_scene(&scene, &out)
+            let out = scene.output.directory.clone().unwrap_or_else(|| PathBuf::from(DEFAULT_OUT));
+            run_scene(&scene, &out, true)
         }
-        Some(Command::Run { scene, out, overrides }) => {
+        Some(Command::Run { scene, out, overrides, force }) => {
             let (parsed, _) = Scene::load(&scene, &overrides)?;
             let stem = scene.file_stem().map_or_else(|| "scene".into(), |s| s.to_string_lossy().into_owned());
             let out = out
                 .or_else(|| parsed.output.directory.clone())
                 .unwrap_or_else(|| PathBuf::from("out").join(stem));
-            run_scene(&parsed, &out)
+            run_scene(&parsed, &out, force)
         }
-        Some(Command::Bench { quick, out }) => {
+        Some(Command::Bench { quick, out, force }) => {
+            claim_directory(&out, force)?;
             droplet::bench::bench(quick, &out)?;
             Ok(ExitCode::SUCCESS)
         }
-        Some(Command::Report { quick, out }) => {
+        Some(Command::Report { quick, out, force }) => {
+            claim_directory(&out, force)?;
             droplet::report::report(quick, &out)?;
             Ok(ExitCode::SUCCESS)
         }
     }
 }
 
-fn run_scene(scene: &Scene, out: &std::path::Path) -> Result<ExitCode> {
-    let summary = run::run(scene, out)?.summary;
-    print_summary(&summary, out);
-    Ok(if summary.completed() { ExitCode::SUCCESS } else { ExitCode::from(1) })
+fn run_scene(scene: &Scene, out: &Path, force: bool) -> Result<ExitCode> {
+    claim_directory(out, force)?;
+    ctrlc::set_handler(|| {
+        // A second Ctrl-C does not wait for the run to write its outputs.
+        if INTERRUPTED.swap(true, Ordering::Relaxed) {
+            std::process::exit(i32::from(EXIT_INTERRUPTED));
+        }
+    })
+    .context("cannot install the Ctrl-C handler")?;
+    let summary = run::run_until(scene, out, &INTERRUPTED)?.summary;
+    let code = if summary.completed() {
+        ExitCode::SUCCESS
+    } else if summary.interrupted() {
+        ExitCode::from(EXIT_INTERRUPTED)
+    } else {
+        ExitCode::from(1)
+    };
+    match print_summary(&mut io::stdout().lock(), &summary, out) {
+        // The outputs are written; a reader that stopped early changes nothing.
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(code),
+        Err(e) => Err(e).context("cannot print the summary"),
+        Ok(()) => Ok(code),
+    }
 }
 
-fn print_summary(s: &Summary, out: &std::path::Path) {
+fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> {
     let o = &s.outcome;
-    println!(
+    writeln!(
+        w,
         "outcome           {} at step {} (t = {:.6} s){}",
         o.status,
         o.step,
         o.time,
         o.reason.as_ref().map_or(String::new(), |r| format!(": {r}"))
-    );
-    println!("particles         {}", s.particles);
-    println!("steps             {}  (simulated {:.6} s)", s.steps, s.simulated_time);
-    println!(
+    )?;
+    writeln!(w, "particles         {}", s.particles)?;
+    writeln!(w, "steps             {}  (simulated {:.6} s)", s.steps, s.simulated_time)?;
+    writeln!(
+        w,
         "wall time         {:.2} s, {:.3e} particle-steps/s on {} threads",
         s.wall_seconds, s.particle_steps_per_second, s.threads
-    );
+    )?;
     let stages: Vec<String> = s.stage_ms_per_step.iter().map(|(k, v)| format!("{k} {:.3}", v)).collect();
-    println!("ms per step       {}", stages.join(", "));
-    println!(
+    writeln!(w, "ms per step       {}", stages.join(", "))?;
+    writeln!(
+        w,
         "max |rho/rho0-1|  {:.4}% (first period {:.4}%)",
         100.0 * s.max_density_error,
         100.0 * s.max_density_error_first_period
-    );
+    )?;
     if let Some(osc) = &s.oscillation {
-        println!(
+        writeln!(
+            w,
             "period            {:.5} s over {} maxima: {:+.2}% vs Eq. 34 with R_eq ({:.5} s), {:+.2}% with R ({:.5} s)",
             osc.period,
             osc.peaks.len(),
@@ -124,26 +175,29 @@ fn print_summary(s: &Summary, out: &std::path::Path) {
             osc.theory_period_req,
             100.0 * osc.period_error_vs_r,
             osc.theory_period_r
-        );
+        )?;
         if let Some(m) = &osc.mode2 {
-            println!(
+            writeln!(
+                w,
                 "mode-2 period     {:.5} s over {} maxima of a_2: {:+.2}% vs R_eq, {:+.2}% vs R; damping {:.3} 1/s",
                 m.period,
                 m.peaks.len(),
                 100.0 * m.period_error_vs_req,
                 100.0 * m.period_error_vs_r,
                 m.damping_rate.unwrap_or(f64::NAN)
-            );
+            )?;
         }
         if let Some(g) = osc.damping_rate {
-            println!(
+            writeln!(
+                w,
                 "damping rate      {:.3} 1/s (viscous theory 4 nu/R^2 = {:.3} 1/s)",
                 g, osc.theory_damping_rate
-            );
+            )?;
         }
     }
     if let Some(st) = &s.settled {
-        println!(
+        writeln!(
+            w,
             "settled surface   kappa R_c {:.4} +- {:.4}; R_c {:.4e} m; interior p {:.2} Pa vs sigma/R_c {:.2} Pa ({:+.2}%); max speed {:.3e} m/s (Ca {:.2e})",
             st.kappa_rc_mean,
             st.kappa_rc_spread,
@@ -153,7 +207,7 @@ fn print_summary(s: &Summary, out: &std::path::Path) {
             100.0 * st.pressure_error,
             st.max_speed,
             st.capillary_number
-        );
+        )?;
     }
-    println!("outputs           {}", out.display());
+    writeln!(w, "outputs           {}", out.display())
 }

@@ -6,6 +6,7 @@
 
 use crate::analysis::Sample;
 use crate::figures::{LineChart, ParticleMaps, Particles, Series, SeriesStyle};
+use crate::output::{note, write_atomic};
 use crate::run::{self, RunRecord, Snapshot};
 use crate::scene::Scene;
 use anyhow::{Context, Result};
@@ -126,12 +127,12 @@ impl Runner {
         let scene = Scene::parse(base, overrides).with_context(|| format!("case {name}"))?;
         let started = Instant::now();
         let record = run::run(&scene, &self.cases_dir.join(name)).with_context(|| format!("case {name}"))?;
-        eprintln!(
+        note(format_args!(
             "  {name}: {} after {} steps, {:.1} s",
             record.summary.outcome.status,
             record.summary.steps,
             started.elapsed().as_secs_f64()
-        );
+        ));
         Ok(record)
     }
 
@@ -200,7 +201,7 @@ pub fn report(quick: bool, out: &Path) -> Result<()> {
     fs::create_dir_all(&runner.cases_dir).with_context(|| format!("cannot create {}", out.display()))?;
     let sigma = Scene::parse(STATIC_BASE, &[])?.fluid.surface_tension;
 
-    eprintln!("IIF calibration");
+    note(format_args!("IIF calibration"));
     // A calibration that fails is reported, and the others serve.
     let attempts: Vec<(f64, Result<Calibration>)> =
         plan.calibration_spacings.iter().map(|&dx| (dx, calibrate(&runner, &plan, dx, sigma))).collect();
@@ -236,7 +237,7 @@ pub fn report(quick: bool, out: &Path) -> Result<()> {
         ],
     )?;
 
-    eprintln!("static droplet");
+    note(format_args!("static droplet"));
     let mut statics = Vec::new();
     for &dx in &plan.static_spacings {
         let end = format!("run.end_time={}", plan.static_end);
@@ -249,7 +250,7 @@ pub fn report(quick: bool, out: &Path) -> Result<()> {
         statics.push(runner.case(format!("static_iif_{n}"), "IIF", dx, STATIC_BASE, &o)?);
     }
 
-    eprintln!("oscillating droplet");
+    note(format_args!("oscillating droplet"));
     let snapshots = format!(
         "output.snapshot_times=[{}]",
         plan.snapshot_times.iter().map(|t| t.to_string()).collect::<Vec<_>>().join(", ")
@@ -273,7 +274,7 @@ pub fn report(quick: bool, out: &Path) -> Result<()> {
     )?;
 
     let budget = if plan.budget {
-        eprintln!("error budget of the period");
+        note(format_args!("error budget of the period"));
         let coarse = 1.0e-4;
         // The smoothing length twice: whether its effect shrinks with Δs tells a
         // discretisation error at fixed h/Δs from one that converges.
@@ -306,7 +307,7 @@ pub fn report(quick: bool, out: &Path) -> Result<()> {
         Vec::new()
     };
 
-    eprintln!("figures");
+    note(format_args!("figures"));
     let wall = started.elapsed().as_secs_f64();
     let ctx = ReportWriter { out, sigma };
     let mut md = String::new();
@@ -318,8 +319,8 @@ pub fn report(quick: bool, out: &Path) -> Result<()> {
     ctx.calibration_section(&mut md, &calibrations, &failed, &paper_iif, &oscillating);
     ctx.convergence_section(&mut md, &statics, &oscillating)?;
     ctx.budget_section(&mut md, &oscillating, &literal, &budget);
-    fs::write(out.join("report.md"), md).context("cannot write report.md")?;
-    eprintln!("report written to {} in {:.0} s", out.join("report.md").display(), wall);
+    write_atomic(&out.join("report.md"), md.as_bytes())?;
+    note(format_args!("report written to {} in {:.0} s", out.join("report.md").display(), wall));
     Ok(())
 }
 

@@ -1,7 +1,9 @@
-//! Running a scene: set up the particles, step until the end or a failure, sample, write
-//! timeseries.csv, snapshots and summary.json.
+//! Running a scene: set up the particles, step until the end, a failure or an interrupt,
+//! sample, write timeseries.csv, snapshots and summary.json. Every file is written whole or
+//! not at all; whatever ends the run, its summary and its time series up to then are written.
 
 use crate::analysis::{self, Peak, Sample, SettledSurface};
+use crate::output::{AtomicFile, write_atomic};
 use crate::scene::Scene;
 use anyhow::{Context, Result};
 use bevy_ecs::world::World;
@@ -17,16 +19,18 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fs;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 /// How a run ended.
 #[derive(Clone, Debug, Serialize)]
 pub struct Outcome {
-    /// "completed" or "failed".
+    /// "completed", "failed" or "interrupted".
     pub status: &'static str,
-    /// For a failure: its class (diverged, escaped, clumped) and reason.
+    /// For a failure: its class (diverged, escaped, clumped) and reason; for an interrupt,
+    /// its reason.
     pub class: Option<&'static str>,
     pub reason: Option<String>,
     pub step: u64,
@@ -103,6 +107,10 @@ impl Summary {
     pub fn completed(&self) -> bool {
         self.outcome.status == "completed"
     }
+
+    pub fn interrupted(&self) -> bool {
+        self.outcome.status == "interrupted"
+    }
 }
 
 /// Builds the scene's particles and simulation.
@@ -124,7 +132,18 @@ pub struct RunRecord {
 
 /// Runs `scene`, writing its outputs to `out`.
 pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
+    run_until(scene, out, &AtomicBool::new(false))
+}
+
+/// Files a run writes, besides `snapshot_t*.csv`.
+const RUN_FILES: [&str; 2] = ["timeseries.csv", "summary.json"];
+
+/// Runs `scene` until it ends or `stop` is set (checked before every step; Ctrl-C sets it),
+/// writing its outputs to `out`. The caller has agreed to replace what an earlier run left
+/// in `out`: its files are removed first, so that the directory never mixes two runs.
+pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool) -> Result<RunRecord> {
     fs::create_dir_all(out).with_context(|| format!("cannot create output directory {}", out.display()))?;
+    remove_earlier_run(out)?;
     let mut sim = build(scene);
     let particles = sim.world.query::<&Position>().iter(&sim.world).len();
     let mut series = CsvWriter::create(&out.join("timeseries.csv"))?;
@@ -148,10 +167,15 @@ pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
     );
     let started = Instant::now();
     let mut next_sample = 0.0;
-    let failure = loop {
+    let end = loop {
         let clock = sim.clock();
+        // A failed state is not sampled: the time series ends with the last sound one.
+        if let Some(f) = sim.diagnostics().failure.clone() {
+            break End::Failed(f);
+        }
         let finished = done(clock);
-        if clock.time >= next_sample || finished {
+        let interrupted = stop.load(Ordering::Relaxed);
+        if clock.time >= next_sample || finished || interrupted {
             let s = sample(&mut sim);
             series.row(&s)?;
             samples.push(s);
@@ -165,11 +189,11 @@ pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
             write_snapshot(&snapshot, &out.join(format!("snapshot_t{t:.6}.csv")))?;
             taken.push(snapshot);
         }
-        if let Some(f) = sim.diagnostics().failure.clone() {
-            break Some(f);
-        }
         if finished {
-            break None;
+            break End::Completed;
+        }
+        if interrupted {
+            break End::Interrupted;
         }
         sim.step();
     };
@@ -177,10 +201,30 @@ pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
     progress.finish_and_clear();
     series.finish()?;
 
-    let summary = summarise(scene, &sim, &samples, particles, wall, failure);
+    let summary = summarise(scene, &sim, &samples, particles, wall, end);
     let json = serde_json::to_string_pretty(&summary)?;
-    fs::write(out.join("summary.json"), json + "\n").context("cannot write summary.json")?;
+    write_atomic(&out.join("summary.json"), (json + "\n").as_bytes())?;
     Ok(RunRecord { summary, samples, snapshots: taken })
+}
+
+/// Removes the files an earlier run left in `out`, and nothing else.
+fn remove_earlier_run(out: &Path) -> Result<()> {
+    for entry in fs::read_dir(out).with_context(|| format!("cannot read {}", out.display()))? {
+        let path = entry.with_context(|| format!("cannot read {}", out.display()))?.path();
+        let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let snapshot = name.starts_with("snapshot_t") && name.ends_with(".csv");
+        if (snapshot || RUN_FILES.contains(&name.as_str())) && path.is_file() {
+            fs::remove_file(&path).with_context(|| format!("cannot remove {}", path.display()))?;
+        }
+    }
+    Ok(())
+}
+
+/// Why the stepping loop stopped.
+enum End {
+    Completed,
+    Failed(droplet_systems::diagnostics::Failure),
+    Interrupted,
 }
 
 fn summarise(
@@ -189,7 +233,7 @@ fn summarise(
     samples: &[Sample],
     particles: usize,
     wall: f64,
-    failure: Option<droplet_systems::diagnostics::Failure>,
+    end: End,
 ) -> Summary {
     let clock = sim.clock();
     let fluid = &scene.fluid;
@@ -241,14 +285,23 @@ fn summarise(
         .per_stage()
         .map(|(stage, t)| (stage.name(), 1e3 * t.as_secs_f64() / steps.max(1) as f64))
         .collect();
-    let outcome = match failure {
-        None => Outcome { status: "completed", class: None, reason: None, step: steps, time: clock.time },
-        Some(f) => Outcome {
+    let outcome = match end {
+        End::Completed => {
+            Outcome { status: "completed", class: None, reason: None, step: steps, time: clock.time }
+        }
+        End::Failed(f) => Outcome {
             status: "failed",
             class: Some(f.reason.class()),
             reason: Some(f.reason.to_string()),
             step: f.step,
             time: f.time,
+        },
+        End::Interrupted => Outcome {
+            status: "interrupted",
+            class: None,
+            reason: Some("stopped on request (Ctrl-C) before the end".into()),
+            step: steps,
+            time: clock.time,
         },
     };
     Summary {
@@ -379,8 +432,7 @@ fn take_snapshot(sim: &mut Simulation) -> Snapshot {
 /// One CSV row per particle: position, velocity, density, pressure, div r, surface flag,
 /// normal, curvature.
 fn write_snapshot(snapshot: &Snapshot, path: &Path) -> Result<()> {
-    let mut w =
-        BufWriter::new(fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?);
+    let mut w = AtomicFile::create(path)?;
     writeln!(w, "x,y,vx,vy,density,pressure,div_r,surface,nx,ny,curvature")?;
     for p in &snapshot.particles {
         writeln!(
@@ -399,19 +451,19 @@ fn write_snapshot(snapshot: &Snapshot, path: &Path) -> Result<()> {
             p.curvature
         )?;
     }
-    w.flush().with_context(|| format!("cannot write {}", path.display()))
+    w.commit()
 }
 
-/// timeseries.csv, finished on every outcome so that a failed run keeps what it sampled.
+/// timeseries.csv, finished on every outcome so that a failed or interrupted run keeps what
+/// it sampled. Rows stream into a temporary file beside it, renamed at the end.
 struct CsvWriter {
-    w: BufWriter<fs::File>,
+    w: AtomicFile,
     path: PathBuf,
 }
 
 impl CsvWriter {
     fn create(path: &Path) -> Result<Self> {
-        let file = fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-        let mut w = BufWriter::new(file);
+        let mut w = AtomicFile::create(path)?;
         writeln!(
             w,
             "time,step,dt,r_x,r_y,kinetic_energy,max_density_error,surface_count,surface_radius,kappa_rc_mean,kappa_rc_std,interior_pressure,max_speed,mode2_amplitude,close_pair_fraction"
@@ -442,7 +494,7 @@ impl CsvWriter {
         .with_context(|| format!("cannot write {}", self.path.display()))
     }
 
-    fn finish(mut self) -> Result<()> {
-        self.w.flush().with_context(|| format!("cannot write {}", self.path.display()))
+    fn finish(self) -> Result<()> {
+        self.w.commit()
     }
 }

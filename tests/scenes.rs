@@ -68,9 +68,18 @@ fn unstable_run_stops_with_its_reason_and_exit_code_one() {
         serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["outcome"]["status"], "failed");
     assert_eq!(summary["outcome"]["class"], "diverged");
-    assert!(summary["outcome"]["step"].as_u64().unwrap() > 0);
+    let step = summary["outcome"]["step"].as_u64().unwrap();
+    assert!(step > 0);
+    assert!(
+        summary["outcome"]["reason"].as_str().is_some_and(|r| r.contains("exceeds the limit")),
+        "{summary}"
+    );
     let series = std::fs::read_to_string(out.path().join("timeseries.csv")).unwrap();
     assert!(series.lines().count() >= 2, "the time series up to the failure is kept");
+    // Only sound states are sampled: no NaN in the file, and no row at or after the failure.
+    assert!(!series.to_lowercase().contains("nan"), "{series}");
+    let last_step: u64 = series.lines().last().unwrap().split(',').nth(1).unwrap().parse().unwrap();
+    assert!(last_step < step, "last row at step {last_step}, failure at {step}");
 }
 
 #[test]
