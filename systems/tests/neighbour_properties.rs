@@ -1,0 +1,125 @@
+//! Property test of the neighbour grid: for random clouds, with particles exactly on cell
+//! edges, pairs exactly one support apart, duplicates and far outliers, the lists hold the
+//! same pairs as a brute-force search, before and after the particles move.
+
+use droplet_systems::components::Position;
+use droplet_systems::kernel::Wendland2D;
+use droplet_systems::neighbours::Neighbours;
+use glam::DVec2;
+use proptest::prelude::*;
+
+/// Every j != i with |x_i - x_j| < 3h, and the nearest such pair.
+fn brute_force(x: &[DVec2], kernel: &Wendland2D) -> (Vec<Vec<u32>>, f64) {
+    let mut nearest = f64::INFINITY;
+    let lists = (0..x.len())
+        .map(|i| {
+            (0..x.len() as u32)
+                .filter(|&j| {
+                    let r = (x[i] - x[j as usize]).length();
+                    let hit = j as usize != i && r < kernel.support();
+                    if hit {
+                        nearest = nearest.min(r);
+                    }
+                    hit
+                })
+                .collect()
+        })
+        .collect();
+    (lists, nearest)
+}
+
+fn check(nb: &Neighbours, x: &[DVec2], kernel: &Wendland2D) -> Result<(), TestCaseError> {
+    let (expected, nearest) = brute_force(x, kernel);
+    for (i, exp) in expected.iter().enumerate() {
+        let mut got = nb.of(i).to_vec();
+        got.sort();
+        prop_assert_eq!(&got, exp, "neighbours of particle {} at {}", i, x[i]);
+        for (j, f) in nb.pairs(i) {
+            prop_assert_eq!(f, kernel.dw_dr_over_r((x[i] - x[j]).length()), "factor of pair {} {}", i, j);
+        }
+    }
+    prop_assert_eq!(nb.min_distance, nearest);
+    Ok(())
+}
+
+fn positions(x: &[DVec2]) -> Vec<Position> {
+    x.iter().map(|&p| Position(p)).collect()
+}
+
+/// A random cloud for smoothing length `h`, all in the quadrant x, y >= 0 with a particle at
+/// the origin, so that the grid's cells start there and `edge` points sit on cell edges.
+#[derive(Debug, Clone)]
+struct Cloud {
+    h: f64,
+    x: Vec<DVec2>,
+}
+
+fn cloud() -> impl Strategy<Value = Cloud> {
+    let h = prop_oneof![Just(1.0), Just(0.25), 0.05f64..5.0];
+    let unit = || (0.0f64..1.0, 0.0f64..1.0);
+    (
+        h,
+        1.0f64..30.0,
+        prop::collection::vec(unit(), 0..200),
+        prop::collection::vec((0u32..12, 0u32..12, any::<bool>(), 0.0f64..1.0), 0..24),
+        prop::collection::vec(unit(), 0..8),
+        prop::collection::vec(unit(), 0..3),
+        prop::collection::vec(0usize..1000, 0..4),
+    )
+        .prop_map(|(h, size, random, edges, at_support, outliers, duplicates)| {
+            let support = 3.0 * h;
+            // The search cell is the support plus a 10% skin, as the grid builds it.
+            let cell = support + 0.1 * support;
+            let side = size * support;
+            let mut x = vec![DVec2::ZERO];
+            x.extend(random.iter().map(|&(a, b)| side * DVec2::new(a, b)));
+            for &(i, j, both, t) in &edges {
+                let y = if both { j as f64 * cell } else { t * side };
+                x.push(DVec2::new(i as f64 * cell, y));
+            }
+            for &(a, b) in &at_support {
+                let p = side * DVec2::new(a, b);
+                x.extend([p, p + DVec2::new(support, 0.0), p + DVec2::new(0.0, support)]);
+            }
+            x.extend(outliers.iter().map(|&(a, b)| 1000.0 * support * DVec2::new(0.5 + a, b)));
+            for &k in &duplicates {
+                let p = x[k % x.len()];
+                x.push(p);
+            }
+            Cloud { h, x }
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn same_pairs_as_brute_force(c in cloud(), moves in prop::collection::vec((0.0f64..1.0, 0.0f64..std::f64::consts::TAU), 1..4)) {
+        let kernel = Wendland2D::new(c.h);
+        let mut x = c.x.clone();
+        let mut nb = Neighbours::default();
+        nb.rebuild(&positions(&x), &kernel);
+        check(&nb, &x, &kernel)?;
+        // Moves of up to a fifth of the support: some within half the skin (the candidates
+        // serve), some beyond (a new search).
+        for (k, &(size, angle)) in moves.iter().enumerate() {
+            for (i, p) in x.iter_mut().enumerate() {
+                let turn = angle + 0.7 * (i + k) as f64;
+                *p += 0.2 * size * kernel.support() * DVec2::from_angle(turn);
+            }
+            nb.rebuild(&positions(&x), &kernel);
+            check(&nb, &x, &kernel)?;
+        }
+    }
+}
+
+#[test]
+fn empty_and_single_particle_clouds_have_no_pairs() {
+    let kernel = Wendland2D::new(1.0);
+    let mut nb = Neighbours::default();
+    nb.rebuild(&[], &kernel);
+    assert_eq!(nb.min_distance, f64::INFINITY);
+    nb.rebuild(&[Position(DVec2::new(3.0, -2.0))], &kernel);
+    assert!(nb.of(0).is_empty());
+    assert_eq!(nb.min_distance, f64::INFINITY);
+}
