@@ -1,7 +1,7 @@
 //! Command line: `droplet` runs the embedded default scene; `droplet run SCENE.yaml` runs a
 //! scene file. Exit codes: 0 completed, 1 the run failed (unstable), 2 bad input (a scene
 //! rejected, an output directory that holds results without `--force`), 130 interrupted
-//! (Ctrl-C). Output to a closed pipe (`droplet ... | head`) ends the printing quietly.
+//! (Ctrl-C, SIGTERM or SIGHUP). Output to a closed pipe (`droplet ... | head`) ends the printing quietly.
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
@@ -13,7 +13,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Set by Ctrl-C: the run stops before its next step and writes what it has.
+/// Set by Ctrl-C (SIGINT), SIGTERM or SIGHUP: the run stops before its next step and writes
+/// what it has.
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
 /// Exit code of an interrupted run: 128 + SIGINT, as shells report it.
@@ -117,13 +118,10 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
 
 fn run_scene(scene: &Scene, out: &Path, force: bool) -> Result<ExitCode> {
     claim_directory(out, force)?;
-    ctrlc::set_handler(|| {
-        // A second Ctrl-C does not wait for the run to write its outputs.
-        if INTERRUPTED.swap(true, Ordering::Relaxed) {
-            std::process::exit(i32::from(EXIT_INTERRUPTED));
-        }
-    })
-    .context("cannot install the Ctrl-C handler")?;
+    // Not a second-press exit: `timeout` and process-group signals deliver SIGINT twice,
+    // and the outputs take only the rest of one step to write.
+    ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed))
+        .context("cannot install the Ctrl-C handler")?;
     let summary = run::run_until(scene, out, &INTERRUPTED)?.summary;
     let code = if summary.completed() {
         ExitCode::SUCCESS

@@ -26,9 +26,13 @@ impl AtomicFile {
         };
         let stem = path.file_stem().map_or_else(|| "output".into(), |s| s.to_string_lossy().into_owned());
         let suffix = path.extension().map_or_else(String::new, |e| format!(".{}", e.to_string_lossy()));
-        let temp = tempfile::Builder::new()
-            .prefix(&format!(".{stem}."))
-            .suffix(&suffix)
+        let prefix = format!(".{stem}.");
+        let mut builder = tempfile::Builder::new();
+        builder.prefix(&prefix).suffix(&suffix);
+        // Readable as File::create makes it (0666 less the umask): a temporary file is private.
+        #[cfg(unix)]
+        builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
+        let temp = builder
             .tempfile_in(dir)
             .with_context(|| format!("cannot create a temporary file for {}", path.display()))?;
         Ok(Self { temp: BufWriter::new(temp), path: path.to_owned() })
@@ -126,6 +130,18 @@ mod tests {
         assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 1, "the temporary file is removed");
         write_atomic(&path, b"new").unwrap();
         assert_eq!(fs::read(&path).unwrap(), b"new");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_committed_file_has_the_permissions_of_a_created_one() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let (atomic, plain) = (dir.path().join("a.csv"), dir.path().join("b.csv"));
+        write_atomic(&atomic, b"x").unwrap();
+        fs::write(&plain, b"x").unwrap();
+        let mode = |p: &Path| fs::metadata(p).unwrap().permissions().mode();
+        assert_eq!(mode(&atomic), mode(&plain));
     }
 
     #[test]

@@ -138,7 +138,7 @@ pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
 /// Files a run writes, besides `snapshot_t*.csv`.
 const RUN_FILES: [&str; 2] = ["timeseries.csv", "summary.json"];
 
-/// Runs `scene` until it ends or `stop` is set (checked before every step; Ctrl-C sets it),
+/// Runs `scene` until it ends or `stop` is set (checked before every step; a signal sets it),
 /// writing its outputs to `out`. The caller has agreed to replace what an earlier run left
 /// in `out`: its files are removed first, so that the directory never mixes two runs.
 pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool) -> Result<RunRecord> {
@@ -299,7 +299,7 @@ fn summarise(
         End::Interrupted => Outcome {
             status: "interrupted",
             class: None,
-            reason: Some("stopped on request (Ctrl-C) before the end".into()),
+            reason: Some("stopped on request (Ctrl-C or a termination signal) before the end".into()),
             step: steps,
             time: clock.time,
         },

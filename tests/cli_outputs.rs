@@ -78,11 +78,11 @@ fn an_output_directory_with_results_is_replaced_only_with_force() {
     assert!(hidden.is_empty(), "temporary files left: {hidden:?}");
 }
 
-#[test]
-fn ctrl_c_stops_the_run_and_leaves_a_summary_and_the_time_series() {
+/// Runs a long scene, sends `signals` once it is stepping, and checks what it leaves.
+fn interrupt(signals: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
-    // Far longer than the test waits: only the interrupt ends it.
+    // Far longer than the test waits: only the signal ends it.
     let child = Command::new(env!("CARGO_BIN_EXE_droplet"))
         .args(["run", STATIC, "--set", "run.end_time=100", "--set", "output.sample_interval=1.0e-6", "--out"])
         .arg(&out)
@@ -103,10 +103,12 @@ fn ctrl_c_stops_the_run_and_leaves_a_summary_and_the_time_series() {
         assert!(started.elapsed() < Duration::from_secs(60), "the run did not start");
         std::thread::sleep(Duration::from_millis(20));
     }
-    let kill = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
-    assert!(kill.success());
+    for signal in signals {
+        let kill = Command::new("kill").args([*signal, &child.id().to_string()]).status().unwrap();
+        assert!(kill.success());
+    }
     let o = child.wait_with_output().unwrap();
-    assert_eq!(o.status.code(), Some(130), "{}", stderr(&o));
+    assert_eq!(o.status.code(), Some(130), "{signals:?}: {}", stderr(&o));
     assert!(!stderr(&o).contains("panicked"), "{}", stderr(&o));
     let s = summary(&out);
     assert_eq!(s["outcome"]["status"], "interrupted", "{s}");
@@ -116,6 +118,17 @@ fn ctrl_c_stops_the_run_and_leaves_a_summary_and_the_time_series() {
     let last: u64 = series.lines().last().unwrap().split(',').nth(1).unwrap().parse().unwrap();
     assert_eq!(last, step, "the series runs up to the interrupt");
     assert!(String::from_utf8_lossy(&o.stdout).contains("outcome           interrupted at step"));
+}
+
+#[test]
+fn ctrl_c_stops_the_run_and_leaves_a_summary_and_the_time_series() {
+    // Twice at once, as `timeout` delivers it (to the process and to its group).
+    interrupt(&["-INT", "-INT"]);
+}
+
+#[test]
+fn sigterm_stops_the_run_as_ctrl_c_does() {
+    interrupt(&["-TERM"]);
 }
 
 #[test]
