@@ -56,9 +56,10 @@ fn unknown_model_is_rejected_with_the_choices() {
 fn unstable_run_stops_with_its_reason_and_exit_code_one() {
     let out = tempfile::tempdir().unwrap();
     let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/static_csf_331.yaml");
-    // A fixed step 20 times the acoustic limit h/(4 c_s) = 5e-6 s.
+    // A fixed step 20 times the acoustic limit h/(4 c_s) = 5e-6 s, allowed explicitly.
     let status = Command::new(env!("CARGO_BIN_EXE_droplet"))
-        .args(["run", scene, "--set", "numerics.fixed_dt=1.0e-4", "--out"])
+        .args(["run", scene, "--set", "numerics.fixed_dt=1.0e-4", "--set", "numerics.allow_unstable_dt=true"])
+        .arg("--out")
         .arg(out.path())
         .output()
         .unwrap();
@@ -67,9 +68,18 @@ fn unstable_run_stops_with_its_reason_and_exit_code_one() {
         serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["outcome"]["status"], "failed");
     assert_eq!(summary["outcome"]["class"], "diverged");
-    assert!(summary["outcome"]["step"].as_u64().unwrap() > 0);
+    let step = summary["outcome"]["step"].as_u64().unwrap();
+    assert!(step > 0);
+    assert!(
+        summary["outcome"]["reason"].as_str().is_some_and(|r| r.contains("exceeds the limit")),
+        "{summary}"
+    );
     let series = std::fs::read_to_string(out.path().join("timeseries.csv")).unwrap();
     assert!(series.lines().count() >= 2, "the time series up to the failure is kept");
+    // Only sound states are sampled: no NaN in the file, and no row at or after the failure.
+    assert!(!series.to_lowercase().contains("nan"), "{series}");
+    let last_step: u64 = series.lines().last().unwrap().split(',').nth(1).unwrap().parse().unwrap();
+    assert!(last_step < step, "last row at step {last_step}, failure at {step}");
 }
 
 #[test]
