@@ -1,12 +1,13 @@
 //! The same scene gives bit-identical results from run to run with the same thread count,
-//! and across thread counts: every pair sum runs per particle in a fixed order, and the
-//! only parallel reductions (max |a|, nearest pair) are exact whatever the grouping.
+//! and across thread counts: every pair sum runs per particle in a fixed order, the only
+//! parallel reductions (max |a|, nearest pair) are exact whatever the grouping, and the
+//! diagnostics sum over fixed chunks.
 
 use droplet::run::build;
 use droplet::scene::Scene;
 use droplet_systems::components::{
-    Acceleration, Curvature, Density, DensityRate, Normal, Position, PositionDivergence, Pressure,
-    PreviousDensity, PreviousVelocity, Velocity,
+    Acceleration, Curvature, Density, DensityRate, Normal, Position, PositionDivergence, PressureTerm,
+    PreviousDensity, PreviousVelocity, Velocity, Volume,
 };
 
 const STEPS: usize = 150;
@@ -29,11 +30,11 @@ fn state_bits(scene: &Scene, threads: usize) -> Vec<u64> {
         let w = &mut sim.world;
         let mut bits = Vec::new();
         let mut q = w.query::<(
-            (&Position, &Velocity, &Density, &Pressure, &PreviousVelocity, &PreviousDensity),
+            (&Position, &Velocity, &Density, &Volume, &PressureTerm, &PreviousVelocity, &PreviousDensity),
             (&DensityRate, &Acceleration, &PositionDivergence, &Normal, &Curvature),
         )>();
-        for ((x, v, rho, p, v_prev, rho_prev), (drho, a, div, n, kappa)) in q.iter(w) {
-            for value in [x.0.x, x.0.y, v.0.x, v.0.y, rho.0, p.0, v_prev.0.x, v_prev.0.y, rho_prev.0] {
+        for ((x, v, rho, vol, p, v_prev, rho_prev), (drho, a, div, n, kappa)) in q.iter(w) {
+            for value in [x.0.x, x.0.y, v.0.x, v.0.y, rho.0, vol.0, p.0, v_prev.0.x, v_prev.0.y, rho_prev.0] {
                 bits.push(value.to_bits());
             }
             for value in [drho.0, a.0.x, a.0.y, div.0, n.0.x, n.0.y, kappa.0] {
@@ -51,7 +52,7 @@ fn same_scene_same_threads_gives_bit_identical_particles() {
         let scene = scene(model);
         let first = state_bits(&scene, 2);
         let second = state_bits(&scene, 2);
-        assert_eq!(first.len(), 331 * 16 + 1);
+        assert_eq!(first.len(), 331 * 17 + 1);
         assert!(first == second, "{model}: two runs on 2 threads differ");
         assert!(state_bits(&scene, 1) == first, "{model}: 1 and 2 threads differ");
     }
