@@ -1,5 +1,6 @@
-//! Report charts drawn with plotters: line charts (linear or log axes) and particle maps
-//! coloured by a value, each written as a PNG and an SVG from one drawing routine.
+//! Report charts drawn with plotters: line charts (linear or log axes), particle maps
+//! coloured by a value, log-log scatters with a Pareto front, categorical maps, and grids of
+//! any of them, each written as a PNG and an SVG from one drawing routine.
 
 use std::ffi::OsString;
 use std::ops::Range;
@@ -10,6 +11,7 @@ use plotters::coord::Shift;
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 const FONT: &str = "sans-serif";
 const TITLE_PX: u32 = 24;
@@ -311,8 +313,326 @@ impl Figure for ParticleMaps<'_> {
     }
 }
 
+/// A series of points with a text label each, for [`ParetoChart`].
+#[derive(Debug, Clone)]
+pub struct LabelledSeries {
+    pub label: String,
+    /// (x, y, label of the point).
+    pub points: Vec<(f64, f64, String)>,
+}
+
+/// A log-log scatter of labelled points, one colour per series, with the Pareto front of all
+/// series together: the step line of the lowest y reached at or below each x.
+#[derive(Debug, Clone)]
+pub struct ParetoChart {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub series: Vec<LabelledSeries>,
+}
+
+impl ParetoChart {
+    /// Writes `stem.png` and `stem.svg`.
+    pub fn write(&self, stem: &Path) -> anyhow::Result<()> {
+        write_png_and_svg(self, stem)
+    }
+
+    /// The points that nothing beats on both axes, in increasing x (positive, finite only).
+    pub fn front(&self) -> Vec<(f64, f64)> {
+        let mut points: Vec<(f64, f64)> = self.positive_points().map(|(x, y, _)| (x, y)).collect();
+        points.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        let mut front: Vec<(f64, f64)> = Vec::new();
+        for p in points {
+            if front.last().is_none_or(|last| p.1 < last.1) {
+                front.push(p);
+            }
+        }
+        front
+    }
+
+    fn positive_points(&self) -> impl Iterator<Item = (f64, f64, &str)> + '_ {
+        let shown = |v: f64| v.is_finite() && v > 0.0;
+        self.series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(move |(x, y, _)| shown(*x) && shown(*y))
+            .map(|(x, y, l)| (*x, *y, l.as_str()))
+    }
+}
+
+impl Figure for ParetoChart {
+    fn size(&self) -> (u32, u32) {
+        CHART_SIZE
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        // Room right of the largest x for its point's label.
+        let x = axis_range(self.positive_points().flat_map(|p| [p.0 / 1.5, 3.0 * p.0]), true);
+        let y = axis_range(self.positive_points().map(|p| p.1), true);
+        let (x_fmt, y_fmt) = (tick_formatter(&x, true), tick_formatter(&y, true));
+        let x_end = x.end;
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, (FONT, TITLE_PX))
+            .margin(15)
+            .x_label_area_size(55)
+            .y_label_area_size(90)
+            .build_cartesian_2d(x.log_scale(), y.log_scale())?;
+        chart
+            .configure_mesh()
+            .x_desc(self.x_label.as_str())
+            .y_desc(self.y_label.as_str())
+            .label_style((FONT, LABEL_PX))
+            .axis_desc_style((FONT, DESC_PX))
+            .x_label_formatter(&*x_fmt)
+            .y_label_formatter(&*y_fmt)
+            .max_light_lines(4)
+            .draw()?;
+        let front = self.front();
+        if let Some(&(_, last)) = front.last() {
+            // Each front point holds its error until the next, cheaper-to-beat one: a step line.
+            let mut steps = Vec::new();
+            for (k, &(px, py)) in front.iter().enumerate() {
+                if k > 0 {
+                    steps.push((px, front[k - 1].1));
+                }
+                steps.push((px, py));
+            }
+            steps.push((x_end, last));
+            let line = BLACK.mix(0.6).stroke_width(2);
+            chart
+                .draw_series(DashedLineSeries::new(steps, 8, 5, line))?
+                .label("Pareto front")
+                .legend(move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 7, 4, line));
+        }
+        let shown = |v: f64| v.is_finite() && v > 0.0;
+        for (i, series) in self.series.iter().enumerate() {
+            let colour = PALETTE[i % PALETTE.len()];
+            chart
+                .draw_series(series.points.iter().filter(|p| shown(p.0) && shown(p.1)).map(
+                    |(px, py, label)| {
+                        EmptyElement::at((*px, *py))
+                            + Circle::new((0, 0), 5, colour.filled())
+                            + Text::new(label.clone(), (7, -18), (FONT, LABEL_PX))
+                    },
+                ))?
+                .label(series.label.as_str())
+                .legend(move |(x, y)| Circle::new((x + 12, y), 5, colour.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font((FONT, LABEL_PX))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK.mix(0.5))
+            .draw()?;
+        Ok(())
+    }
+}
+
+/// One cell of a [`CategoryMap`] panel.
+#[derive(Debug, Clone)]
+pub struct CategoryCell {
+    pub column: usize,
+    pub row: usize,
+    /// Index into the map's categories.
+    pub category: usize,
+    /// 1 draws the category's colour, 0 white; between, a mix.
+    pub intensity: f64,
+    /// Written in the cell.
+    pub text: String,
+}
+
+/// One panel of a [`CategoryMap`].
+#[derive(Debug, Clone)]
+pub struct CategoryPanel {
+    pub title: String,
+    pub cells: Vec<CategoryCell>,
+}
+
+/// Panels of cells over two discrete axes, each cell coloured by its category and shaded by
+/// its intensity, with a legend of the categories beside them.
+pub struct CategoryMap<'a> {
+    pub title: &'a str,
+    pub x_label: &'a str,
+    pub y_label: &'a str,
+    /// Names of the columns and rows, left to right and bottom to top.
+    pub x_ticks: &'a [String],
+    pub y_ticks: &'a [String],
+    /// Name and colour (RGB) of each category.
+    pub categories: &'a [(&'a str, (u8, u8, u8))],
+    /// Lines under the legend, e.g. what the shade means.
+    pub note: &'a [&'a str],
+    pub panels: &'a [CategoryPanel],
+    pub columns: usize,
+}
+
+/// Width of the legend strip right of a category map's panels.
+const LEGEND_STRIP_PX: u32 = 260;
+
+impl CategoryMap<'_> {
+    /// Writes `stem.png` and `stem.svg`.
+    pub fn write(&self, stem: &Path) -> anyhow::Result<()> {
+        write_png_and_svg(self, stem)
+    }
+
+    fn grid(&self) -> (usize, usize) {
+        let columns = self.columns.clamp(1, self.panels.len().max(1));
+        (self.panels.len().div_ceil(columns).max(1), columns)
+    }
+
+    fn draw_panel<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        panel: &CategoryPanel,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        let (nx, ny) = (self.x_ticks.len().max(1), self.y_ticks.len().max(1));
+        let mut chart = ChartBuilder::on(area)
+            .caption(&panel.title, (FONT, PANEL_TITLE_PX))
+            .margin(15)
+            .x_label_area_size(60)
+            .y_label_area_size(110)
+            .build_cartesian_2d(0.0..nx as f64, 0.0..ny as f64)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_labels(0)
+            .y_labels(0)
+            .x_desc(self.x_label)
+            .y_desc(self.y_label)
+            .axis_desc_style((FONT, DESC_PX))
+            .draw()?;
+        // The axis values name the cell centres; plotters' numeric ticks would fall between.
+        let (base_x, base_y) = area.get_base_pixel();
+        let tick = |h: HPos, v: VPos| TextStyle::from((FONT, LABEL_PX)).pos(Pos::new(h, v));
+        for (k, name) in self.x_ticks.iter().enumerate() {
+            let (px, py) = chart.backend_coord(&(k as f64 + 0.5, 0.0));
+            area.draw(&Text::new(
+                name.clone(),
+                (px - base_x, py - base_y + 8),
+                tick(HPos::Center, VPos::Top),
+            ))?;
+        }
+        for (k, name) in self.y_ticks.iter().enumerate() {
+            let (px, py) = chart.backend_coord(&(0.0, k as f64 + 0.5));
+            area.draw(&Text::new(
+                name.clone(),
+                (px - base_x - 8, py - base_y),
+                tick(HPos::Right, VPos::Center),
+            ))?;
+        }
+        let centred = tick(HPos::Center, VPos::Center);
+        for cell in &panel.cells {
+            let (r, g, b) = self.categories.get(cell.category).map_or((255, 255, 255), |c| c.1);
+            let colour = faded(RGBColor(r, g, b), cell.intensity);
+            let (x, y) = (cell.column as f64, cell.row as f64);
+            chart.draw_series([
+                Rectangle::new([(x, y), (x + 1.0, y + 1.0)], colour.filled()),
+                Rectangle::new([(x, y), (x + 1.0, y + 1.0)], WHITE.stroke_width(2)),
+            ])?;
+            chart.draw_series(std::iter::once(Text::new(
+                cell.text.clone(),
+                (x + 0.5, y + 0.5),
+                centred.clone(),
+            )))?;
+        }
+        Ok(())
+    }
+
+    fn draw_legend<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        const ROW_PX: i32 = 30;
+        let mut y = 80;
+        for (name, (r, g, b)) in self.categories {
+            area.draw(&Rectangle::new([(15, y), (41, y + 20)], RGBColor(*r, *g, *b).filled()))?;
+            area.draw(&Text::new(name.to_string(), (50, y + 2), (FONT, LABEL_PX)))?;
+            y += ROW_PX;
+        }
+        y += ROW_PX / 2;
+        for line in self.note {
+            area.draw(&Text::new(line.to_string(), (15, y), (FONT, LABEL_PX)))?;
+            y += ROW_PX * 2 / 3;
+        }
+        Ok(())
+    }
+}
+
+/// `colour` mixed with white: intensity 1 is the colour, 0 white.
+fn faded(colour: RGBColor, intensity: f64) -> RGBColor {
+    let t = if intensity.is_finite() { intensity.clamp(0.0, 1.0) } else { 1.0 };
+    let mix = |c: u8| (255.0 - (255.0 - f64::from(c)) * t).round() as u8;
+    RGBColor(mix(colour.0), mix(colour.1), mix(colour.2))
+}
+
+impl Figure for CategoryMap<'_> {
+    fn size(&self) -> (u32, u32) {
+        let (rows, columns) = self.grid();
+        let px = |n: usize, each: u32, extra: u32| {
+            u32::try_from(n).unwrap_or(u32::MAX).saturating_mul(each).saturating_add(extra)
+        };
+        (px(columns, CHART_SIZE.0 * 2 / 3, LEGEND_STRIP_PX), px(rows, CHART_SIZE.1, FIGURE_TITLE_PX))
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        let body = root.titled(self.title, (FONT, TITLE_PX))?;
+        let (width, _) = body.dim_in_pixel();
+        let (grid, legend) = body.split_horizontally(width.saturating_sub(LEGEND_STRIP_PX));
+        for (area, panel) in grid.split_evenly(self.grid()).iter().zip(self.panels) {
+            self.draw_panel(area, panel)?;
+        }
+        self.draw_legend(&legend)
+    }
+}
+
+/// Figures of one kind in a grid under one title, each panel at its own size.
+pub struct FigureGrid<'a, F> {
+    pub title: &'a str,
+    pub panels: &'a [F],
+    /// At most this many panels per row.
+    pub columns: usize,
+}
+
+impl<F: Figure> FigureGrid<'_, F> {
+    /// Writes `stem.png` and `stem.svg`.
+    pub fn write(&self, stem: &Path) -> anyhow::Result<()> {
+        write_png_and_svg(self, stem)
+    }
+
+    fn grid(&self) -> (usize, usize) {
+        let columns = self.columns.clamp(1, self.panels.len().max(1));
+        (self.panels.len().div_ceil(columns).max(1), columns)
+    }
+}
+
+impl<F: Figure> Figure for FigureGrid<'_, F> {
+    fn size(&self) -> (u32, u32) {
+        let (rows, columns) = self.grid();
+        let (w, h) = self.panels.first().map_or(CHART_SIZE, F::size);
+        let n = |k: usize| u32::try_from(k).unwrap_or(u32::MAX);
+        (w.saturating_mul(n(columns)), h.saturating_mul(n(rows)).saturating_add(FIGURE_TITLE_PX))
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        let body = root.titled(self.title, (FONT, TITLE_PX))?;
+        for (area, panel) in body.split_evenly(self.grid()).iter().zip(self.panels) {
+            panel.draw(area)?;
+        }
+        Ok(())
+    }
+}
+
 /// A chart that can be drawn on any plotters backend, so PNG and SVG share one routine.
-trait Figure {
+pub trait Figure {
     /// Canvas size in pixels.
     fn size(&self) -> (u32, u32);
     /// Draws the whole figure on a white root area.
@@ -534,5 +854,69 @@ mod tests {
         let (_, svg) = assert_written(&stem);
         assert!(svg.contains("kappa R"));
         assert!(svg.contains("x (mm)"));
+    }
+
+    #[test]
+    fn pareto_front_keeps_the_points_nothing_beats() {
+        let point = |x: f64, y: f64| (x, y, format!("{x}"));
+        let chart = ParetoChart {
+            title: "front".into(),
+            x_label: "wall (s)".into(),
+            y_label: "error".into(),
+            series: vec![
+                LabelledSeries {
+                    label: "A".into(),
+                    points: vec![point(1.0, 5.0), point(4.0, 1.0), point(8.0, 2.0)],
+                },
+                LabelledSeries {
+                    label: "B".into(),
+                    points: vec![point(2.0, 3.0), point(3.0, 4.0), point(f64::NAN, 0.1), point(5.0, 0.0)],
+                },
+            ],
+        };
+        assert_eq!(chart.front(), vec![(1.0, 5.0), (2.0, 3.0), (4.0, 1.0)]);
+        let dir = tempfile::tempdir().unwrap();
+        let stem = dir.path().join("pareto");
+        FigureGrid { title: "grid", panels: &[chart.clone(), chart], columns: 2 }.write(&stem).unwrap();
+        let (_, svg) = assert_written(&stem);
+        assert!(svg.contains("Pareto front") && svg.contains("grid"));
+    }
+
+    #[test]
+    fn category_maps_write_png_and_svg_with_legend() {
+        let dir = tempfile::tempdir().unwrap();
+        let ticks = |n: usize| (0..n).map(|k| format!("v{k}")).collect::<Vec<_>>();
+        let panels: Vec<CategoryPanel> = (0..3)
+            .map(|p| CategoryPanel {
+                title: format!("panel {p}"),
+                cells: (0..6)
+                    .map(|k| CategoryCell {
+                        column: k % 3,
+                        row: k / 3,
+                        category: (k + p) % 3,
+                        intensity: k as f64 / 5.0,
+                        text: format!("{k} ms"),
+                    })
+                    .collect(),
+            })
+            .collect();
+        let stem = dir.path().join("map");
+        CategoryMap {
+            title: "outcomes",
+            x_label: "x axis",
+            y_label: "y axis",
+            x_ticks: &ticks(3),
+            y_ticks: &ticks(2),
+            categories: &[("ok", (0, 200, 0)), ("bad", (200, 0, 0)), ("odd", (0, 0, 200))],
+            note: &["shade: time"],
+            panels: &panels,
+            columns: 2,
+        }
+        .write(&stem)
+        .unwrap();
+        let (_, svg) = assert_written(&stem);
+        for text in ["panel 2", "v1", "odd", "shade: time", "x axis"] {
+            assert!(svg.contains(text), "svg lacks {text}");
+        }
     }
 }

@@ -8,3 +8,4 @@ pub mod heap;
 pub mod report;
 pub mod run;
 pub mod scene;
+pub mod sweep;

@@ -40,6 +40,17 @@ enum Command {
         #[arg(long, default_value = "out/bench")]
         out: PathBuf,
     },
+    /// Run a scene over a grid of overrides; one CSV row per point, resumable, and charts.
+    Sweep {
+        /// The sweep file (YAML).
+        sweep: PathBuf,
+        /// Points run at once, each on max(1, cores/K) threads.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Output directory (default: the sweep's output, else out/sweeps/<sweep name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Run the paper's cases for both models and write report.md with figures.
     Report {
         /// The reduced version: coarsest cases, shorter runs (a few minutes).
@@ -78,6 +89,11 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
         }
         Some(Command::Bench { quick, out }) => {
             droplet::bench::bench(quick, &out)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Sweep { sweep, jobs, out }) => {
+            let r = droplet::sweep::sweep(&sweep, jobs, out.as_deref())?;
+            println!("{} points: {} run, {} already done; {}", r.points, r.ran, r.skipped, r.csv.display());
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Report { quick, out }) => {

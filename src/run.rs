@@ -132,6 +132,11 @@ pub struct RunRecord {
 
 /// Runs `scene`, writing its outputs to `out`.
 pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
+    run_with_progress(scene, out, ProgressBar::new(1000))
+}
+
+/// [`run`] with its progress drawn on `progress` (a sweep shows its parallel runs together).
+pub fn run_with_progress(scene: &Scene, out: &Path, progress: ProgressBar) -> Result<RunRecord> {
     fs::create_dir_all(out).with_context(|| format!("cannot create output directory {}", out.display()))?;
     let mut sim = build(scene);
     let particles = sim.world.query::<&Position>().iter(&sim.world).len();
@@ -150,7 +155,8 @@ pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
     let done = |clock: SimClock| fraction(clock) >= 1.0 - 1e-12;
 
     // Drawn on stderr only when it is a terminal.
-    let progress = ProgressBar::new(1000).with_style(
+    progress.set_length(1000);
+    let progress = progress.with_style(
         ProgressStyle::with_template("{bar:40} {percent:>3}% {msg} [{elapsed_precise} < {eta_precise}]")
             .expect("valid template"),
     );
