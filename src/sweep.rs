@@ -100,66 +100,102 @@ pub struct MapAxes {
     pub y: String,
 }
 
-/// A measured column: its CSV name, what it is, and how a summary gives it.
+/// A measured column: its CSV name, what it is, which runs measure it, and how a summary
+/// gives it.
 struct Metric {
     name: &'static str,
     about: &'static str,
+    start: Start,
     get: fn(&Summary) -> Option<f64>,
+}
+
+/// The runs a metric belongs to (as run.rs analyses them): an oscillation needs a stretched
+/// start, a settled surface a circular one.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Start {
+    Any,
+    Stretched,
+    Circular,
 }
 
 /// Every number of the summary that measures the physics, flattened (empty when absent).
 const METRICS: &[Metric] = &[
-    Metric { name: "max_density_error", about: "max |rho/rho0 - 1|", get: |s| Some(s.max_density_error) },
+    Metric {
+        name: "max_density_error",
+        about: "max |rho/rho0 - 1|",
+        start: Start::Any,
+        get: |s| Some(s.max_density_error),
+    },
     Metric {
         name: "max_density_error_first_period",
         about: "max |rho/rho0 - 1| in the first period",
+        start: Start::Any,
         get: |s| Some(s.max_density_error_first_period),
     },
-    Metric { name: "period", about: "period of r_x (s)", get: |s| s.oscillation.as_ref().map(|o| o.period) },
+    Metric {
+        name: "period",
+        about: "period of r_x (s)",
+        start: Start::Stretched,
+        get: |s| s.oscillation.as_ref().map(|o| o.period),
+    },
     Metric {
         name: "period_error_vs_r",
         about: "period of r_x vs T(R)",
+        start: Start::Stretched,
         get: |s| s.oscillation.as_ref().map(|o| o.period_error_vs_r),
     },
     Metric {
         name: "period_error_vs_req",
         about: "period of r_x vs T(R_eq)",
+        start: Start::Stretched,
         get: |s| s.oscillation.as_ref().map(|o| o.period_error_vs_req),
     },
     Metric {
         name: "damping_rate",
         about: "decay rate of r_x (1/s)",
+        start: Start::Stretched,
         get: |s| s.oscillation.as_ref().and_then(|o| o.damping_rate),
     },
     Metric {
         name: "damping_error",
         about: "decay rate of r_x vs 4 nu/R^2",
+        start: Start::Stretched,
         get: |s| s.oscillation.as_ref().and_then(|o| o.damping_rate.map(|g| g / o.theory_damping_rate - 1.0)),
     },
     Metric {
         name: "periods_to_5_percent",
         about: "periods until r_x decays to 5%",
+        start: Start::Stretched,
         get: |s| s.oscillation.as_ref().and_then(|o| o.periods_to_5_percent),
     },
-    Metric { name: "mode2_period", about: "period of a_2 (s)", get: |s| mode2(s).map(|m| m.period) },
+    Metric {
+        name: "mode2_period",
+        about: "period of a_2 (s)",
+        start: Start::Stretched,
+        get: |s| mode2(s).map(|m| m.period),
+    },
     Metric {
         name: "mode2_period_error_vs_r",
         about: "mode-2 period vs T(R)",
+        start: Start::Stretched,
         get: |s| mode2(s).map(|m| m.period_error_vs_r),
     },
     Metric {
         name: "mode2_period_error_vs_req",
         about: "mode-2 period vs T(R_eq)",
+        start: Start::Stretched,
         get: |s| mode2(s).map(|m| m.period_error_vs_req),
     },
     Metric {
         name: "mode2_damping_rate",
         about: "decay rate of a_2 (1/s)",
+        start: Start::Stretched,
         get: |s| mode2(s).and_then(|m| m.damping_rate),
     },
     Metric {
         name: "mode2_damping_error",
         about: "decay rate of a_2 vs 4 nu/R^2",
+        start: Start::Stretched,
         get: |s| {
             let theory = s.oscillation.as_ref()?.theory_damping_rate;
             mode2(s).and_then(|m| m.damping_rate).map(|g| g / theory - 1.0)
@@ -168,46 +204,55 @@ const METRICS: &[Metric] = &[
     Metric {
         name: "trough_period",
         about: "2 x first trough of a_2 (s)",
+        start: Start::Stretched,
         get: |s| s.mode2_trough_period.as_ref().map(|t| t.period),
     },
     Metric {
         name: "trough_period_error_vs_req",
         about: "2 x first trough of a_2 vs T(R_eq)",
+        start: Start::Stretched,
         get: |s| s.mode2_trough_period.as_ref().map(|t| t.period_error_vs_req),
     },
     Metric {
         name: "kappa_rc_mean",
         about: "settled kappa R_c",
+        start: Start::Circular,
         get: |s| s.settled.as_ref().map(|t| t.kappa_rc_mean),
     },
     Metric {
         name: "kappa_rc_error",
         about: "settled kappa R_c - 1",
+        start: Start::Circular,
         get: |s| s.settled.as_ref().map(|t| t.kappa_rc_mean - 1.0),
     },
     Metric {
         name: "kappa_rc_spread",
         about: "spread of kappa R_c over the surface",
+        start: Start::Circular,
         get: |s| s.settled.as_ref().map(|t| t.kappa_rc_spread),
     },
     Metric {
         name: "surface_radius",
         about: "settled R_c (m)",
+        start: Start::Circular,
         get: |s| s.settled.as_ref().map(|t| t.surface_radius),
     },
     Metric {
         name: "interior_pressure",
         about: "settled interior pressure (Pa)",
+        start: Start::Circular,
         get: |s| s.settled.as_ref().map(|t| t.interior_pressure),
     },
     Metric {
         name: "pressure_error",
         about: "interior pressure vs sigma/R_c",
+        start: Start::Circular,
         get: |s| s.settled.as_ref().map(|t| t.pressure_error),
     },
     Metric {
         name: "pressure_error_vs_req",
         about: "interior pressure vs sigma/R_eq",
+        start: Start::Circular,
         get: |s| {
             let g = &s.scene.geometry;
             let laplace = s.scene.fluid.surface_tension / (g.radius + 0.5 * g.spacing);
@@ -217,16 +262,19 @@ const METRICS: &[Metric] = &[
     Metric {
         name: "max_speed",
         about: "settled max speed (m/s)",
+        start: Start::Circular,
         get: |s| s.settled.as_ref().map(|t| t.max_speed),
     },
     Metric {
         name: "capillary_number",
         about: "spurious capillary number",
+        start: Start::Circular,
         get: |s| s.settled.as_ref().map(|t| t.capillary_number),
     },
     Metric {
         name: "close_pair_fraction",
         about: "fraction of particles with a neighbour closer than ds/2",
+        start: Start::Circular,
         get: |s| s.settled.as_ref().map(|t| t.close_pair_fraction),
     },
 ];
@@ -237,10 +285,11 @@ fn mode2(s: &Summary) -> Option<&run::ModeTwo> {
 
 /// The columns before the axes' and after them, up to the metrics.
 const HEAD_COLUMNS: [&str; 2] = ["id", "point"];
-const RUN_COLUMNS: [&str; 15] = [
+const RUN_COLUMNS: [&str; 16] = [
     "model",
     "particles",
     "h_over_dx",
+    "stretch_theta",
     "status",
     "class",
     "reason",
@@ -405,9 +454,14 @@ impl Sweep {
         self.header.iter().position(|h| h == column).and_then(|k| row.get(k)).map_or("", String::as_str)
     }
 
+    /// The scene of a point: the base with its overrides, checked.
+    pub fn scene(&self, point: &Point) -> Result<Scene> {
+        Scene::parse(&self.base_text, &point.overrides)
+    }
+
     /// Runs one point: its row, or an error when its outputs cannot be written.
     fn run_point(&self, point: &Point, progress: ProgressBar) -> Result<Vec<String>> {
-        match Scene::parse(&self.base_text, &point.overrides) {
+        match self.scene(point) {
             Err(e) => Ok(self.row(point, Err(&format!("{e:#}")))),
             Ok(scene) => {
                 let dir = self.out.join("points").join(&point.id);
@@ -442,6 +496,7 @@ impl Sweep {
                     "model" => model_name(&s.scene.surface_tension).to_owned(),
                     "particles" => s.particles.to_string(),
                     "h_over_dx" => number(Some(s.scene.numerics.h_over_dx)),
+                    "stretch_theta" => number(s.scene.geometry.stretch_theta),
                     "status" => o.status.to_owned(),
                     "class" => o.class.unwrap_or_default().to_owned(),
                     "reason" => o.reason.clone().unwrap_or_default(),
@@ -796,18 +851,25 @@ impl Sweep {
             .accuracy
             .iter()
             .map(|column| {
-                let about = METRICS.iter().find(|m| m.name == column).map_or("", |m| m.about);
-                let mut series: BTreeMap<String, Vec<(f64, f64, String)>> = BTreeMap::new();
+                let metric = METRICS.iter().find(|m| m.name == column).expect("checked on load");
+                // Per model: the points, and the runs of its kind that gave no value.
+                #[derive(Default)]
+                struct ModelPoints {
+                    points: Vec<(f64, f64, String)>,
+                    missing: Vec<String>,
+                }
+                let mut series: BTreeMap<String, ModelPoints> = BTreeMap::new();
                 for point in &self.points {
                     let Some(row) = rows.get(point.id.as_str()) else { continue };
-                    if table.cell(row, "status") != "completed" {
+                    let stretched = !table.cell(row, "stretch_theta").is_empty();
+                    let measured_here = match metric.start {
+                        Start::Any => true,
+                        Start::Stretched => stretched,
+                        Start::Circular => !stretched,
+                    };
+                    if table.cell(row, "status") != "completed" || !measured_here {
                         continue;
                     }
-                    let (Some(wall), Some(error)) =
-                        (table.number(row, "wall_seconds"), table.number(row, column))
-                    else {
-                        continue;
-                    };
                     // Labelled by resolution: N, and h/Δs where it is not the default 1.
                     let h = table.number(row, "h_over_dx").filter(|&h| h != 1.0);
                     let label = format!(
@@ -815,19 +877,26 @@ impl Sweep {
                         table.cell(row, "particles"),
                         h.map_or(String::new(), |h| format!(" h={h}ds"))
                     );
-                    series.entry(table.cell(row, "model").to_uppercase()).or_default().push((
-                        wall,
-                        100.0 * error.abs(),
-                        label,
-                    ));
+                    let entry = series.entry(table.cell(row, "model").to_uppercase()).or_default();
+                    match (table.number(row, "wall_seconds"), table.number(row, column)) {
+                        (Some(wall), Some(error)) => entry.points.push((wall, 100.0 * error.abs(), label)),
+                        _ => entry.missing.push(label),
+                    }
                 }
                 ParetoChart {
-                    title: format!("{about} ({column})"),
+                    title: format!("{} ({column})", metric.about),
                     x_label: "wall time (s)".into(),
                     y_label: "|error| (%)".into(),
                     series: series
                         .into_iter()
-                        .map(|(label, points)| LabelledSeries { label, points })
+                        .map(|(model, ModelPoints { points, missing })| LabelledSeries {
+                            label: if missing.is_empty() {
+                                model
+                            } else {
+                                format!("{model} (no value at {})", missing.join(", "))
+                            },
+                            points,
+                        })
                         .collect(),
                 }
             })
@@ -877,7 +946,7 @@ impl Sweep {
                             category,
                             // Earlier failures darker: the shade is the time the run lasted.
                             intensity: failed_at.map_or(1.0, |t| 1.0 - 0.7 * t / longest.max(t)),
-                            text: failed_at.map_or_else(String::new, |t| format!("{:.1} ms", 1e3 * t)),
+                            text: failed_at.map_or_else(String::new, milliseconds),
                         })
                     })
                     .collect(),
@@ -909,45 +978,60 @@ impl Sweep {
         panels: &[(String, Vec<&Point>)],
         stem: &Path,
     ) -> Result<()> {
-        // Pairs from every panel in turn, so that each model shows its edge.
-        let mut per_panel: Vec<Vec<(String, [&Point; 2])>> = panels
+        let status = |p: &Point| rows.get(p.id.as_str()).map_or("", |r| table.cell(r, "status"));
+        let label = |k: usize, p: &Point| self.axes[k].levels[p.levels[k]].label.clone();
+        let others: Vec<usize> = (0..self.axes.len()).filter(|&k| k != x && k != y).collect();
+        let mut per_panel: Vec<Vec<(String, Vec<Series>)>> = panels
             .iter()
-            .map(|(title, points)| {
-                let mut pairs = Vec::new();
-                for a in points {
-                    for b in points {
-                        let step = |k: usize| b.levels[k] == a.levels[k] + 1;
-                        let along = if step(x) && b.levels[y] == a.levels[y] {
-                            x
-                        } else if step(y) && b.levels[x] == a.levels[x] {
-                            y
-                        } else {
-                            continue;
-                        };
-                        let status =
-                            |p: &Point| rows.get(p.id.as_str()).map_or("", |r| table.cell(r, "status"));
-                        let (stable, failing) = match (status(a), status(b)) {
-                            ("completed", "failed") => (*a, *b),
-                            ("failed", "completed") => (*b, *a),
+            .map(|(_, points)| {
+                let mut flips = [Vec::new(), Vec::new()];
+                for (slot, (k, other)) in [(x, y), (y, x)].into_iter().enumerate() {
+                    for a in points {
+                        let next = points
+                            .iter()
+                            .find(|b| b.levels[k] == a.levels[k] + 1 && b.levels[other] == a.levels[other]);
+                        let Some(b) = next else { continue };
+                        let pair = match (status(a), status(b)) {
+                            ("completed", "failed") => [*a, *b],
+                            ("failed", "completed") => [*b, *a],
                             _ => continue,
                         };
-                        let fixed = if along == x { y } else { x };
-                        let name = format!(
-                            "{}{}{}: {} {} -> {}",
-                            title,
-                            if title.is_empty() { "" } else { ", " },
-                            self.level_text(fixed, a),
-                            self.axes[along].name,
-                            self.axes[along].levels[a.levels[along]].label,
-                            self.axes[along].levels[b.levels[along]].label
-                        );
-                        pairs.push((name, [stable, failing]));
+                        let series: Vec<Series> = pair
+                            .iter()
+                            .zip([SeriesStyle::Line, SeriesStyle::Dashed])
+                            .map(|(p, style)| Series {
+                                label: format!(
+                                    "{} = {}: {}",
+                                    self.axes[k].name,
+                                    label(k, p),
+                                    outcome_text(table, rows, p)
+                                ),
+                                points: self.kinetic_energy(p),
+                                style,
+                            })
+                            .collect();
+                        // A run that failed before its second sample shows nothing.
+                        if series[1].points.iter().filter(|q| q.1 > 0.0).count() < 2 {
+                            continue;
+                        }
+                        // Labels only (the figure title names the axes), to fit the panel.
+                        let fixed: Vec<String> =
+                            others.iter().chain([&other]).map(|&o| label(o, a)).collect();
+                        let name = format!("{}: {} -> {}", fixed.join(", "), label(k, a), label(k, b));
+                        flips[slot].push((name, series));
                     }
                 }
-                pairs.reverse();
-                pairs
+                // Both axes' edges in turn, taken from the back.
+                let [mut along_x, mut along_y] = flips;
+                let mut mixed = Vec::new();
+                while !along_x.is_empty() || !along_y.is_empty() {
+                    mixed.extend(along_y.pop());
+                    mixed.extend(along_x.pop());
+                }
+                mixed
             })
             .collect();
+        // Pairs from every panel in turn, so that each shows its edge.
         let mut chosen = Vec::new();
         while chosen.len() < MAX_ONSET_PAIRS && per_panel.iter().any(|p| !p.is_empty()) {
             for pairs in &mut per_panel {
@@ -958,32 +1042,7 @@ impl Sweep {
                 }
             }
         }
-        let data: Vec<(String, Vec<Series>)> = chosen
-            .into_iter()
-            .map(|(name, pair)| {
-                let series = pair
-                    .iter()
-                    .zip([SeriesStyle::Line, SeriesStyle::Dashed])
-                    .map(|(p, style)| {
-                        let row = rows.get(p.id.as_str()).copied().unwrap_or_default();
-                        let outcome = match table.cell(row, "class") {
-                            "" => table.cell(row, "status").to_owned(),
-                            class => format!(
-                                "{class} at {:.1} ms",
-                                1e3 * table.number(row, "failure_time").unwrap_or(f64::NAN)
-                            ),
-                        };
-                        Series {
-                            label: format!("{}: {outcome}", p.label),
-                            points: self.kinetic_energy(p),
-                            style,
-                        }
-                    })
-                    .collect();
-                (name, series)
-            })
-            .collect();
-        let charts: Vec<LineChart> = data
+        let charts: Vec<LineChart> = chosen
             .iter()
             .map(|(name, series)| LineChart {
                 title: name,
@@ -994,12 +1053,11 @@ impl Sweep {
                 log_y: true,
             })
             .collect();
-        FigureGrid {
-            title: "Failure onset: kinetic energy either side of the stable edge",
-            panels: &charts,
-            columns: 2,
-        }
-        .write(stem)
+        let title = format!(
+            "Failure onset: kinetic energy either side of the stable edge (x: {}, y: {})",
+            self.axes[x].name, self.axes[y].name
+        );
+        FigureGrid { title: &title, panels: &charts, columns: 2 }.write(stem)
     }
 
     /// "name = label" of axis `k` at `point`.
@@ -1018,6 +1076,23 @@ impl Sweep {
             .filter_map(|r| Some((table.number(r, "time")?, table.number(r, "kinetic_energy")?)))
             .collect()
     }
+}
+
+/// "completed", or the failure class and time, of a point's row.
+fn outcome_text(table: &Table, rows: &HashMap<&str, &[String]>, point: &Point) -> String {
+    let row = rows.get(point.id.as_str()).copied().unwrap_or_default();
+    match table.cell(row, "class") {
+        "" => table.cell(row, "status").to_owned(),
+        class => {
+            format!("{class} at {}", milliseconds(table.number(row, "failure_time").unwrap_or(f64::NAN)))
+        }
+    }
+}
+
+/// A time in ms with two significant digits below 1 ms.
+fn milliseconds(t: f64) -> String {
+    let ms = 1e3 * t;
+    if ms < 1.0 { format!("{ms:.2} ms") } else { format!("{ms:.1} ms") }
 }
 
 /// The map category of a row and, for a failed run, the time it failed.

@@ -2,7 +2,7 @@
 //! charts, a bad point gets an "invalid" row, a resumed sweep skips finished points, and a bad
 //! sweep file exits with code 2 naming the field.
 
-use droplet::sweep::{Table, sweep};
+use droplet::sweep::{Sweep, Table, sweep};
 use std::path::Path;
 use std::process::Command;
 
@@ -111,4 +111,17 @@ fn bad_sweep_file_exits_with_code_two_naming_the_field() {
     let out = run(&file);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("axis"));
+}
+
+#[test]
+fn shipped_sweeps_load_and_every_point_is_a_valid_scene() {
+    for (name, points) in [("speed_vs_accuracy", 16), ("stability", 60)] {
+        let path = format!("{}/scenarios/sweeps/{name}.yaml", env!("CARGO_MANIFEST_DIR"));
+        assert!(std::fs::read_to_string(&path).unwrap().starts_with('#'), "{name} must open with a comment");
+        let loaded = Sweep::load(Path::new(&path), None).unwrap();
+        assert_eq!(loaded.points.len(), points, "{name}");
+        for p in &loaded.points {
+            loaded.scene(p).unwrap_or_else(|e| panic!("{name}: {}: {e:#}", p.label));
+        }
+    }
 }
