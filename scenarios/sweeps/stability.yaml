@@ -5,10 +5,12 @@
 # Reference: Eq. 24's factor 1/4 on h/c_s; the capillary limit 0.25 sqrt(rho h^3/(2 pi sigma))
 #   = 1.17e-5 s caps the step whatever the factor; README "Stability findings" (inviscid CSF
 #   clumps at 33 ms at c_s = 5 m/s and at 48 ms at 20 m/s; IIF needs c_s = 20 m/s).
-# Expected: the paper's 1/4 is stable everywhere CSF runs; larger factors fail at c_s = 20 m/s,
-#   where the acoustic limit binds, but not at 5 m/s, where the capillary cap holds the step;
-#   IIF fails the density limit at once below 20 m/s; inviscid CSF clumps.
-# Run time: about 10 min on 2 cores (`droplet sweep scenarios/sweeps/stability.yaml --jobs 2`).
+# Expected (measured, README "Where it breaks"): viscous CSF completes at the factor 1/4 at every
+#   c_s; larger factors fail at 10 and 20 m/s after a step count set by the factor (about 11,600
+#   steps at 0.35, 5,000 at 0.5, 1,000 at 1.0); at 5 m/s the capillary cap holds the step and all
+#   complete the 50 ms; inviscid CSF clumps at 29-35 ms; IIF fails the density limit within
+#   0.08 ms at 5 m/s, and completes only at 10 m/s (factors 0.25, 0.35) and 20 m/s (0.25).
+# Run time: 5 min on 2 cores (`droplet sweep scenarios/sweeps/stability.yaml --jobs 2`).
 base: ../oscillating_csf_1261.yaml
 set:
   run.end_time: 0.05        # s: past both known clumping times
