@@ -654,7 +654,7 @@ fn run_points(sweep: &Sweep, pending: &[&Point], jobs: usize, results: &Mutex<Re
         ProgressStyle::with_template("{bar:40} {pos}/{len} points [{elapsed_precise} < {eta_precise}] {msg}")
             .expect("valid template"),
     );
-    // Only when stderr is not a terminal, where the bars are hidden.
+    // Above the bars on a terminal; straight to stderr (a log) when the bars are hidden.
     let say = |line: String| {
         if multi.is_hidden() { eprintln!("{line}") } else { multi.suspend(|| eprintln!("{line}")) }
     };

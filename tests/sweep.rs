@@ -60,7 +60,9 @@ fn small_sweep_writes_one_row_per_point_and_both_charts() {
     assert_eq!(status(strong), "failed");
     assert!(!table.cell(strong, "failure_time").is_empty() && !table.cell(strong, "class").is_empty());
     assert!(out.join("points").join(table.cell(csf, "id")).join("timeseries.csv").exists());
+    assert_eq!(report.charts.len(), 3);
     for chart in ["accuracy_vs_cost", "stability_map", "failure_onset"] {
+        assert!(report.charts.contains(&out.join(chart)), "{chart}");
         assert_chart(&out.join(chart));
     }
 }
