@@ -9,3 +9,4 @@ pub mod output;
 pub mod report;
 pub mod run;
 pub mod scene;
+pub mod sweep;

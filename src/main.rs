@@ -62,6 +62,17 @@ enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Run a scene over a grid of overrides; one CSV row per point, resumable, and charts.
+    Sweep {
+        /// The sweep file (YAML).
+        sweep: PathBuf,
+        /// Points run at once, each on max(1, cores/K) threads.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Output directory (default: the sweep's output, else out/sweeps/<sweep name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Run the paper's cases for both models and write report.md with figures.
     Report {
         /// The reduced version: coarsest cases, shorter runs (a few minutes).
@@ -108,6 +119,11 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
             droplet::bench::bench(quick, &out)?;
             Ok(ExitCode::SUCCESS)
         }
+        Some(Command::Sweep { sweep, jobs, out }) => {
+            let r = droplet::sweep::sweep(&sweep, jobs, out.as_deref())?;
+            println!("{} points: {} run, {} already done; {}", r.points, r.ran, r.skipped, r.csv.display());
+            Ok(ExitCode::SUCCESS)
+        }
         Some(Command::Report { quick, out, force }) => {
             claim_directory(&out, force)?;
             droplet::report::report(quick, &out)?;
@@ -122,7 +138,7 @@ fn run_scene(scene: &Scene, out: &Path, force: bool) -> Result<ExitCode> {
     // and the outputs take only the rest of one step to write.
     ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed))
         .context("cannot install the Ctrl-C handler")?;
-    let summary = run::run_until(scene, out, &INTERRUPTED)?.summary;
+    let summary = run::run_until(scene, out, &INTERRUPTED, indicatif::ProgressBar::new(1000))?.summary;
     let code = if summary.completed() {
         ExitCode::SUCCESS
     } else if summary.interrupted() {

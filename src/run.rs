@@ -132,16 +132,17 @@ pub struct RunRecord {
 
 /// Runs `scene`, writing its outputs to `out`.
 pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
-    run_until(scene, out, &AtomicBool::new(false))
+    run_until(scene, out, &AtomicBool::new(false), ProgressBar::new(1000))
 }
 
 /// Files a run writes, besides `snapshot_t*.csv`.
 const RUN_FILES: [&str; 2] = ["timeseries.csv", "summary.json"];
 
 /// Runs `scene` until it ends or `stop` is set (checked before every step; a signal sets it),
-/// writing its outputs to `out`. The caller has agreed to replace what an earlier run left
-/// in `out`: its files are removed first, so that the directory never mixes two runs.
-pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool) -> Result<RunRecord> {
+/// writing its outputs to `out` and drawing its progress on `progress` (a sweep shows its
+/// parallel runs together). The caller has agreed to replace what an earlier run left in
+/// `out`: its files are removed first, so that the directory never mixes two runs.
+pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: ProgressBar) -> Result<RunRecord> {
     fs::create_dir_all(out).with_context(|| format!("cannot create output directory {}", out.display()))?;
     remove_earlier_run(out)?;
     let mut sim = build(scene);
@@ -161,7 +162,8 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool) -> Result<RunReco
     let done = |clock: SimClock| fraction(clock) >= 1.0 - 1e-12;
 
     // Drawn on stderr only when it is a terminal.
-    let progress = ProgressBar::new(1000).with_style(
+    progress.set_length(1000);
+    let progress = progress.with_style(
         ProgressStyle::with_template("{bar:40} {percent:>3}% {msg} [{elapsed_precise} < {eta_precise}]")
             .expect("valid template"),
     );

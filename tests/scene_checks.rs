@@ -227,6 +227,9 @@ fn set_overrides_go_through_the_same_checks_and_say_where_they_came_from() {
 fn every_shipped_scene_passes_the_checks() {
     for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios")).unwrap() {
         let path = entry.unwrap().path();
-        Scene::load(&path, &[]).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
+        // scenarios/sweeps holds sweep files, checked by the sweep tests.
+        if path.extension().is_some_and(|e| e == "yaml") {
+            Scene::load(&path, &[]).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
+        }
     }
 }
