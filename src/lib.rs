@@ -6,5 +6,6 @@ pub mod bench;
 pub mod figures;
 pub mod heap;
 pub mod report;
+pub mod rerun_log;
 pub mod run;
 pub mod scene;

@@ -4,7 +4,7 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 use droplet::run::{self, Summary};
-use droplet::scene::{DEFAULT_SCENE, Scene};
+use droplet::scene::{DEFAULT_SCENE, RerunSink, Scene};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -30,6 +30,13 @@ enum Command {
         /// Override a scene field, e.g. --set numerics.h_over_dx=1.2 (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
+        /// Save a Rerun recording of every sample to FILE.rrd (needs the `rerun` feature).
+        #[arg(long, value_name = "FILE.rrd", conflicts_with = "rerun_connect")]
+        rerun: Option<PathBuf>,
+        /// Stream every sample to a running Rerun viewer at ADDR, by default
+        /// rerun+http://127.0.0.1:9876/proxy (needs the `rerun` feature).
+        #[arg(long, value_name = "ADDR", num_args = 0..=1)]
+        rerun_connect: Option<Option<String>>,
     },
     /// Measure particle-steps per second by model, size and thread count.
     Bench {
@@ -68,8 +75,16 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
             let out = scene.output.directory.clone().unwrap_or_else(|| PathBuf::from("out/default"));
             run_scene(&scene, &out)
         }
-        Some(Command::Run { scene, out, overrides }) => {
-            let (parsed, _) = Scene::load(&scene, &overrides)?;
+        Some(Command::Run { scene, out, overrides, rerun, rerun_connect }) => {
+            let (mut parsed, _) = Scene::load(&scene, &overrides)?;
+            // The flags replace the scene's own output.rerun.
+            if let Some(sink) = rerun
+                .map(|path| RerunSink::Save { path })
+                .or(rerun_connect.map(|url| RerunSink::Connect { url }))
+            {
+                sink.check()?;
+                parsed.output.rerun = Some(sink);
+            }
             let stem = scene.file_stem().map_or_else(|| "scene".into(), |s| s.to_string_lossy().into_owned());
             let out = out
                 .or_else(|| parsed.output.directory.clone())

@@ -2,6 +2,7 @@
 //! timeseries.csv, snapshots and summary.json.
 
 use crate::analysis::{self, Peak, Sample, SettledSurface};
+use crate::rerun_log::Logger;
 use crate::scene::Scene;
 use anyhow::{Context, Result};
 use bevy_ecs::world::World;
@@ -132,6 +133,8 @@ pub struct RunRecord {
 
 /// Runs `scene`, writing its outputs to `out`.
 pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
+    // First, so that a missing feature or an unreachable sink fails before any output.
+    let mut logger = scene.output.rerun.as_ref().map(|sink| Logger::open(sink, scene)).transpose()?;
     fs::create_dir_all(out).with_context(|| format!("cannot create output directory {}", out.display()))?;
     let mut sim = build(scene);
     let particles = sim.world.query::<&Position>().iter(&sim.world).len();
@@ -162,6 +165,9 @@ pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
         if clock.time >= next_sample || finished {
             let s = sample(&mut sim);
             series.row(&s)?;
+            if let Some(logger) = &mut logger {
+                logger.frame(&sim)?;
+            }
             samples.push(s);
             progress.set_position((1000.0 * fraction(clock)) as u64);
             progress.set_message(format!("t = {:.4} s", clock.time));
@@ -188,6 +194,9 @@ pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
     let summary = summarise(scene, &sim, &samples, particles, wall, failure);
     let json = serde_json::to_string_pretty(&summary)?;
     fs::write(out.join("summary.json"), json + "\n").context("cannot write summary.json")?;
+    if let Some(logger) = logger {
+        logger.finish(&summary)?;
+    }
     Ok(RunRecord { summary, samples, snapshots: taken })
 }
 

@@ -73,11 +73,43 @@ pub struct Output {
     pub sample_interval: f64,
     /// Times (s) at which to write particle snapshots.
     pub snapshot_times: Vec<f64>,
+    /// Log every sample to Rerun (needs the `rerun` feature); `--rerun` and
+    /// `--rerun-connect` set it from the command line.
+    pub rerun: Option<RerunSink>,
 }
 
 impl Default for Output {
     fn default() -> Self {
-        Self { directory: None, sample_interval: 1.0e-4, snapshot_times: Vec::new() }
+        Self { directory: None, sample_interval: 1.0e-4, snapshot_times: Vec::new(), rerun: None }
+    }
+}
+
+/// Where the Rerun recording goes: `{sink: save, path: FILE.rrd}` or `{sink: connect}`
+/// (`url:` to name a viewer other than the default).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "sink", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RerunSink {
+    /// Save the recording to this `.rrd` file (relative to the working directory).
+    Save { path: PathBuf },
+    /// Stream to a running viewer at this gRPC URL; absent is the viewer's default,
+    /// `rerun+http://127.0.0.1:9876/proxy`.
+    Connect {
+        #[serde(default)]
+        url: Option<String>,
+    },
+}
+
+impl RerunSink {
+    /// Rejects a file the viewer would not recognise by its extension.
+    pub fn check(&self) -> Result<()> {
+        if let Self::Save { path } = self {
+            ensure!(
+                path.extension().is_some_and(|e| e == "rrd"),
+                "output.rerun.path = {} must name a .rrd file",
+                path.display()
+            );
+        }
+        Ok(())
     }
 }
 
@@ -165,6 +197,9 @@ impl Scene {
         for &t in &self.output.snapshot_times {
             non_negative("output.snapshot_times[..]", t)?;
         }
+        if let Some(sink) = &self.output.rerun {
+            sink.check()?;
+        }
         Ok(())
     }
 }
@@ -224,5 +259,24 @@ mod tests {
         assert!(format!("{err:#}").contains("fluid.density"), "{err:#}");
         let err = Scene::parse(DEFAULT_SCENE, &["fluid.colour=3".into()]).unwrap_err();
         assert!(format!("{err:#}").contains("colour"), "{err:#}");
+    }
+
+    #[test]
+    fn rerun_sink_reads_as_save_or_connect_and_wants_an_rrd_file() {
+        let save = |path: &str| Some(RerunSink::Save { path: path.into() });
+        let scene =
+            Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: save, path: out/a.rrd}".into()]).unwrap();
+        assert_eq!(scene.output.rerun, save("out/a.rrd"));
+        let text = DEFAULT_SCENE.replace("output:\n", "output:\n  rerun: {sink: save, path: out/b.rrd}\n");
+        assert_eq!(Scene::parse(&text, &[]).unwrap().output.rerun, save("out/b.rrd"));
+        let scene = Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: connect}".into()]).unwrap();
+        assert_eq!(scene.output.rerun, Some(RerunSink::Connect { url: None }));
+        let err =
+            Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: save, path: out/a.csv}".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains(".rrd"), "{err:#}");
+        let err = Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: stream}".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains("stream"), "{err:#}");
+        let err = Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: connect, port: 1}".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains("port"), "{err:#}");
     }
 }

@@ -1,0 +1,218 @@
+//! Rerun logging (the `rerun` feature): at every output sample the particles, the surface
+//! normals, the droplet outline and the scalar series go to a `.rrd` file or a running
+//! viewer, on a `sim_time` timeline (s) and a `step` sequence; the scene and the run's
+//! summary go as text documents. The logger only reads the simulation.
+//!
+//! Entity paths:
+//! - `droplet/particles`: points at radius Δs/2; surface particles coloured by kappa R
+//!   (viridis over [0.5, 1.5]), interior ones by rho/rho0 - 1 (blue through white to red
+//!   over ±1%), both fixed scales so that colours compare across frames and runs;
+//! - `droplet/normals`: the inward normals of the surface particles as arrows of length Δs;
+//! - `droplet/outline`: the surface particles ordered by angle about the centre of mass, closed;
+//! - `series/<name>`: r_x, r_y (m), kinetic_energy (J/m), max_density_deviation, dt (s),
+//!   surface_count;
+//! - `scene` (YAML of the scene as run) and `summary` (summary.json), static.
+
+#[cfg(feature = "rerun")]
+pub use with_sdk::Logger;
+#[cfg(not(feature = "rerun"))]
+pub use without_sdk::Logger;
+
+#[cfg(feature = "rerun")]
+mod with_sdk {
+    use crate::run::Summary;
+    use crate::scene::{RerunSink, Scene};
+    use anyhow::{Context, Result};
+    use droplet_systems::Simulation;
+    use droplet_systems::components::{Curvature, Density, Normal, Position, SurfaceFlag};
+    use glam::DVec2;
+    use plotters::style::colors::colormaps::ViridisRGB;
+    use rerun::{
+        Arrows2D, Color, LineStrips2D, Points2D, RecordingStream, Scalars, SeriesLines, TextDocument,
+    };
+    use std::time::Duration;
+
+    /// Range of kappa R (R the scene's radius) that the surface colours span; a circle is 1.
+    const KAPPA_R_SCALE: (f64, f64) = (0.5, 1.5);
+
+    /// Largest |rho/rho0 - 1| the interior colours tell apart (1%, beyond the paper's worst
+    /// 0.6%).
+    const DENSITY_DEVIATION_SCALE: f64 = 0.01;
+
+    const PARTICLES: &str = "droplet/particles";
+    const NORMALS: &str = "droplet/normals";
+    const OUTLINE: &str = "droplet/outline";
+    const SCENE: &str = "scene";
+    const SUMMARY: &str = "summary";
+    /// The scalar series, each under `series/`, with its unit for the plot legend.
+    const SERIES: [(&str, &str); 6] = [
+        ("r_x", "m"),
+        ("r_y", "m"),
+        ("kinetic_energy", "J/m"),
+        ("max_density_deviation", "1"),
+        ("dt", "s"),
+        ("surface_count", "particles"),
+    ];
+
+    /// Long enough for a viewer on this machine to take a whole run; a missing viewer fails
+    /// the flush instead of hanging the run.
+    const FLUSH_TIMEOUT: Duration = Duration::from_secs(60);
+
+    /// Logs one frame per output sample to a recording stream.
+    pub struct Logger {
+        rec: RecordingStream,
+        /// Where the data goes, for error messages.
+        target: String,
+        /// R (m), for kappa R.
+        radius: f64,
+        /// Δs (m): particle diameter and normal length.
+        spacing: f64,
+        /// rho0 (kg/m^3).
+        rest_density: f64,
+    }
+
+    impl Logger {
+        /// Opens the sink and logs the scene; nothing is written before this succeeds.
+        pub fn open(sink: &RerunSink, scene: &Scene) -> Result<Self> {
+            let builder = rerun::RecordingStreamBuilder::new("droplet");
+            let (rec, target) = match sink {
+                RerunSink::Save { path } => {
+                    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                        std::fs::create_dir_all(dir)
+                            .with_context(|| format!("cannot create directory {}", dir.display()))?;
+                    }
+                    let rec = builder
+                        .save(path)
+                        .with_context(|| format!("cannot create Rerun recording {}", path.display()))?;
+                    (rec, path.display().to_string())
+                }
+                RerunSink::Connect { url } => {
+                    let rec = match url {
+                        Some(url) => builder.connect_grpc_opts(url.clone()),
+                        None => builder.connect_grpc(),
+                    };
+                    let target = url.clone().unwrap_or_else(|| "the default Rerun viewer".into());
+                    (rec.with_context(|| format!("cannot stream to {target}"))?, target)
+                }
+            };
+            let text = serde_yaml::to_string(scene).context("cannot write the scene as YAML")?;
+            rec.log_static(SCENE, &TextDocument::new(text))?;
+            for (name, unit) in SERIES {
+                rec.log_static(
+                    format!("series/{name}"),
+                    &SeriesLines::new().with_names([format!("{name} ({unit})")]),
+                )?;
+            }
+            let g = &scene.geometry;
+            Ok(Self { rec, target, radius: g.radius, spacing: g.spacing, rest_density: scene.fluid.density })
+        }
+
+        /// Logs the state at the current sample (after the free surface was probed).
+        pub fn frame(&mut self, sim: &Simulation) -> Result<()> {
+            let clock = sim.clock();
+            let d = sim.diagnostics();
+            let world = &sim.world;
+            let mut query = world
+                .try_query::<(&Position, &Density, &SurfaceFlag, &Normal, &Curvature)>()
+                .context("the simulation holds no particles")?;
+            let mut points = Vec::new();
+            let mut colours = Vec::new();
+            let (mut origins, mut normals, mut outline) = (Vec::new(), Vec::new(), Vec::new());
+            for (x, rho, surface, n, kappa) in query.iter(world) {
+                points.push(f32x2(x.0));
+                if surface.0 {
+                    colours.push(kappa_colour(kappa.0 * self.radius));
+                    origins.push(f32x2(x.0));
+                    normals.push(f32x2(n.0 * self.spacing));
+                    let r = x.0 - d.centre;
+                    outline.push((r.y.atan2(r.x), f32x2(x.0)));
+                } else {
+                    colours.push(density_colour(rho.0 / self.rest_density - 1.0));
+                }
+            }
+            outline.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let mut strip: Vec<[f32; 2]> = outline.into_iter().map(|(_, p)| p).collect();
+            // Closed: the last segment joins the largest angle to the smallest.
+            if let Some(&first) = strip.first() {
+                strip.push(first);
+            }
+            let surface_count = normals.len();
+
+            let rec = &self.rec;
+            rec.set_duration_secs("sim_time", clock.time);
+            rec.set_time_sequence("step", i64::try_from(clock.step).context("step count beyond i64")?);
+            rec.log(
+                PARTICLES,
+                &Points2D::new(points).with_radii([(0.5 * self.spacing) as f32]).with_colors(colours),
+            )?;
+            rec.log(
+                NORMALS,
+                &Arrows2D::from_vectors(normals)
+                    .with_origins(origins)
+                    .with_colors([Color::from_rgb(230, 230, 230)]),
+            )?;
+            rec.log(OUTLINE, &LineStrips2D::new([strip]).with_colors([Color::from_rgb(255, 140, 0)]))?;
+            let values =
+                [d.r_x, d.r_y, d.kinetic_energy, d.max_density_error, clock.dt, surface_count as f64];
+            for ((name, _), value) in SERIES.iter().zip(values) {
+                rec.log(format!("series/{name}"), &Scalars::single(value))?;
+            }
+            Ok(())
+        }
+
+        /// Logs the summary and waits until everything has reached the file or the viewer.
+        pub fn finish(self, summary: &Summary) -> Result<()> {
+            let json = serde_json::to_string_pretty(summary)?;
+            self.rec.log_static(SUMMARY, &TextDocument::new(json))?;
+            self.rec
+                .flush_with_timeout(FLUSH_TIMEOUT)
+                .with_context(|| format!("the Rerun recording did not reach {}", self.target))
+        }
+    }
+
+    fn f32x2(v: DVec2) -> [f32; 2] {
+        [v.x as f32, v.y as f32]
+    }
+
+    /// Viridis over [`KAPPA_R_SCALE`], clamped.
+    fn kappa_colour(kappa_r: f64) -> Color {
+        let (lo, hi) = KAPPA_R_SCALE;
+        let c = ViridisRGB::get_color_normalized(kappa_r.clamp(lo, hi), lo, hi);
+        Color::from_rgb(c.0, c.1, c.2)
+    }
+
+    /// Blue (rho below rho0) through white to red (above), saturating at
+    /// ±[`DENSITY_DEVIATION_SCALE`].
+    fn density_colour(deviation: f64) -> Color {
+        let s = (deviation / DENSITY_DEVIATION_SCALE).clamp(-1.0, 1.0);
+        let fade = |c: u8| (255.0 - s.abs() * (255.0 - f64::from(c))).round() as u8;
+        let (r, g, b) = if s < 0.0 { (40, 90, 230) } else { (220, 40, 40) };
+        Color::from_rgb(fade(r), fade(g), fade(b))
+    }
+}
+
+/// Without the SDK: the logger cannot be made, and asking for one says how to get it.
+#[cfg(not(feature = "rerun"))]
+mod without_sdk {
+    use crate::run::Summary;
+    use crate::scene::{RerunSink, Scene};
+    use anyhow::Result;
+    use droplet_systems::Simulation;
+
+    /// Uninhabited: [`Logger::open`] always fails.
+    pub struct Logger(std::convert::Infallible);
+
+    impl Logger {
+        pub fn open(_: &RerunSink, _: &Scene) -> Result<Self> {
+            anyhow::bail!("built without the `rerun` feature; rebuild with `--features rerun`")
+        }
+
+        pub fn frame(&mut self, _: &Simulation) -> Result<()> {
+            match self.0 {}
+        }
+
+        pub fn finish(self, _: &Summary) -> Result<()> {
+            match self.0 {}
+        }
+    }
+}
