@@ -54,8 +54,8 @@ mod with_sdk {
         ("surface_count", "particles"),
     ];
 
-    /// Long enough for a viewer on this machine to take a whole run; a missing viewer fails
-    /// the flush instead of hanging the run.
+    /// Bounds the wait for the last data at the end of a run, so that a viewer that stopped
+    /// reading fails the run's end instead of hanging it.
     const FLUSH_TIMEOUT: Duration = Duration::from_secs(60);
 
     /// Logs one frame per output sample to a recording stream.
@@ -72,7 +72,7 @@ mod with_sdk {
     }
 
     impl Logger {
-        /// Opens the sink and logs the scene; nothing is written before this succeeds.
+        /// Opens the sink (creating the file's directory) and logs the scene.
         pub fn open(sink: &RerunSink, scene: &Scene) -> Result<Self> {
             let builder = rerun::RecordingStreamBuilder::new("droplet");
             let (rec, target) = match sink {
