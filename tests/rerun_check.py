@@ -46,7 +46,8 @@ def main(rrd, expected_path):
     # A local server on the loopback holds the file as a one-segment dataset.
     with rr.server.Server(host="127.0.0.1", datasets={"run": [rrd]}) as server:
         dataset = server.client().get_dataset("run")
-        table = dataset.reader(index="step").to_arrow_table()
+        # Row order is the reader's: put the frames in step order.
+        table = dataset.reader(index="step").to_arrow_table().sort_by("step")
         static = dataset.reader(index=None).to_arrow_table()
 
     entities = set()
