@@ -7,6 +7,7 @@ pub mod figures;
 pub mod heap;
 pub mod output;
 pub mod report;
+pub mod rerun_log;
 pub mod run;
 pub mod scene;
 pub mod sweep;

@@ -83,8 +83,9 @@ pub fn render_atomic(path: &Path, render: impl FnOnce(&Path) -> Result<()>) -> R
     file.commit()
 }
 
-/// Creates `dir` for new results. A directory that already holds files is refused unless
-/// `force`: yesterday's results are not replaced by accident.
+/// Checks that `dir` may take new results (the command creates it when it writes). A
+/// directory that already holds files is refused unless `force`: yesterday's results are not
+/// replaced by accident.
 pub fn claim_directory(dir: &Path, force: bool) -> Result<()> {
     if dir.exists() {
         if !dir.is_dir() {
@@ -98,7 +99,7 @@ pub fn claim_directory(dir: &Path, force: bool) -> Result<()> {
             );
         }
     }
-    fs::create_dir_all(dir).with_context(|| format!("cannot create output directory {}", dir.display()))
+    Ok(())
 }
 
 /// A progress line on stderr. Losing it (stderr closed) must not stop a long run.
@@ -149,6 +150,8 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let out = dir.path().join("run");
         claim_directory(&out, false).unwrap();
+        assert!(!out.exists(), "a check creates nothing");
+        fs::create_dir(&out).unwrap();
         claim_directory(&out, false).unwrap();
         write_atomic(&out.join("summary.json"), b"{}").unwrap();
         let err = format!("{:#}", claim_directory(&out, false).unwrap_err());

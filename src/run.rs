@@ -4,6 +4,7 @@
 
 use crate::analysis::{self, Peak, Sample, SettledSurface};
 use crate::output::{AtomicFile, write_atomic};
+use crate::rerun_log::Logger;
 use crate::scene::Scene;
 use anyhow::{Context, Result};
 use bevy_ecs::world::World;
@@ -143,6 +144,8 @@ const RUN_FILES: [&str; 2] = ["timeseries.csv", "summary.json"];
 /// parallel runs together). The caller has agreed to replace what an earlier run left in
 /// `out`: its files are removed first, so that the directory never mixes two runs.
 pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: ProgressBar) -> Result<RunRecord> {
+    // First, so that a missing feature or an unreachable sink fails before any output.
+    let mut logger = scene.output.rerun.as_ref().map(|sink| Logger::open(sink, scene)).transpose()?;
     fs::create_dir_all(out).with_context(|| format!("cannot create output directory {}", out.display()))?;
     remove_earlier_run(out)?;
     let mut sim = build(scene);
@@ -180,6 +183,9 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
         if clock.time >= next_sample || finished || interrupted {
             let s = sample(&mut sim);
             series.row(&s)?;
+            if let Some(logger) = &mut logger {
+                logger.frame(&sim)?;
+            }
             samples.push(s);
             progress.set_position((1000.0 * fraction(clock)) as u64);
             progress.set_message(format!("t = {:.4} s", clock.time));
@@ -206,6 +212,9 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
     let summary = summarise(scene, &sim, &samples, particles, wall, end);
     let json = serde_json::to_string_pretty(&summary)?;
     write_atomic(&out.join("summary.json"), (json + "\n").as_bytes())?;
+    if let Some(logger) = logger {
+        logger.finish(&summary)?;
+    }
     Ok(RunRecord { summary, samples, snapshots: taken })
 }
 

@@ -88,11 +88,47 @@ pub struct Output {
     pub sample_interval: f64,
     /// Times (s) at which to write particle snapshots.
     pub snapshot_times: Vec<f64>,
+    /// Log every sample to Rerun (needs the `rerun` feature); `--rerun` and
+    /// `--rerun-connect` set it from the command line.
+    pub rerun: Option<RerunSink>,
 }
 
 impl Default for Output {
     fn default() -> Self {
-        Self { directory: None, sample_interval: 1.0e-4, snapshot_times: Vec::new() }
+        Self { directory: None, sample_interval: 1.0e-4, snapshot_times: Vec::new(), rerun: None }
+    }
+}
+
+/// Where the Rerun recording goes: `{sink: save, path: FILE.rrd}` or `{sink: connect}`
+/// (`url:` to name a viewer other than the default).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "sink", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RerunSink {
+    /// Save the recording to this `.rrd` file (relative to the working directory).
+    Save { path: PathBuf },
+    /// Stream to a running viewer at this gRPC URL; absent is the viewer's default,
+    /// `rerun+http://127.0.0.1:9876/proxy`.
+    Connect {
+        #[serde(default)]
+        url: Option<String>,
+    },
+}
+
+impl RerunSink {
+    /// The file to save to, when it does not end in .rrd (the viewer goes by the extension).
+    fn bad_path(&self) -> Option<&Path> {
+        match self {
+            Self::Save { path } if path.extension().is_none_or(|e| e != "rrd") => Some(path),
+            _ => None,
+        }
+    }
+
+    /// Rejects a sink given on the command line as the scene check rejects one in a scene.
+    pub fn check(&self) -> Result<()> {
+        if let Some(path) = self.bad_path() {
+            anyhow::bail!("--rerun {}: must name a .rrd file", path.display());
+        }
+        Ok(())
     }
 }
 
@@ -258,6 +294,9 @@ impl Scene {
         c.number("output.sample_interval", self.output.sample_interval, Allowed::positive("s"))?;
         for (k, &t) in self.output.snapshot_times.iter().enumerate() {
             c.number(&format!("output.snapshot_times[{k}]"), t, Allowed::non_negative("s"))?;
+        }
+        if let Some(path) = self.output.rerun.as_ref().and_then(RerunSink::bad_path) {
+            return Err(c.value("output.rerun.path", path.display(), "a file name ending in .rrd"));
         }
         Ok(())
     }
@@ -645,5 +684,24 @@ mod tests {
         assert!(format!("{err:#}").contains("fluid.density"), "{err:#}");
         let err = Scene::parse(DEFAULT_SCENE, &["fluid.colour=3".into()]).unwrap_err();
         assert!(format!("{err:#}").contains("colour"), "{err:#}");
+    }
+
+    #[test]
+    fn rerun_sink_reads_as_save_or_connect_and_wants_an_rrd_file() {
+        let save = |path: &str| Some(RerunSink::Save { path: path.into() });
+        let scene =
+            Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: save, path: out/a.rrd}".into()]).unwrap();
+        assert_eq!(scene.output.rerun, save("out/a.rrd"));
+        let text = DEFAULT_SCENE.replace("output:\n", "output:\n  rerun: {sink: save, path: out/b.rrd}\n");
+        assert_eq!(Scene::parse(&text, &[]).unwrap().output.rerun, save("out/b.rrd"));
+        let scene = Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: connect}".into()]).unwrap();
+        assert_eq!(scene.output.rerun, Some(RerunSink::Connect { url: None }));
+        let err =
+            Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: save, path: out/a.csv}".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains(".rrd"), "{err:#}");
+        let err = Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: stream}".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains("stream"), "{err:#}");
+        let err = Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: connect, port: 1}".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains("port"), "{err:#}");
     }
 }
