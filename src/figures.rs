@@ -203,12 +203,6 @@ impl ParticleMaps<'_> {
         write_png_and_svg(self, stem)
     }
 
-    /// Panel grid as (rows, columns), at least one cell so an empty figure still has a layout.
-    fn grid(&self) -> (usize, usize) {
-        let columns = self.columns.clamp(1, self.panels.len().max(1));
-        (self.panels.len().div_ceil(columns).max(1), columns)
-    }
-
     /// Draws one panel with a square plotting area so that equal data spans get equal pixels.
     fn draw_panel<DB: DrawingBackend>(
         &self,
@@ -291,7 +285,7 @@ impl ParticleMaps<'_> {
 
 impl Figure for ParticleMaps<'_> {
     fn size(&self) -> (u32, u32) {
-        let (rows, columns) = self.grid();
+        let (rows, columns) = panel_grid(self.panels.len(), self.columns);
         let px = |n: usize, extra: u32| {
             u32::try_from(n).unwrap_or(u32::MAX).saturating_mul(PANEL_PX).saturating_add(extra)
         };
@@ -307,7 +301,9 @@ impl Figure for ParticleMaps<'_> {
         let body = root.titled(self.title, (FONT, TITLE_PX))?;
         let (width, _) = body.dim_in_pixel();
         let (grid, bar) = body.split_horizontally(width.saturating_sub(BAR_STRIP_PX));
-        for (area, panel) in grid.split_evenly(self.grid()).iter().zip(self.panels) {
+        for (area, panel) in
+            grid.split_evenly(panel_grid(self.panels.len(), self.columns)).iter().zip(self.panels)
+        {
             self.draw_panel(area, panel, &extent, centre, range)?;
         }
         self.draw_colour_bar(&bar, range)
@@ -470,6 +466,13 @@ pub struct CategoryMap<'a> {
     pub columns: usize,
 }
 
+/// Panel grid (rows, columns) for `panels` panels in at most `columns` columns; at least one
+/// cell, so an empty figure still has a layout.
+fn panel_grid(panels: usize, columns: usize) -> (usize, usize) {
+    let columns = columns.clamp(1, panels.max(1));
+    (panels.div_ceil(columns).max(1), columns)
+}
+
 /// Width of the legend strip right of a category map's panels.
 const LEGEND_STRIP_PX: u32 = 260;
 
@@ -477,11 +480,6 @@ impl CategoryMap<'_> {
     /// Writes `stem.png` and `stem.svg`.
     pub fn write(&self, stem: &Path) -> anyhow::Result<()> {
         write_png_and_svg(self, stem)
-    }
-
-    fn grid(&self) -> (usize, usize) {
-        let columns = self.columns.clamp(1, self.panels.len().max(1));
-        (self.panels.len().div_ceil(columns).max(1), columns)
     }
 
     fn draw_panel<DB: DrawingBackend>(
@@ -571,7 +569,7 @@ fn faded(colour: RGBColor, intensity: f64) -> RGBColor {
 
 impl Figure for CategoryMap<'_> {
     fn size(&self) -> (u32, u32) {
-        let (rows, columns) = self.grid();
+        let (rows, columns) = panel_grid(self.panels.len(), self.columns);
         let px = |n: usize, each: u32, extra: u32| {
             u32::try_from(n).unwrap_or(u32::MAX).saturating_mul(each).saturating_add(extra)
         };
@@ -585,7 +583,9 @@ impl Figure for CategoryMap<'_> {
         let body = root.titled(self.title, (FONT, TITLE_PX))?;
         let (width, _) = body.dim_in_pixel();
         let (grid, legend) = body.split_horizontally(width.saturating_sub(LEGEND_STRIP_PX));
-        for (area, panel) in grid.split_evenly(self.grid()).iter().zip(self.panels) {
+        for (area, panel) in
+            grid.split_evenly(panel_grid(self.panels.len(), self.columns)).iter().zip(self.panels)
+        {
             self.draw_panel(area, panel)?;
         }
         self.draw_legend(&legend)
@@ -605,16 +605,11 @@ impl<F: Figure> FigureGrid<'_, F> {
     pub fn write(&self, stem: &Path) -> anyhow::Result<()> {
         write_png_and_svg(self, stem)
     }
-
-    fn grid(&self) -> (usize, usize) {
-        let columns = self.columns.clamp(1, self.panels.len().max(1));
-        (self.panels.len().div_ceil(columns).max(1), columns)
-    }
 }
 
 impl<F: Figure> Figure for FigureGrid<'_, F> {
     fn size(&self) -> (u32, u32) {
-        let (rows, columns) = self.grid();
+        let (rows, columns) = panel_grid(self.panels.len(), self.columns);
         let (w, h) = self.panels.first().map_or(CHART_SIZE, F::size);
         let n = |k: usize| u32::try_from(k).unwrap_or(u32::MAX);
         (w.saturating_mul(n(columns)), h.saturating_mul(n(rows)).saturating_add(FIGURE_TITLE_PX))
@@ -625,7 +620,9 @@ impl<F: Figure> Figure for FigureGrid<'_, F> {
         root: &DrawingArea<DB, Shift>,
     ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
         let body = root.titled(self.title, (FONT, TITLE_PX))?;
-        for (area, panel) in body.split_evenly(self.grid()).iter().zip(self.panels) {
+        for (area, panel) in
+            body.split_evenly(panel_grid(self.panels.len(), self.columns)).iter().zip(self.panels)
+        {
             panel.draw(area)?;
         }
         Ok(())
