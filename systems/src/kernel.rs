@@ -62,7 +62,7 @@ impl Wendland2D {
     /// the Morris viscosity weight (Eq. 15).
     #[inline]
     pub fn dw_dr_over_r(&self, r: f64) -> f64 {
-        // Branch-free (zero from t = 0 beyond the support), so a loop over pairs vectorises.
+        // Branch-free (zero from t = 0 beyond the support), so a loop over pairs can vectorise.
         let t = (1.0 - r * self.inv_support).max(0.0);
         self.dw_norm * self.inv_support * t * t * t
     }

@@ -149,9 +149,10 @@ impl Neighbours {
                 let mut c = 0;
                 let mut nearest2 = f64::INFINITY;
                 for k in 0..candidates as usize {
-                    // Branch-free as in the search: the swap is undone in effect when the
-                    // pair is out of range, as the slot is overwritten by the next one. The
-                    // factor slot holds r^2 until the kernel pass below.
+                    // Branch-free as in the search: every candidate is swapped into slot c,
+                    // which advances only for a pair in range, so the row stays a permutation
+                    // of the candidates with the pairs first. Factor slots hold r^2 until the
+                    // kernel pass below.
                     let j = row[k];
                     let r2 = (x_i - x[j as usize].0).length_squared();
                     row[k] = row[c];
@@ -162,7 +163,7 @@ impl Neighbours {
                     c += usize::from(inside);
                 }
                 *count = c as u32;
-                // A pure map over the row: vectorised.
+                // A pure map over the row, free for the compiler to vectorise.
                 for f in &mut factors[..c] {
                     *f = kernel.dw_dr_over_r(f.sqrt());
                 }
