@@ -212,13 +212,11 @@ mod tests {
             assert_eq!(row.particles, 331);
             assert!(row.steps == MIN_STEPS && row.throughput() > 0.0);
             let stages: Vec<&str> = row.stage_ms.iter().map(|(s, _)| s.name()).collect();
-            for stage in
-                ["neighbour_grid", "continuity", "forces", "surface_tension", "integrate", "diagnostics"]
-            {
+            for stage in ["neighbour_grid", "interactions", "surface_tension", "integrate", "diagnostics"] {
                 assert!(stages.contains(&stage), "{model}: {stage} not timed in {stages:?}");
             }
-            // Only CSF needs the free surface every step.
-            assert_eq!(stages.contains(&"free_surface"), model == "csf");
+            // Only CSF needs the curvature every step.
+            assert_eq!(stages.contains(&"curvature"), model == "csf");
         }
     }
 

@@ -59,6 +59,11 @@ pub struct Normal(pub DVec2);
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct Curvature(pub f64);
 
+/// Distance to the nearest neighbour within the support (m), at the start of the step;
+/// infinite with none. The diagnostics take the smallest to detect clumping.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct NearestNeighbour(pub f64);
+
 /// Everything a particle is spawned with.
 #[derive(Bundle, Clone, Copy, Debug, Default)]
 pub struct ParticleBundle {
@@ -75,6 +80,7 @@ pub struct ParticleBundle {
     pub surface: SurfaceFlag,
     pub normal: Normal,
     pub curvature: Curvature,
+    pub nearest: NearestNeighbour,
 }
 
 impl ParticleBundle {
@@ -85,6 +91,7 @@ impl ParticleBundle {
             density: Density(rho),
             volume: Volume(m / rho),
             previous_density: PreviousDensity(rho),
+            nearest: NearestNeighbour(f64::INFINITY),
             ..Default::default()
         }
     }

@@ -53,6 +53,8 @@ struct SurfaceView<'a> {
     flag: &'a [SurfaceFlag],
     normal: &'a [Normal],
     neighbours: &'a Neighbours,
+    /// (3h)^2: the candidates beyond the support are not neighbours.
+    support2: f64,
 }
 
 /// Adds sigma kappa_i n_i l_i / m to the acceleration of every surface particle, with l_i
@@ -68,7 +70,8 @@ fn add_csf(
     else {
         return;
     };
-    let view = SurfaceView { x, rho, flag, normal, neighbours };
+    let support2 = disc.kernel.support() * disc.kernel.support();
+    let view = SurfaceView { x, rho, flag, normal, neighbours, support2 };
     let sigma_over_m = disc.fluid.surface_tension / disc.mass;
     acc.par_iter_mut().enumerate().for_each(|(i, out)| {
         if flag[i].0 {
@@ -97,11 +100,11 @@ fn surface_spacing(i: usize, s: &SurfaceView) -> f64 {
     let (mut ahead, mut behind) = ((f64::INFINITY, DVec2::ZERO), (f64::INFINITY, DVec2::ZERO));
     for &j in s.neighbours.of(i) {
         let j = j as usize;
-        if !flag[j].0 {
-            continue;
-        }
         let d = x[j].0 - x[i].0;
         let r2 = d.length_squared();
+        if !flag[j].0 || r2 >= s.support2 {
+            continue;
+        }
         let side = if d.dot(tangent) >= 0.0 { &mut ahead } else { &mut behind };
         if r2 < side.0 {
             *side = (r2, x[j].0);

@@ -1,9 +1,8 @@
 //! Per-step diagnostics and the failure checks of SPEC.md section 5, plus wall time per stage.
 
 use crate::SphSystems;
-use crate::components::{Density, Position, Velocity, single_table};
+use crate::components::{Density, NearestNeighbour, Position, Velocity, single_table};
 use crate::integrate::SimClock;
-use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
@@ -102,6 +101,7 @@ pub(crate) struct Partial {
     kinetic_energy: f64,
     max_density_error: f64,
     max_speed: f64,
+    nearest: f64,
     moment: DVec2,
     lo: DVec2,
     hi: DVec2,
@@ -111,14 +111,13 @@ pub(crate) struct Partial {
 
 /// Stage `Diagnostics`: refreshes [`Diagnostics`] and records the first failure.
 pub(crate) fn diagnose(
-    query: Query<(&Position, &Velocity, &Density)>,
+    query: Query<(&Position, &Velocity, &Density, &NearestNeighbour)>,
     disc: Res<Discretisation>,
-    neighbours: Res<Neighbours>,
     clock: Res<SimClock>,
     mut diag: ResMut<Diagnostics>,
     mut partials: Local<Vec<Partial>>,
 ) {
-    let Some((x, v, rho)) = single_table(query.contiguous_iter().expect("dense")) else {
+    let Some((x, v, rho, nearest)) = single_table(query.contiguous_iter().expect("dense")) else {
         return;
     };
     let (m, rho0) = (disc.mass, disc.fluid.density);
@@ -127,20 +126,22 @@ pub(crate) fn diagnose(
     x.par_chunks(CHUNK)
         .zip(v.par_chunks(CHUNK))
         .zip(rho.par_chunks(CHUNK))
+        .zip(nearest.par_chunks(CHUNK))
         .enumerate()
-        .map(|(c, ((x, v), rho))| {
+        .map(|(c, (((x, v), rho), nearest))| {
             let mut p = Partial {
                 momentum: DVec2::ZERO,
                 kinetic_energy: 0.0,
                 max_density_error: 0.0,
                 max_speed: 0.0,
+                nearest: f64::INFINITY,
                 moment: DVec2::ZERO,
                 lo: DVec2::splat(f64::INFINITY),
                 hi: DVec2::splat(f64::NEG_INFINITY),
                 non_finite: None,
                 escaped: None,
             };
-            for (k, ((x, v), rho)) in x.iter().zip(v).zip(rho).enumerate() {
+            for (k, (((x, v), rho), nearest)) in x.iter().zip(v).zip(rho).zip(nearest).enumerate() {
                 let particle = c * CHUNK + k;
                 if p.non_finite.is_none() {
                     p.non_finite = [
@@ -160,6 +161,7 @@ pub(crate) fn diagnose(
                 p.kinetic_energy += 0.5 * m * v.0.length_squared();
                 p.max_density_error = p.max_density_error.max((rho.0 / rho0 - 1.0).abs());
                 p.max_speed = p.max_speed.max(v.0.length());
+                p.nearest = p.nearest.min(nearest.0);
                 p.moment += m * x.0;
                 p.lo = p.lo.min(x.0);
                 p.hi = p.hi.max(x.0);
@@ -169,7 +171,7 @@ pub(crate) fn diagnose(
         .collect_into_vec(&mut partials);
     let mut d = Diagnostics {
         failure: diag.failure.take(),
-        min_pair_distance: neighbours.min_distance,
+        min_pair_distance: f64::INFINITY,
         mass: m * x.len() as f64,
         ..Default::default()
     };
@@ -180,6 +182,7 @@ pub(crate) fn diagnose(
         d.kinetic_energy += p.kinetic_energy;
         d.max_density_error = d.max_density_error.max(p.max_density_error);
         d.max_speed = d.max_speed.max(p.max_speed);
+        d.min_pair_distance = d.min_pair_distance.min(p.nearest);
         d.centre += p.moment;
         lo = lo.min(p.lo);
         hi = hi.max(p.hi);

@@ -36,10 +36,15 @@ pub fn iif_force(
     let nb = &*neighbours;
     let s_over_m = params.strength / disc.mass;
     let phase = 1.5 * PI / disc.kernel.support();
+    let support2 = disc.kernel.support() * disc.kernel.support();
     acc.par_iter_mut().enumerate().for_each(|(i, out)| {
         let mut sum = glam::DVec2::ZERO;
         for &j in nb.of(i) {
             let r_ij = x[i].0 - x[j as usize].0;
+            // The cosine does not vanish at the support: candidates beyond it are skipped.
+            if r_ij.length_squared() >= support2 {
+                continue;
+            }
             let r = r_ij.length();
             sum += (s_over_m * (phase * r).cos() / r) * r_ij;
         }

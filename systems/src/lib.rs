@@ -6,12 +6,11 @@
 //! The engine knows no file format, command line or viewer.
 
 pub mod components;
-pub mod continuity;
 pub mod csf;
 pub mod diagnostics;
-pub mod forces;
 pub mod iif;
 pub mod integrate;
+pub mod interactions;
 pub mod kernel;
 pub mod neighbours;
 pub mod packing;
@@ -19,7 +18,7 @@ pub mod params;
 pub mod surface;
 
 use bevy_ecs::prelude::*;
-use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, SingleThreadedExecutor};
+use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, ScheduleConfigs, SingleThreadedExecutor};
 use bevy_ecs::system::ScheduleSystem;
 use components::ParticleBundle;
 use csf::{CsfDelta, CsfSystems};
@@ -33,30 +32,28 @@ use params::{Discretisation, SurfaceTension};
 /// The stages of one step, in order. Each names what it reads and writes.
 #[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum SphSystems {
-    /// Reads Position; writes the [`Neighbours`] resource.
+    /// Reads Position; writes the [`Neighbours`] resource (searched again when stale).
     NeighbourGrid,
-    /// Reads Position, Velocity; writes DensityRate (Eq. 14).
-    Continuity,
-    /// Reads Position, Volume; writes PositionDivergence, SurfaceFlag, Normal, Curvature
-    /// (Eqs. 27-29).
-    FreeSurface,
-    /// Reads Position, Velocity, Density, Volume; writes PressureTerm, Acceleration (Eqs. 3, 15).
-    Forces,
+    /// Reads Position, Velocity, Density, Volume; writes PressureTerm, DensityRate,
+    /// Acceleration, NearestNeighbour and, for a model that needs the free surface,
+    /// PositionDivergence, SurfaceFlag, Normal (Eqs. 3, 14, 15, 27, 28), in one pair pass.
+    Interactions,
+    /// Reads Position, Volume, SurfaceFlag, Normal; writes Curvature (Eq. 29).
+    Curvature,
     /// Reads Position and the model's inputs; adds to Acceleration (Eq. 25 or 35).
     SurfaceTension,
     /// Reads Acceleration, DensityRate; writes Position, Velocity, Density and their
     /// previous values, Volume, and the [`SimClock`] (Eqs. 16-24).
     Integrate,
-    /// Reads Position, Velocity, Density; writes [`Diagnostics`].
+    /// Reads Position, Velocity, Density, NearestNeighbour; writes [`Diagnostics`].
     Diagnostics,
 }
 
 impl SphSystems {
-    pub const ALL: [SphSystems; 7] = [
+    pub const ALL: [SphSystems; 6] = [
         Self::NeighbourGrid,
-        Self::Continuity,
-        Self::FreeSurface,
-        Self::Forces,
+        Self::Interactions,
+        Self::Curvature,
         Self::SurfaceTension,
         Self::Integrate,
         Self::Diagnostics,
@@ -65,9 +62,8 @@ impl SphSystems {
     pub fn name(self) -> &'static str {
         match self {
             Self::NeighbourGrid => "neighbour_grid",
-            Self::Continuity => "continuity",
-            Self::FreeSurface => "free_surface",
-            Self::Forces => "forces",
+            Self::Interactions => "interactions",
+            Self::Curvature => "curvature",
             Self::SurfaceTension => "surface_tension",
             Self::Integrate => "integrate",
             Self::Diagnostics => "diagnostics",
@@ -96,15 +92,25 @@ fn add_stage<M>(
     schedule.add_systems((systems, lap(stage)).chain().in_set(stage));
 }
 
+/// The pair pass for a fluid with or without viscosity, with or without the free surface.
+fn interactions(viscous: bool, surface: bool) -> ScheduleConfigs<ScheduleSystem> {
+    let pass = match (viscous, surface) {
+        (false, false) => interactions::interactions::<false, false>.into_configs(),
+        (false, true) => interactions::interactions::<false, true>.into_configs(),
+        (true, false) => interactions::interactions::<true, false>.into_configs(),
+        (true, true) => interactions::interactions::<true, true>.into_configs(),
+    };
+    (interactions::equation_of_state, pass).chain()
+}
+
 /// The schedule of one step for `model`: only the systems its physics needs.
 pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
     let mut schedule = new_schedule();
     schedule.configure_sets(
         (
             SphSystems::NeighbourGrid,
-            SphSystems::Continuity,
-            SphSystems::FreeSurface,
-            SphSystems::Forces,
+            SphSystems::Interactions,
+            SphSystems::Curvature,
             SphSystems::SurfaceTension,
             SphSystems::Integrate,
             SphSystems::Diagnostics,
@@ -116,30 +122,14 @@ pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
         SphSystems::NeighbourGrid,
         (start_stage_clock, neighbours::build_neighbours).chain(),
     );
-    add_stage(&mut schedule, SphSystems::Continuity, continuity::continuity);
-    // Viscosity is compiled into the momentum pass only for a viscous fluid.
-    if viscous {
-        add_stage(
-            &mut schedule,
-            SphSystems::Forces,
-            (forces::equation_of_state, forces::momentum::<true>).chain(),
-        );
-    } else {
-        add_stage(
-            &mut schedule,
-            SphSystems::Forces,
-            (forces::equation_of_state, forces::momentum::<false>).chain(),
-        );
-    }
+    // Viscosity and the free surface are compiled into the pair pass only where needed.
+    let surface = matches!(model, SurfaceTension::Csf(_));
+    add_stage(&mut schedule, SphSystems::Interactions, interactions(viscous, surface));
     match model {
         SurfaceTension::None => {}
         SurfaceTension::Csf(params) => {
             schedule.configure_sets(CsfSystems.in_set(SphSystems::SurfaceTension));
-            add_stage(
-                &mut schedule,
-                SphSystems::FreeSurface,
-                (surface::detect_free_surface, surface::curvature).chain(),
-            );
+            add_stage(&mut schedule, SphSystems::Curvature, surface::curvature);
             let force = match params.delta {
                 CsfDelta::Literal => csf::csf_force_literal.in_set(CsfSystems),
                 CsfDelta::SurfaceSpacing => csf::csf_force_surface_spacing.in_set(CsfSystems),
@@ -157,16 +147,13 @@ pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
 }
 
 /// Measures the free surface (flags, normals, curvature) and refreshes the diagnostics at
-/// the current positions, for any model: the same systems a step runs, moving nothing.
+/// the current positions, for any model: the same systems a step runs, moving nothing. Its
+/// pair pass also sets DensityRate and the fluid part of Acceleration, which the next step
+/// computes again before it reads them.
 fn build_probe() -> Schedule {
     let mut schedule = new_schedule();
     schedule.add_systems(
-        (
-            neighbours::build_neighbours,
-            surface::detect_free_surface,
-            surface::curvature,
-            diagnostics::diagnose,
-        )
+        (neighbours::build_neighbours, interactions(false, true), surface::curvature, diagnostics::diagnose)
             .chain(),
     );
     schedule

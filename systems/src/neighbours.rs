@@ -1,12 +1,11 @@
 //! Neighbour lists from a cell-linked search (cell size = support 3h plus a skin) that is
-//! redone only when some particle has moved half the skin since the last search; every
-//! step selects from those candidates the pairs within the support.
+//! redone only when some particle has moved half the skin since the last search (Verlet
+//! lists): between searches the lists are read as they are, and every pair loop weighs
+//! each candidate by the kernel, which is zero beyond the support.
 //!
-//! Each particle's candidates are stored in a fixed-stride row, so the passes fill rows in
+//! Each particle's candidates are stored in a fixed-stride row, so the search fills rows in
 //! parallel with no locks. A row that would overflow grows the stride and the search is
-//! redone: no neighbour is ever dropped. Every step partitions each row in place, the pairs
-//! within the support first, and keeps beside each the kernel factor F_ij = (1/r) dW/dr,
-//! computed once per step for every pair loop that follows (grad_i W_ij = F_ij r_ij).
+//! redone: no neighbour is ever dropped.
 
 use crate::components::{Position, single_table};
 use crate::kernel::Wendland2D;
@@ -17,25 +16,22 @@ use rayon::prelude::*;
 
 /// Skin of the candidate lists, as a fraction of the support: a pair farther apart than
 /// (1 + SKIN) 3h at the search cannot come within 3h before a particle has moved SKIN 3h / 2.
-/// At 0.1 the search runs every few tens of steps and the selection reads 21% more pairs.
-const SKIN: f64 = 0.1;
+/// At 0.1 the search runs every few hundred steps and the pair loops read 21% more pairs.
+pub const SKIN: f64 = 0.1;
 
 /// Spare slots per row beyond the largest candidate count of the last search.
 const ROW_MARGIN: usize = 8;
 
-/// Neighbour lists of the current step: for particle i (its row in the particle table), every
-/// j != i with |x_i - x_j| < 3h, in a deterministic order.
+/// Neighbour candidates: for particle i (its row in the particle table), every j != i that
+/// was within (1 + SKIN) 3h at the last search, in a deterministic order. They include every
+/// j within the support 3h now; none is farther than (1 + 2 SKIN) 3h.
 #[derive(Resource, Debug, Default)]
 pub struct Neighbours {
     stride: usize,
     count: Vec<u32>,
-    factor: Vec<f64>,
-    /// Distance of the closest pair (m); infinite with fewer than two particles in range.
-    pub min_distance: f64,
+    candidates: Vec<u32>,
     /// Cell searches run so far.
     pub searches: u64,
-    candidate_count: Vec<u32>,
-    candidates: Vec<u32>,
     searched_at: Vec<DVec2>,
     cell_start: Vec<u32>,
     cell_items: Vec<u32>,
@@ -43,20 +39,14 @@ pub struct Neighbours {
 }
 
 impl Neighbours {
-    /// Neighbours j of particle i.
+    /// Neighbour candidates j of particle i.
     #[inline]
     pub fn of(&self, i: usize) -> &[u32] {
         &self.candidates[i * self.stride..i * self.stride + self.count[i] as usize]
     }
 
-    /// (j, F_ij) for every neighbour j of i, with F_ij = (1/r_ij) dW/dr (1/m^4).
-    #[inline]
-    pub fn pairs(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
-        let row = i * self.stride..i * self.stride + self.count[i] as usize;
-        self.candidates[row.clone()].iter().zip(&self.factor[row]).map(|(&j, &f)| (j as usize, f))
-    }
-
-    /// Brings the lists to positions `x` within the support of `kernel`.
+    /// Brings the candidates up to positions `x` for the support of `kernel`: searches again
+    /// if some particle has moved more than half the skin since the last search.
     pub fn rebuild(&mut self, x: &[Position], kernel: &Wendland2D) {
         let support = kernel.support();
         let skin = SKIN * support;
@@ -66,7 +56,6 @@ impl Neighbours {
         if stale {
             self.search(x, support + skin);
         }
-        self.select(x, kernel);
     }
 
     /// Cell search: every pair within `radius` becomes a candidate.
@@ -75,7 +64,7 @@ impl Neighbours {
         self.searches += 1;
         self.searched_at.clear();
         self.searched_at.extend(x.iter().map(|p| p.0));
-        self.candidate_count.resize(n, 0);
+        self.count.resize(n, 0);
         if n == 0 {
             return;
         }
@@ -92,7 +81,7 @@ impl Neighbours {
             let most = self
                 .candidates
                 .par_chunks_mut(stride)
-                .zip(self.candidate_count.par_iter_mut())
+                .zip(self.count.par_iter_mut())
                 .enumerate()
                 .map(|(i, (row, count))| {
                     let x_i = x[i].0;
@@ -127,50 +116,6 @@ impl Neighbours {
             }
             self.stride = fitted;
         }
-    }
-
-    /// Moves the candidates within the support to the front of their rows (in their order),
-    /// with their kernel factors.
-    fn select(&mut self, x: &[Position], kernel: &Wendland2D) {
-        let n = x.len();
-        let stride = self.stride.max(1);
-        self.count.resize(n, 0);
-        self.factor.resize(n * self.stride, 0.0);
-        let r2_max = kernel.support() * kernel.support();
-        let nearest2 = self
-            .candidates
-            .par_chunks_mut(stride)
-            .zip(self.factor.par_chunks_mut(stride))
-            .zip(self.count.par_iter_mut())
-            .zip(self.candidate_count.par_iter())
-            .enumerate()
-            .map(|(i, (((row, factors), count), &candidates))| {
-                let x_i = x[i].0;
-                let mut c = 0;
-                let mut nearest2 = f64::INFINITY;
-                for k in 0..candidates as usize {
-                    // Branch-free as in the search: every candidate is swapped into slot c,
-                    // which advances only for a pair in range, so the row stays a permutation
-                    // of the candidates with the pairs first. Factor slots hold r^2 until the
-                    // kernel pass below.
-                    let j = row[k];
-                    let r2 = (x_i - x[j as usize].0).length_squared();
-                    row[k] = row[c];
-                    row[c] = j;
-                    factors[c] = r2;
-                    let inside = r2 < r2_max;
-                    nearest2 = nearest2.min(if inside { r2 } else { f64::INFINITY });
-                    c += usize::from(inside);
-                }
-                *count = c as u32;
-                // A pure map over the row, free for the compiler to vectorise.
-                for f in &mut factors[..c] {
-                    *f = kernel.dw_dr_over_r(f.sqrt());
-                }
-                nearest2
-            })
-            .reduce(|| f64::INFINITY, f64::min);
-        self.min_distance = nearest2.sqrt();
     }
 }
 
@@ -280,23 +225,15 @@ mod tests {
         x.push(DVec2::new(3.0, 3.0));
         x.push(DVec2::new(6.0, 3.0));
         let kernel = Wendland2D::new(1.0);
-        let radius = kernel.support();
         let mut nb = Neighbours::default();
         nb.rebuild(&x.iter().map(|&p| Position(p)).collect::<Vec<_>>(), &kernel);
-        let expected = brute_force(&x, radius);
+        // Right after a search the candidates are exactly the pairs within the search radius.
+        let expected = brute_force(&x, (1.0 + SKIN) * kernel.support());
         for (i, exp) in expected.iter().enumerate() {
             let mut got = nb.of(i).to_vec();
             got.sort();
             assert_eq!(&got, exp, "particle {i}");
-            for (j, f) in nb.pairs(i) {
-                assert_eq!(f, kernel.dw_dr_over_r((x[i] - x[j]).length()), "factor of pair {i} {j}");
-            }
         }
-        let nearest = (0..x.len())
-            .flat_map(|i| (0..i).map(move |j| (i, j)))
-            .map(|(i, j)| (x[i] - x[j]).length())
-            .fold(f64::INFINITY, f64::min);
-        assert_eq!(nb.min_distance, nearest);
         assert_eq!(nb.searches, 1);
     }
 
@@ -306,17 +243,20 @@ mod tests {
         let mut x: Vec<DVec2> =
             (0..20).flat_map(|a| (0..20).map(move |b| DVec2::new(a as f64, b as f64))).collect();
         let mut nb = Neighbours::default();
+        // Every pair within the support is a candidate, and no candidate is farther than
+        // the search radius plus the two particles' allowed moves.
         let check = |nb: &Neighbours, x: &[DVec2]| {
-            for (i, exp) in brute_force(x, kernel.support()).iter().enumerate() {
-                let mut got = nb.of(i).to_vec();
-                got.sort();
-                assert_eq!(&got, exp, "particle {i}");
+            let farthest = (1.0 + 2.0 * SKIN) * kernel.support();
+            for (i, within) in brute_force(x, kernel.support()).iter().enumerate() {
+                let got = nb.of(i);
+                assert!(within.iter().all(|j| got.contains(j)), "particle {i}: {within:?} not in {got:?}");
+                assert!(got.iter().all(|&j| (x[i] - x[j as usize]).length() < farthest), "particle {i}");
             }
         };
         let positions = |x: &[DVec2]| x.iter().map(|&p| Position(p)).collect::<Vec<_>>();
         nb.rebuild(&positions(&x), &kernel);
         // Pairs at exactly 3 apart enter the support when two particles close in by 0.14
-        // (each less than half the skin, 0.15): no new search, yet the lists are exact.
+        // (each less than half the skin, 0.15): no new search, yet they are candidates.
         x[0].x += 0.07;
         x[60].x -= 0.07;
         nb.rebuild(&positions(&x), &kernel);

@@ -1,44 +1,33 @@
 //! Property test of the neighbour grid: for random clouds, with particles exactly on cell
-//! edges, pairs exactly one support apart, duplicates and far outliers, the lists hold the
-//! same pairs as a brute-force search, before and after the particles move.
+//! edges, pairs exactly one support apart, duplicates and far outliers, every pair within the
+//! support is among the candidates, before and after the particles move, and no candidate is
+//! farther than the search radius plus what the two particles may have moved since.
 
 use droplet_systems::components::Position;
 use droplet_systems::kernel::Wendland2D;
-use droplet_systems::neighbours::Neighbours;
+use droplet_systems::neighbours::{Neighbours, SKIN};
 use glam::DVec2;
 use proptest::prelude::*;
 
-/// Every j != i with |x_i - x_j| < 3h, and the nearest such pair.
-fn brute_force(x: &[DVec2], kernel: &Wendland2D) -> (Vec<Vec<u32>>, f64) {
-    let mut nearest = f64::INFINITY;
-    let lists = (0..x.len())
-        .map(|i| {
-            (0..x.len() as u32)
-                .filter(|&j| {
-                    let r = (x[i] - x[j as usize]).length();
-                    let hit = j as usize != i && r < kernel.support();
-                    if hit {
-                        nearest = nearest.min(r);
-                    }
-                    hit
-                })
-                .collect()
-        })
-        .collect();
-    (lists, nearest)
-}
-
 fn check(nb: &Neighbours, x: &[DVec2], kernel: &Wendland2D) -> Result<(), TestCaseError> {
-    let (expected, nearest) = brute_force(x, kernel);
-    for (i, exp) in expected.iter().enumerate() {
-        let mut got = nb.of(i).to_vec();
-        got.sort();
-        prop_assert_eq!(&got, exp, "neighbours of particle {} at {}", i, x[i]);
-        for (j, f) in nb.pairs(i) {
-            prop_assert_eq!(f, kernel.dw_dr_over_r((x[i] - x[j]).length()), "factor of pair {} {}", i, j);
+    let farthest = (1.0 + 2.0 * SKIN) * kernel.support();
+    for i in 0..x.len() {
+        let got = nb.of(i);
+        for j in 0..x.len() {
+            let r = (x[i] - x[j]).length();
+            if j != i && r < kernel.support() {
+                prop_assert!(got.contains(&(j as u32)), "pair {} {} at {} is not a candidate", i, j, r);
+            }
+        }
+        let mut sorted = got.to_vec();
+        sorted.sort();
+        sorted.dedup();
+        prop_assert_eq!(sorted.len(), got.len(), "particle {} has a candidate twice", i);
+        for &j in got {
+            prop_assert!(j as usize != i, "particle {} is its own candidate", i);
+            prop_assert!((x[i] - x[j as usize]).length() < farthest, "candidate {} of {} too far", j, i);
         }
     }
-    prop_assert_eq!(nb.min_distance, nearest);
     Ok(())
 }
 
@@ -94,7 +83,7 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
     #[test]
-    fn same_pairs_as_brute_force(c in cloud(), moves in prop::collection::vec((0.0f64..1.0, 0.0f64..std::f64::consts::TAU), 1..4)) {
+    fn candidates_hold_every_pair_within_the_support(c in cloud(), moves in prop::collection::vec((0.0f64..1.0, 0.0f64..std::f64::consts::TAU), 1..4)) {
         let kernel = Wendland2D::new(c.h);
         let mut x = c.x.clone();
         let mut nb = Neighbours::default();
@@ -118,8 +107,6 @@ fn empty_and_single_particle_clouds_have_no_pairs() {
     let kernel = Wendland2D::new(1.0);
     let mut nb = Neighbours::default();
     nb.rebuild(&[], &kernel);
-    assert_eq!(nb.min_distance, f64::INFINITY);
     nb.rebuild(&[Position(DVec2::new(3.0, -2.0))], &kernel);
     assert!(nb.of(0).is_empty());
-    assert_eq!(nb.min_distance, f64::INFINITY);
 }
