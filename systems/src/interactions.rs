@@ -8,6 +8,7 @@ use crate::components::{
     Acceleration, Density, DensityRate, NearestNeighbour, Normal, Position, PositionDivergence, PressureTerm,
     SurfaceFlag, Velocity, Volume, single_table,
 };
+use crate::kernel::Wendland2D;
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
@@ -25,6 +26,99 @@ pub fn equation_of_state(mut query: Query<(&Density, &mut PressureTerm)>, disc: 
         .for_each(|(t, rho)| t.0 = fluid.pressure(rho.0) / (rho.0 * rho.0));
 }
 
+/// Candidates are summed this many at a time, each lane into partial sums of its own, so
+/// that the compiler keeps the lanes side by side in vector registers (measured fastest of
+/// 2, 4 and 8). The lanes are added in a fixed order, so no sum depends on the thread count.
+const LANES: usize = 4;
+
+/// What the pair terms read.
+struct Inputs<'a> {
+    x: &'a [Position],
+    v: &'a [Velocity],
+    vol: &'a [Volume],
+    p: &'a [PressureTerm],
+    kernel: Wendland2D,
+    support2: f64,
+}
+
+/// r_ij, v_ij (a component per array), p_j/rho_j^2 and V_j of up to LANES candidates j of i.
+struct Lanes {
+    r_ij: [[f64; LANES]; 2],
+    v_ij: [[f64; LANES]; 2],
+    p_j: [f64; LANES],
+    vol_j: [f64; LANES],
+}
+
+impl Lanes {
+    /// A lane left over holds a pair beyond the support, at rest, with p_j = V_j = 0: its
+    /// kernel factor is zero, and so are all its terms.
+    #[inline(always)]
+    fn gather(i: usize, js: &[u32], inp: &Inputs) -> Self {
+        let mut lanes = Self {
+            r_ij: [[2.0 * inp.kernel.support(); LANES], [0.0; LANES]],
+            v_ij: [[0.0; LANES]; 2],
+            p_j: [0.0; LANES],
+            vol_j: [0.0; LANES],
+        };
+        let (x_i, v_i) = (inp.x[i].0, inp.v[i].0);
+        for (k, &j) in js.iter().enumerate() {
+            let j = j as usize;
+            let (r_ij, v_ij) = (x_i - inp.x[j].0, v_i - inp.v[j].0);
+            (lanes.r_ij[0][k], lanes.r_ij[1][k]) = (r_ij.x, r_ij.y);
+            (lanes.v_ij[0][k], lanes.v_ij[1][k]) = (v_ij.x, v_ij.y);
+            lanes.p_j[k] = inp.p[j].0;
+            lanes.vol_j[k] = inp.vol[j].0;
+        }
+        lanes
+    }
+}
+
+/// Per-lane partial sums of the pair terms, a vector component per array.
+struct LaneSums {
+    density_rate: [f64; LANES],
+    pressure: [[f64; LANES]; 2],
+    viscous: [[f64; LANES]; 2],
+    div_r: [f64; LANES],
+    grad_c: [[f64; LANES]; 2],
+    nearest2: [f64; LANES],
+}
+
+impl LaneSums {
+    /// Adds the terms of the pairs in `lanes`: straight-line code over arrays, with no
+    /// bounds check or branch, which the compiler turns into vector instructions.
+    #[inline(always)]
+    fn add<const VISCOUS: bool, const SURFACE: bool>(
+        &mut self,
+        p_i: f64,
+        lanes: &Lanes,
+        kernel: &Wendland2D,
+    ) {
+        let ([rx, ry], [vx, vy]) = (&lanes.r_ij, &lanes.v_ij);
+        for k in 0..LANES {
+            let r2 = rx[k] * rx[k] + ry[k] * ry[k];
+            // Zero beyond the support, so a candidate there adds nothing to any sum.
+            let f_ij = kernel.dw_dr_over_r(r2.sqrt());
+            let (gx, gy) = (f_ij * rx[k], f_ij * ry[k]);
+            self.nearest2[k] = if r2 < self.nearest2[k] { r2 } else { self.nearest2[k] };
+            self.density_rate[k] += vx[k] * gx + vy[k] * gy;
+            let f_p = f_ij * (p_i + lanes.p_j[k]);
+            self.pressure[0][k] -= f_p * rx[k];
+            self.pressure[1][k] -= f_p * ry[k];
+            if VISCOUS {
+                let f_v = f_ij * lanes.vol_j[k];
+                self.viscous[0][k] += f_v * vx[k];
+                self.viscous[1][k] += f_v * vy[k];
+            }
+            if SURFACE {
+                let v_j = lanes.vol_j[k];
+                self.div_r[k] -= v_j * (rx[k] * gx + ry[k] * gy);
+                self.grad_c[0][k] += v_j * gx;
+                self.grad_c[1][k] += v_j * gy;
+            }
+        }
+    }
+}
+
 /// The sums of one particle over its neighbours.
 struct PairSums {
     /// sum_j (v_i - v_j) . grad_i W_ij (Eq. 14, without m).
@@ -37,8 +131,36 @@ struct PairSums {
     div_r: f64,
     /// sum_j V_j grad_i W_ij, the colour gradient (Eq. 28).
     grad_c: DVec2,
-    /// Smallest r_ij^2 within the support; infinite with none.
-    nearest2: f64,
+    /// Distance to the nearest neighbour within the support; infinite with none.
+    nearest: f64,
+}
+
+/// The sums of particle i over its neighbour candidates `row`.
+#[inline(always)]
+fn pair_sums<const VISCOUS: bool, const SURFACE: bool>(i: usize, row: &[u32], inp: &Inputs) -> PairSums {
+    let mut lanes = LaneSums {
+        density_rate: [0.0; LANES],
+        pressure: [[0.0; LANES]; 2],
+        viscous: [[0.0; LANES]; 2],
+        div_r: [0.0; LANES],
+        grad_c: [[0.0; LANES]; 2],
+        nearest2: [inp.support2; LANES],
+    };
+    let p_i = inp.p[i].0;
+    for js in row.chunks(LANES) {
+        lanes.add::<VISCOUS, SURFACE>(p_i, &Lanes::gather(i, js, inp), &inp.kernel);
+    }
+    let total = |a: &[f64; LANES]| (a[0] + a[1]) + (a[2] + a[3]);
+    let vector = |[x, y]: &[[f64; LANES]; 2]| DVec2::new(total(x), total(y));
+    let nearest2 = lanes.nearest2.into_iter().fold(inp.support2, f64::min);
+    PairSums {
+        density_rate: total(&lanes.density_rate),
+        pressure: vector(&lanes.pressure),
+        viscous: vector(&lanes.viscous),
+        div_r: total(&lanes.div_r),
+        grad_c: vector(&lanes.grad_c),
+        nearest: if nearest2 < inp.support2 { nearest2.sqrt() } else { f64::INFINITY },
+    }
 }
 
 type PassQuery<'w, 's> = Query<
@@ -75,40 +197,10 @@ pub fn interactions<const VISCOUS: bool, const SURFACE: bool>(
     else {
         return;
     };
-    let (nb, kernel) = (&*neighbours, &disc.kernel);
-    let support2 = kernel.support() * kernel.support();
-    let sums = |i: usize| {
-        let (x_i, v_i, p_i) = (x[i].0, v[i].0, p[i].0);
-        let mut s = PairSums {
-            density_rate: 0.0,
-            pressure: DVec2::ZERO,
-            viscous: DVec2::ZERO,
-            div_r: 0.0,
-            grad_c: DVec2::ZERO,
-            nearest2: f64::INFINITY,
-        };
-        for &j in nb.of(i) {
-            let j = j as usize;
-            let r_ij = x_i - x[j].0;
-            let r2 = r_ij.length_squared();
-            // Zero beyond the support, so a candidate there adds nothing to any sum.
-            let f_ij = kernel.dw_dr_over_r(r2.sqrt());
-            let grad_w_ij = f_ij * r_ij;
-            let v_ij = v_i - v[j].0;
-            s.nearest2 = s.nearest2.min(if r2 < support2 { r2 } else { f64::INFINITY });
-            s.density_rate += v_ij.dot(grad_w_ij);
-            s.pressure -= (f_ij * (p_i + p[j].0)) * r_ij;
-            if VISCOUS {
-                s.viscous += (f_ij * vol[j].0) * v_ij;
-            }
-            if SURFACE {
-                let v_j = vol[j].0;
-                s.div_r -= v_j * r_ij.dot(grad_w_ij);
-                s.grad_c += v_j * grad_w_ij;
-            }
-        }
-        s
-    };
+    let nb = &*neighbours;
+    let kernel = disc.kernel;
+    let inp = Inputs { x, v, vol, p, kernel, support2: kernel.support() * kernel.support() };
+    let sums = |i: usize| pair_sums::<VISCOUS, SURFACE>(i, nb.of(i), &inp);
     let (m, two_mu) = (disc.mass, 2.0 * disc.fluid.viscosity);
     let write = |i: usize,
                  s: &PairSums,
@@ -117,7 +209,7 @@ pub fn interactions<const VISCOUS: bool, const SURFACE: bool>(
                  nearest: &mut NearestNeighbour| {
         rate.0 = m * s.density_rate;
         acc.0 = m * s.pressure + (two_mu / rho[i].0) * s.viscous;
-        nearest.0 = s.nearest2.sqrt();
+        nearest.0 = s.nearest;
     };
     let fluid = rate.par_iter_mut().zip(acc.par_iter_mut()).zip(nearest.par_iter_mut());
     if SURFACE {
