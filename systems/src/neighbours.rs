@@ -16,8 +16,9 @@ use rayon::prelude::*;
 
 /// Skin of the candidate lists, as a fraction of the support: a pair farther apart than
 /// (1 + SKIN) 3h at the search cannot come within 3h before a particle has moved SKIN 3h / 2.
-/// At 0.1 the search runs every few hundred steps and the pair loops read 21% more pairs.
-pub const SKIN: f64 = 0.1;
+/// At 0.05 the pair loops read 10% more pairs than lie in the support, and the oscillating
+/// droplet searches every ~125 steps; 0.03, 0.07 and 0.1 measured slower.
+pub const SKIN: f64 = 0.05;
 
 /// Spare slots per row beyond the largest candidate count of the last search.
 const ROW_MARGIN: usize = 8;
@@ -255,14 +256,15 @@ mod tests {
         };
         let positions = |x: &[DVec2]| x.iter().map(|&p| Position(p)).collect::<Vec<_>>();
         nb.rebuild(&positions(&x), &kernel);
-        // Pairs at exactly 3 apart enter the support when two particles close in by 0.14
-        // (each less than half the skin, 0.15): no new search, yet they are candidates.
-        x[0].x += 0.07;
-        x[60].x -= 0.07;
+        // Pairs exactly one support apart enter it when two particles close in, each by a
+        // little less than half the skin: no new search, yet they are candidates.
+        let step = 0.45 * SKIN * kernel.support();
+        x[0].x += step;
+        x[60].x -= step;
         nb.rebuild(&positions(&x), &kernel);
         check(&nb, &x);
         assert_eq!(nb.searches, 1);
-        x[5].y += 0.2;
+        x[5].y += 0.6 * SKIN * kernel.support();
         nb.rebuild(&positions(&x), &kernel);
         check(&nb, &x);
         assert_eq!(nb.searches, 2);

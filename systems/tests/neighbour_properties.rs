@@ -57,8 +57,8 @@ fn cloud() -> impl Strategy<Value = Cloud> {
     )
         .prop_map(|(h, size, random, edges, at_support, outliers, duplicates)| {
             let support = 3.0 * h;
-            // The search cell is the support plus a 10% skin, as the grid builds it.
-            let cell = support + 0.1 * support;
+            // The search cell is the support plus the skin, as the grid builds it.
+            let cell = support + SKIN * support;
             let side = size * support;
             let mut x = vec![DVec2::ZERO];
             x.extend(random.iter().map(|&(a, b)| side * DVec2::new(a, b)));
