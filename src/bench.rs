@@ -64,33 +64,65 @@ fn scene(model: &str, target: usize) -> Result<Scene> {
     Scene::parse(DEFAULT_SCENE, &overrides)
 }
 
-/// Times `work` particle-steps (at least MIN_STEPS steps) of `model` at about `target` particles.
-fn measure(model: &'static str, target: usize, threads: usize, work: usize) -> Result<Row> {
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("thread pool")?;
+/// Timed repetitions per size, alternating the thread counts. This machine's speed drifts by
+/// tens of percent within minutes, so each thread count keeps its fastest repetition: the
+/// one least slowed by whatever else the host ran.
+const REPEATS: usize = 5;
+
+/// Times `model` at about `target` particles on each of `threads`: one simulation per thread
+/// count, stepped in turn for REPEATS repetitions of `work / REPEATS` particle-steps (at
+/// least MIN_STEPS steps); a row per thread count from its fastest repetition.
+fn measure(model: &'static str, target: usize, threads: &[usize], work: usize) -> Result<Vec<Row>> {
     let scene = scene(model, target)?;
-    pool.install(|| {
-        heap::reset_peak();
-        let mut sim = build(&scene);
-        let particles = sim.world.query::<&Position>().iter(&sim.world).count();
-        for _ in 0..WARMUP_STEPS {
-            sim.step();
+    let pools = threads
+        .iter()
+        .map(|&t| rayon::ThreadPoolBuilder::new().num_threads(t).build().context("thread pool"))
+        .collect::<Result<Vec<_>>>()?;
+    // No step allocates, so the peak with one simulation built and stepped is its footprint.
+    heap::reset_peak();
+    let mut peak_heap = 0;
+    let mut sims = Vec::new();
+    for pool in &pools {
+        sims.push(pool.install(|| {
+            let mut sim = build(&scene);
+            for _ in 0..WARMUP_STEPS {
+                sim.step();
+            }
+            sim
+        }));
+        if peak_heap == 0 {
+            peak_heap = heap::peak();
         }
-        let before = sim.timings().total;
-        let steps = (work / particles.max(1)).max(MIN_STEPS);
-        let started = Instant::now();
-        for _ in 0..steps {
-            sim.step();
+    }
+    let particles = sims[0].world.query::<&Position>().iter(&sims[0].world).count();
+    let steps = (work / REPEATS / particles.max(1)).max(MIN_STEPS);
+    let mut best: Vec<Option<Row>> = threads.iter().map(|_| None).collect();
+    for _ in 0..REPEATS {
+        for ((pool, sim), (best, &threads)) in pools.iter().zip(&mut sims).zip(best.iter_mut().zip(threads)) {
+            let before = sim.timings().total;
+            let started = Instant::now();
+            pool.install(|| {
+                for _ in 0..steps {
+                    sim.step();
+                }
+            });
+            let wall = started.elapsed().as_secs_f64();
+            anyhow::ensure!(
+                sim.diagnostics().failure.is_none(),
+                "{model} N = {particles} failed while timed"
+            );
+            let after = sim.timings().total;
+            let stage_ms = SphSystems::ALL
+                .into_iter()
+                .map(|s| (s, 1e3 * (after[s as usize] - before[s as usize]).as_secs_f64() / steps as f64))
+                .filter(|(_, ms)| *ms > 0.0)
+                .collect();
+            if best.as_ref().is_none_or(|b| wall < b.wall) {
+                *best = Some(Row { model, threads, particles, steps, wall, peak_heap, stage_ms });
+            }
         }
-        let wall = started.elapsed().as_secs_f64();
-        anyhow::ensure!(sim.diagnostics().failure.is_none(), "{model} N = {particles} failed while timed");
-        let after = sim.timings().total;
-        let stage_ms = SphSystems::ALL
-            .into_iter()
-            .map(|s| (s, 1e3 * (after[s as usize] - before[s as usize]).as_secs_f64() / steps as f64))
-            .filter(|(_, ms)| *ms > 0.0)
-            .collect();
-        Ok(Row { model, threads, particles, steps, wall, peak_heap: heap::peak(), stage_ms })
-    })
+    }
+    Ok(best.into_iter().flatten().collect())
 }
 
 /// Runs the benchmark and writes bench.csv and the charts into `out`.
@@ -109,8 +141,7 @@ pub fn bench(quick: bool, out: &Path) -> Result<()> {
     )?;
     for model in ["csf", "iif"] {
         for &target in sizes {
-            for &t in &threads {
-                let row = measure(model, target, t, PARTICLE_STEPS)?;
+            for row in measure(model, target, &threads, PARTICLE_STEPS)? {
                 let stages: Vec<String> =
                     row.stage_ms.iter().map(|(s, ms)| format!("{} {ms:.3}", s.name())).collect();
                 writeln!(
@@ -208,7 +239,9 @@ mod tests {
     #[test]
     fn a_measurement_times_every_stage_of_both_models() {
         for model in ["csf", "iif"] {
-            let row = measure(model, 331, 1, 0).unwrap();
+            let rows = measure(model, 331, &[1, 2], 0).unwrap();
+            assert_eq!(rows.iter().map(|r| r.threads).collect::<Vec<_>>(), [1, 2]);
+            let row = &rows[0];
             assert_eq!(row.particles, 331);
             assert!(row.steps == MIN_STEPS && row.throughput() > 0.0);
             let stages: Vec<&str> = row.stage_ms.iter().map(|(s, _)| s.name()).collect();

@@ -3,9 +3,11 @@
 //! attractive between h and 3h; the acceleration of i is sum_j F_ij / m_i.
 
 use crate::components::{Acceleration, Position, single_table};
+use crate::lanes::{self, LANES, total};
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
+use glam::DVec2;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -23,7 +25,7 @@ pub struct IifParams {
 #[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct IifSystems;
 
-/// Adds sum_j F_ij / m to every particle's acceleration (Eq. 35).
+/// Adds sum_j F_ij / m to every particle's acceleration (Eq. 35), over candidates in lanes.
 pub fn iif_force(
     mut query: Query<(&Position, &mut Acceleration)>,
     neighbours: Res<Neighbours>,
@@ -35,19 +37,41 @@ pub fn iif_force(
     };
     let nb = &*neighbours;
     let s_over_m = params.strength / disc.mass;
-    let phase = 1.5 * PI / disc.kernel.support();
-    let support2 = disc.kernel.support() * disc.kernel.support();
+    let support = disc.kernel.support();
+    let phase = 1.5 * PI / support;
     acc.par_iter_mut().enumerate().for_each(|(i, out)| {
-        let mut sum = glam::DVec2::ZERO;
-        for &j in nb.of(i) {
-            let r_ij = x[i].0 - x[j as usize].0;
-            // The cosine does not vanish at the support: candidates beyond it are skipped.
-            if r_ij.length_squared() >= support2 {
-                continue;
+        let mut sum = [[0.0; LANES]; 2];
+        for js in nb.of(i).chunks(LANES) {
+            // A lane left over holds a pair beyond the support (within the cosine's 2 pi).
+            let mut r_ij = [[1.2 * support; LANES], [0.0; LANES]];
+            for (k, &j) in js.iter().enumerate() {
+                let d = x[i].0 - x[j as usize].0;
+                (r_ij[0][k], r_ij[1][k]) = (d.x, d.y);
             }
-            let r = r_ij.length();
-            sum += (s_over_m * (phase * r).cos() / r) * r_ij;
+            pair_forces(&mut sum, &r_ij, support, phase, s_over_m);
         }
-        out.0 += sum;
+        out.0 += DVec2::new(total(&sum[0]), total(&sum[1]));
     });
+}
+
+/// Adds F_ij / m of the pairs r_ij to the lane sums: straight-line code over arrays, which
+/// the compiler turns into vector instructions (see [`crate::lanes`]). Out of line because,
+/// inlined into the loop over candidates, it was left scalar (measured 12% slower).
+#[inline(never)]
+fn pair_forces(
+    sum: &mut [[f64; LANES]; 2],
+    r_ij: &[[f64; LANES]; 2],
+    support: f64,
+    phase: f64,
+    s_over_m: f64,
+) {
+    let [rx, ry] = r_ij;
+    for k in 0..LANES {
+        let r = (rx[k] * rx[k] + ry[k] * ry[k]).sqrt();
+        let f = s_over_m * lanes::cos(phase * r) / r;
+        // The cosine does not vanish at the support: beyond it a pair adds nothing.
+        let f = if r < support { f } else { 0.0 };
+        sum[0][k] += f * rx[k];
+        sum[1][k] += f * ry[k];
+    }
 }

@@ -2,13 +2,15 @@
 //! particle's candidates sums them all: continuity (Eq. 14), the pressure gradient and, for a
 //! viscous fluid, the Morris viscosity of the momentum equation (Eq. 15), and, when the model
 //! needs the free surface, its detection and normals (Eqs. 27, 28). The equation of state
-//! (Eq. 3) runs first and gives p/rho^2 per particle.
+//! (Eq. 3) runs first and gives p/rho^2 per particle. The loop takes the candidates in lanes
+//! (see [`crate::lanes`]).
 
 use crate::components::{
     Acceleration, Density, DensityRate, NearestNeighbour, Normal, Position, PositionDivergence, PressureTerm,
     SurfaceFlag, Velocity, Volume, single_table,
 };
 use crate::kernel::Wendland2D;
+use crate::lanes::{LANES, total};
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
@@ -25,11 +27,6 @@ pub fn equation_of_state(mut query: Query<(&Density, &mut PressureTerm)>, disc: 
         .zip(rho.par_iter())
         .for_each(|(t, rho)| t.0 = fluid.pressure(rho.0) / (rho.0 * rho.0));
 }
-
-/// Candidates are summed this many at a time, each lane into partial sums of its own, so
-/// that the compiler keeps the lanes side by side in vector registers (measured fastest of
-/// 2, 4 and 8). The lanes are added in a fixed order, so no sum depends on the thread count.
-const LANES: usize = 4;
 
 /// What the pair terms read.
 struct Inputs<'a> {
@@ -150,7 +147,6 @@ fn pair_sums<const VISCOUS: bool, const SURFACE: bool>(i: usize, row: &[u32], in
     for js in row.chunks(LANES) {
         lanes.add::<VISCOUS, SURFACE>(p_i, &Lanes::gather(i, js, inp), &inp.kernel);
     }
-    let total = |a: &[f64; LANES]| (a[0] + a[1]) + (a[2] + a[3]);
     let vector = |[x, y]: &[[f64; LANES]; 2]| DVec2::new(total(x), total(y));
     let nearest2 = lanes.nearest2.into_iter().fold(inp.support2, f64::min);
     PairSums {

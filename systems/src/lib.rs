@@ -12,6 +12,7 @@ pub mod iif;
 pub mod integrate;
 pub mod interactions;
 pub mod kernel;
+pub mod lanes;
 pub mod neighbours;
 pub mod packing;
 pub mod params;
