@@ -90,7 +90,7 @@ fn measure(model: &'static str, target: usize, threads: &[usize], work: usize) -
             }
             sim
         }));
-        if peak_heap == 0 {
+        if sims.len() == 1 {
             peak_heap = heap::peak();
         }
     }
