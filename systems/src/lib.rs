@@ -160,11 +160,14 @@ fn build_probe() -> Schedule {
     schedule
 }
 
-/// A world of particles with its step and probe schedules.
+/// A world of particles with its step, probe and sample schedules.
 pub struct Simulation {
     pub world: World,
     step: Schedule,
     probe: Schedule,
+    /// The application's systems that observe the particles at sample times (a logger, say):
+    /// the engine runs them and knows nothing of what they do.
+    sample: Schedule,
 }
 
 impl Simulation {
@@ -187,7 +190,7 @@ impl Simulation {
         if let SurfaceTension::Iif(p) = model {
             world.insert_resource(p.clone());
         }
-        Self { world, step: build_schedule(model, viscous), probe: build_probe() }
+        Self { world, step: build_schedule(model, viscous), probe: build_probe(), sample: new_schedule() }
     }
 
     /// Advances one time step.
@@ -201,6 +204,19 @@ impl Simulation {
     /// Refreshes SurfaceFlag, Normal, Curvature and the diagnostics at the current positions.
     pub fn probe_surface(&mut self) {
         let (schedule, world) = (&mut self.probe, &mut self.world);
+        rayon::scope(|_| schedule.run(world));
+    }
+
+    /// Adds systems to the sample schedule, which [`Simulation::sample`] runs after the probe.
+    pub fn add_sample_systems<M>(&mut self, systems: impl IntoScheduleConfigs<ScheduleSystem, M>) {
+        self.sample.add_systems(systems);
+    }
+
+    /// Refreshes the free surface and the diagnostics (as [`Simulation::probe_surface`]), then
+    /// runs the sample systems on that state.
+    pub fn sample(&mut self) {
+        self.probe_surface();
+        let (schedule, world) = (&mut self.sample, &mut self.world);
         rayon::scope(|_| schedule.run(world));
     }
 
@@ -218,5 +234,42 @@ impl Simulation {
 
     pub fn timings(&self) -> &StageTimings {
         self.world.resource::<StageTimings>()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::components::Curvature;
+    use crate::params::{Fluid, Layout, Numerics};
+
+    #[derive(Resource, Default)]
+    struct Seen(Vec<(u64, usize)>);
+
+    /// The sample schedule runs after the probe, on the probed state, and only when asked.
+    #[test]
+    fn sample_systems_see_the_probed_surface() {
+        let fluid = Fluid { density: 1000.0, viscosity: 0.0, surface_tension: 0.07, sound_speed: 5.0 };
+        let spacing = 1e-4;
+        let x = packing::ring_packing(5.0 * spacing, 6);
+        let layout = Layout {
+            spacing,
+            area_per_particle: std::f64::consts::PI * (5.5 * spacing).powi(2) / x.len() as f64,
+            radius: 5.0 * spacing,
+            initial_pressure: 0.0,
+        };
+        let disc = Discretisation::new(fluid, Numerics::default(), layout);
+        let mut sim = Simulation::new(&x, disc, &SurfaceTension::None);
+        sim.world.insert_resource(Seen::default());
+        sim.add_sample_systems(|q: Query<&Curvature>, clock: Res<SimClock>, mut seen: ResMut<Seen>| {
+            seen.0.push((clock.step, q.iter().filter(|k| k.0 > 0.0).count()));
+        });
+        sim.step();
+        assert!(sim.world.resource::<Seen>().0.is_empty(), "a step runs no sample system");
+        sim.sample();
+        let seen = &sim.world.resource::<Seen>().0;
+        assert_eq!(seen.len(), 1);
+        // The outer ring of 30 particles is the surface, with positive curvature.
+        assert_eq!(seen[0], (1, 30));
     }
 }
