@@ -245,11 +245,11 @@ mod tests {
             assert_eq!(row.particles, 331);
             assert!(row.steps == MIN_STEPS && row.throughput() > 0.0);
             let stages: Vec<&str> = row.stage_ms.iter().map(|(s, _)| s.name()).collect();
-            for stage in ["neighbour_grid", "interactions", "surface_tension", "integrate", "diagnostics"] {
+            for stage in ["neighbour_grid", "interactions", "integrate", "diagnostics"] {
                 assert!(stages.contains(&stage), "{model}: {stage} not timed in {stages:?}");
             }
-            // Only CSF needs the curvature every step.
-            assert_eq!(stages.contains(&"curvature"), model == "csf");
+            // IIF is a term of the interactions pass; only CSF has a surface pass.
+            assert_eq!(stages.contains(&"surface_tension"), model == "csf");
         }
     }
 

@@ -2,13 +2,21 @@
 //! a_i = sigma kappa_i n_i l_i / m_i, where l_i is the length of free surface that particle i
 //! carries. The paper's delta = 1/Δs makes l_i = V_i/Δs; SPEC.md section 7 shows that this
 //! drifts on a stretched droplet, and the surface-spacing form measures l_i instead.
+//!
+//! The model adds free-surface detection (Eqs. 27, 28) to the fluid pass and runs one surface
+//! pass: the curvature (Eq. 29), then this force, which reads the curvature it leaves.
 
-use crate::components::{Acceleration, Curvature, Density, Normal, Position, SurfaceFlag, single_table};
-use crate::neighbours::Neighbours;
+use crate::components::Acceleration;
+use crate::lanes::LANES;
+use crate::model::Model;
 use crate::params::Discretisation;
+use crate::terms::curvature::CurvatureTerm;
+use crate::terms::fluid::Fluid;
+use crate::terms::free_surface::FreeSurface;
+use crate::terms::surface::{self, Surface, SurfaceInput, SurfaceLanes, SurfaceResults};
+use crate::terms::{Compiled, Needs, PairTerm, Then};
 use bevy_ecs::prelude::*;
 use glam::DVec2;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// How the surface delta function of Eq. 25 is discretised.
@@ -33,87 +41,139 @@ pub struct CsfParams {
 #[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct CsfSystems;
 
-type CsfQuery<'w, 's> = Query<
-    'w,
-    's,
-    (
-        &'static Position,
-        &'static Density,
-        &'static SurfaceFlag,
-        &'static Normal,
-        &'static Curvature,
-        &'static mut Acceleration,
-    ),
->;
+impl Model for CsfParams {
+    fn fluid_terms<T: PairTerm<Fluid>>(
+        &self,
+        disc: &Discretisation,
+        terms: T,
+        next: impl Then<Fluid>,
+    ) -> Compiled {
+        next.then((terms, FreeSurface { threshold: disc.numerics.surface_threshold }))
+    }
 
-/// What a line-element rule may read of the particles.
-struct SurfaceView<'a> {
-    x: &'a [Position],
-    rho: &'a [Density],
-    flag: &'a [SurfaceFlag],
-    normal: &'a [Normal],
-    neighbours: &'a Neighbours,
+    fn surface_pass(&self, disc: &Discretisation) -> Option<Compiled> {
+        let sigma_over_m = disc.fluid.surface_tension / disc.mass;
+        let pass = match self.delta {
+            CsfDelta::Literal => {
+                let line = Literal { mass: disc.mass, spacing: disc.spacing };
+                surface::Compile.then((CurvatureTerm, CsfForce { sigma_over_m, line }))
+            }
+            CsfDelta::SurfaceSpacing => {
+                let support2 = disc.kernel.support() * disc.kernel.support();
+                surface::Compile
+                    .then((CurvatureTerm, CsfForce { sigma_over_m, line: SurfaceSpacing { support2 } }))
+            }
+        };
+        Some(Compiled { system: pass.system.in_set(CsfSystems), terms: pass.terms })
+    }
+}
+
+/// How a CSF force finds the length of surface l_i that particle i carries.
+pub trait LineElement: Send + Sync + 'static {
+    const NAME: &'static str;
+    type Sums: Copy;
+    fn start(&self) -> Self::Sums;
+    fn add(&self, sums: &mut Self::Sums, input: &SurfaceInput, i: usize, lanes: &SurfaceLanes);
+    fn length(&self, sums: &Self::Sums, input: &SurfaceInput, i: usize) -> f64;
+}
+
+/// l_i = V_i / Δs = m / (rho_i Δs): Eq. 25 as written.
+pub struct Literal {
+    mass: f64,
+    spacing: f64,
+}
+
+impl LineElement for Literal {
+    const NAME: &'static str = "csf_force_literal";
+    type Sums = ();
+    fn start(&self) {}
+    fn add(&self, _: &mut (), _: &SurfaceInput, _: usize, _: &SurfaceLanes) {}
+    fn length(&self, _: &(), input: &SurfaceInput, i: usize) -> f64 {
+        self.mass / (input.rho[i].0 * self.spacing)
+    }
+}
+
+/// l_i = half the distance between the nearest surface neighbours of i on either side of its
+/// tangent; the distance to the one side found when the other is empty; 0 for an isolated
+/// surface particle (SPEC.md section 7).
+pub struct SurfaceSpacing {
     /// (3h)^2: the candidates beyond the support are not neighbours.
     support2: f64,
 }
 
-/// Adds sigma kappa_i n_i l_i / m to the acceleration of every surface particle, with l_i
-/// from `line_element`.
-fn add_csf(
-    mut query: CsfQuery,
-    neighbours: &Neighbours,
-    disc: &Discretisation,
-    line_element: impl Fn(usize, &SurfaceView) -> f64 + Sync,
-) {
-    let Some((x, rho, flag, normal, kappa, mut acc)) =
-        single_table(query.contiguous_iter_mut().expect("dense"))
-    else {
-        return;
-    };
-    let support2 = disc.kernel.support() * disc.kernel.support();
-    let view = SurfaceView { x, rho, flag, normal, neighbours, support2 };
-    let sigma_over_m = disc.fluid.surface_tension / disc.mass;
-    acc.par_iter_mut().enumerate().for_each(|(i, out)| {
-        if flag[i].0 {
-            out.0 += sigma_over_m * kappa[i].0 * line_element(i, &view) * normal[i].0;
-        }
-    });
-}
+/// The nearest surface neighbour found on one side: r_ij^2 and r_ij.
+type Side = (f64, DVec2);
 
-/// CSF with delta = 1/Δs (Eq. 25 as written): a_i = sigma kappa_i n_i / (rho_i Δs).
-pub fn csf_force_literal(query: CsfQuery, neighbours: Res<Neighbours>, disc: Res<Discretisation>) {
-    let (m, dx) = (disc.mass, disc.spacing);
-    add_csf(query, &neighbours, &disc, |i, s| m / (s.rho[i].0 * dx));
-}
+impl LineElement for SurfaceSpacing {
+    const NAME: &'static str = "csf_force_surface_spacing";
+    /// Ahead of i along the tangent, and behind.
+    type Sums = (Side, Side);
 
-/// CSF with the surface length measured from the surface neighbours (SPEC.md section 7).
-pub fn csf_force_surface_spacing(query: CsfQuery, neighbours: Res<Neighbours>, disc: Res<Discretisation>) {
-    add_csf(query, &neighbours, &disc, surface_spacing);
-}
+    fn start(&self) -> Self::Sums {
+        ((f64::INFINITY, DVec2::ZERO), (f64::INFINITY, DVec2::ZERO))
+    }
 
-/// Half the distance between the nearest surface neighbours of i on either side of its
-/// tangent; the distance to the one side found when the other is empty; 0 for an isolated
-/// surface particle.
-fn surface_spacing(i: usize, s: &SurfaceView) -> f64 {
-    let (x, flag) = (s.x, s.flag);
-    let tangent = s.normal[i].0.perp();
-    let (mut ahead, mut behind) = ((f64::INFINITY, DVec2::ZERO), (f64::INFINITY, DVec2::ZERO));
-    for &j in s.neighbours.of(i) {
-        let j = j as usize;
-        let d = x[j].0 - x[i].0;
-        let r2 = d.length_squared();
-        if !flag[j].0 || r2 >= s.support2 {
-            continue;
-        }
-        let side = if d.dot(tangent) >= 0.0 { &mut ahead } else { &mut behind };
-        if r2 < side.0 {
-            *side = (r2, x[j].0);
+    fn add(&self, (ahead, behind): &mut Self::Sums, input: &SurfaceInput, i: usize, l: &SurfaceLanes) {
+        let tangent = surface::tangent(input, i);
+        for k in 0..LANES {
+            let r_ij = DVec2::new(l.r_ij[0][k], l.r_ij[1][k]);
+            if l.on_surface[k] == 0.0 || l.r2[k] >= self.support2 {
+                continue;
+            }
+            // x_j - x_i = -r_ij.
+            let side = if (-r_ij).dot(tangent) >= 0.0 { &mut *ahead } else { &mut *behind };
+            if l.r2[k] < side.0 {
+                *side = (l.r2[k], r_ij);
+            }
         }
     }
-    match (ahead.0.is_finite(), behind.0.is_finite()) {
-        (true, true) => 0.5 * (ahead.1 - behind.1).length(),
-        (true, false) => ahead.0.sqrt(),
-        (false, true) => behind.0.sqrt(),
-        (false, false) => 0.0,
+
+    fn length(&self, (ahead, behind): &Self::Sums, _: &SurfaceInput, _: usize) -> f64 {
+        match (ahead.0.is_finite(), behind.0.is_finite()) {
+            (true, true) => 0.5 * (behind.1 - ahead.1).length(),
+            (true, false) => ahead.0.sqrt(),
+            (false, true) => behind.0.sqrt(),
+            (false, false) => 0.0,
+        }
+    }
+}
+
+/// Eq. 25: adds sigma kappa_i n_i l_i / m to the acceleration of every surface particle, with
+/// kappa_i from the curvature term before it.
+pub struct CsfForce<L> {
+    sigma_over_m: f64,
+    line: L,
+}
+
+impl<L: LineElement> PairTerm<Surface> for CsfForce<L> {
+    const NEEDS: Needs = Needs::NONE;
+    type Sums = L::Sums;
+    type Out = &'static mut Acceleration;
+
+    fn start(&self, _: &SurfaceInput, _: usize) -> L::Sums {
+        self.line.start()
+    }
+
+    #[inline(always)]
+    fn add(&self, sums: &mut L::Sums, input: &SurfaceInput, i: usize, lanes: &SurfaceLanes) {
+        self.line.add(sums, input, i, lanes);
+    }
+
+    fn write(
+        &self,
+        input: &SurfaceInput,
+        i: usize,
+        sums: &L::Sums,
+        acc: &mut Acceleration,
+        results: &mut SurfaceResults,
+    ) {
+        if input.flag[i].0 {
+            let l_i = self.line.length(sums, input, i);
+            acc.0 += self.sigma_over_m * results.curvature * l_i * input.normal[i].0;
+        }
+    }
+
+    fn names(&self, names: &mut Vec<&'static str>) {
+        names.push(L::NAME);
     }
 }

@@ -10,66 +10,72 @@ pub mod csf;
 pub mod diagnostics;
 pub mod iif;
 pub mod integrate;
-pub mod interactions;
 pub mod kernel;
 pub mod lanes;
+pub mod model;
 pub mod neighbours;
 pub mod packing;
 pub mod params;
-pub mod surface;
+pub mod terms;
 
 use bevy_ecs::prelude::*;
-use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, ScheduleConfigs, SingleThreadedExecutor};
+use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, SingleThreadedExecutor};
 use bevy_ecs::system::ScheduleSystem;
 use components::ParticleBundle;
-use csf::{CsfDelta, CsfSystems};
 use diagnostics::{Diagnostics, StageTimings, lap, start_stage_clock};
 use glam::DVec2;
-use iif::IifSystems;
 use integrate::SimClock;
+use model::{Model, ModelTerms, NoSurfaceTension};
 use neighbours::Neighbours;
 use params::{Discretisation, SurfaceTension};
+use terms::continuity::Continuity;
+use terms::curvature::CurvatureTerm;
+use terms::fluid::{self, Rates};
+use terms::free_surface::FreeSurface;
+use terms::morris_viscosity::MorrisViscosity;
+use terms::nearest_pair::NearestPair;
+use terms::pressure_gradient::PressureGradient;
+use terms::{Compiled, Optional, Then, surface};
 
-/// The stages of one step, in order. Each names what it reads and writes.
-#[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum SphSystems {
-    /// Reads Position; writes the [`Neighbours`] resource (searched again when stale).
-    NeighbourGrid,
-    /// Reads Position, Velocity, Density, Volume; writes PressureTerm, DensityRate,
-    /// Acceleration, NearestNeighbour and, for a model that needs the free surface,
-    /// PositionDivergence, SurfaceFlag, Normal (Eqs. 3, 14, 15, 27, 28), in one pair pass.
-    Interactions,
-    /// Reads Position, Volume, SurfaceFlag, Normal; writes Curvature (Eq. 29).
-    Curvature,
-    /// Reads Position and the model's inputs; adds to Acceleration (Eq. 25 or 35).
-    SurfaceTension,
-    /// Reads Acceleration, DensityRate; writes Position, Velocity, Density and their
-    /// previous values, Volume, and the [`SimClock`] (Eqs. 16-24).
-    Integrate,
-    /// Reads Position, Velocity, Density, NearestNeighbour; writes [`Diagnostics`].
-    Diagnostics,
+/// Declares the stages once: the enum, their order (the chain) and their names.
+macro_rules! stages {
+    ($($(#[$doc:meta])* $stage:ident => $name:literal,)*) => {
+        /// The stages of one step, in order. Each names what it reads and writes.
+        #[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum SphSystems {
+            $($(#[$doc])* $stage,)*
+        }
+
+        impl SphSystems {
+            /// Every stage, in the order a step runs them.
+            pub const ALL: [SphSystems; [$(Self::$stage),*].len()] = [$(Self::$stage),*];
+
+            pub fn name(self) -> &'static str {
+                match self {
+                    $(Self::$stage => $name,)*
+                }
+            }
+        }
+    };
 }
 
-impl SphSystems {
-    pub const ALL: [SphSystems; 6] = [
-        Self::NeighbourGrid,
-        Self::Interactions,
-        Self::Curvature,
-        Self::SurfaceTension,
-        Self::Integrate,
-        Self::Diagnostics,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::NeighbourGrid => "neighbour_grid",
-            Self::Interactions => "interactions",
-            Self::Curvature => "curvature",
-            Self::SurfaceTension => "surface_tension",
-            Self::Integrate => "integrate",
-            Self::Diagnostics => "diagnostics",
-        }
-    }
+stages! {
+    /// Reads Position; writes the [`Neighbours`] resource (searched again when stale).
+    NeighbourGrid => "neighbour_grid",
+    /// The fluid pass (group 1, [`terms::fluid`]): reads Position, Velocity, Density, Volume;
+    /// writes PressureTerm (Eq. 3), DensityRate (Eq. 14), Acceleration without the surface
+    /// force (Eq. 15 and for IIF Eq. 35), NearestNeighbour and, for CSF, PositionDivergence,
+    /// SurfaceFlag and Normal (Eqs. 27, 28).
+    Interactions => "interactions",
+    /// The model's surface pass (group 2, [`terms::surface`]): reads Position, Volume,
+    /// Density, SurfaceFlag, Normal; writes Curvature (Eq. 29) and adds the CSF force to
+    /// Acceleration (Eq. 25).
+    SurfaceTension => "surface_tension",
+    /// Reads Acceleration, DensityRate; writes Position, Velocity, Density and their
+    /// previous values, Volume, and the [`SimClock`] (Eqs. 16-24).
+    Integrate => "integrate",
+    /// Reads Position, Velocity, Density, NearestNeighbour; writes [`Diagnostics`].
+    Diagnostics => "diagnostics",
 }
 
 /// A deterministic schedule: one thread for the ECS (parallelism lives inside systems),
@@ -93,69 +99,61 @@ fn add_stage<M>(
     schedule.add_systems((systems, lap(stage)).chain().in_set(stage));
 }
 
-/// The pair pass for a fluid with or without viscosity, with or without the free surface.
-fn interactions(viscous: bool, surface: bool) -> ScheduleConfigs<ScheduleSystem> {
-    let pass = match (viscous, surface) {
-        (false, false) => interactions::interactions::<false, false>.into_configs(),
-        (false, true) => interactions::interactions::<false, true>.into_configs(),
-        (true, false) => interactions::interactions::<true, false>.into_configs(),
-        (true, true) => interactions::interactions::<true, true>.into_configs(),
-    };
-    (interactions::equation_of_state, pass).chain()
+/// The fluid pass of a step: continuity, the pressure gradient, the nearest pair, Morris
+/// viscosity for a viscous fluid, the model's terms, and the rates they sum.
+fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
+    let mass = disc.mass;
+    let support2 = disc.kernel.support() * disc.kernel.support();
+    let viscosity = disc.fluid.viscosity;
+    let morris = (viscosity > 0.0).then_some(MorrisViscosity { two_mu: 2.0 * viscosity });
+    let rates = Optional { term: Some(Rates), next: fluid::Compile };
+    let base = ((Continuity { mass }, PressureGradient { mass }), NearestPair { support2 });
+    Optional { term: morris, next: ModelTerms { model, disc, next: rates } }.then(base)
 }
 
-/// The schedule of one step for `model`: only the systems its physics needs.
-pub fn build_schedule(model: &SurfaceTension, viscous: bool) -> Schedule {
+/// The schedule of one step for `model`, and the names of the terms it runs: only the
+/// systems its physics needs.
+fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'static str>) {
     let mut schedule = new_schedule();
-    schedule.configure_sets(
-        (
-            SphSystems::NeighbourGrid,
-            SphSystems::Interactions,
-            SphSystems::Curvature,
-            SphSystems::SurfaceTension,
-            SphSystems::Integrate,
-            SphSystems::Diagnostics,
-        )
-            .chain(),
-    );
+    for pair in SphSystems::ALL.windows(2) {
+        schedule.configure_sets(pair[0].before(pair[1]));
+    }
     add_stage(
         &mut schedule,
         SphSystems::NeighbourGrid,
         (start_stage_clock, neighbours::build_neighbours).chain(),
     );
-    // Viscosity and the free surface are compiled into the pair pass only where needed.
-    let surface = matches!(model, SurfaceTension::Csf(_));
-    add_stage(&mut schedule, SphSystems::Interactions, interactions(viscous, surface));
-    match model {
-        SurfaceTension::None => {}
-        SurfaceTension::Csf(params) => {
-            schedule.configure_sets(CsfSystems.in_set(SphSystems::SurfaceTension));
-            add_stage(&mut schedule, SphSystems::Curvature, surface::curvature);
-            let force = match params.delta {
-                CsfDelta::Literal => csf::csf_force_literal.in_set(CsfSystems),
-                CsfDelta::SurfaceSpacing => csf::csf_force_surface_spacing.in_set(CsfSystems),
-            };
-            add_stage(&mut schedule, SphSystems::SurfaceTension, force);
-        }
-        SurfaceTension::Iif(_) => {
-            schedule.configure_sets(IifSystems.in_set(SphSystems::SurfaceTension));
-            add_stage(&mut schedule, SphSystems::SurfaceTension, iif::iif_force.in_set(IifSystems));
-        }
+    let fluid = fluid_pass(model, disc);
+    add_stage(&mut schedule, SphSystems::Interactions, fluid.system);
+    let mut terms = fluid.terms;
+    if let Some(surface) = model.surface_pass(disc) {
+        add_stage(&mut schedule, SphSystems::SurfaceTension, surface.system);
+        terms.extend(surface.terms);
     }
     add_stage(&mut schedule, SphSystems::Integrate, integrate::integrate);
     add_stage(&mut schedule, SphSystems::Diagnostics, diagnostics::diagnose);
-    schedule
+    (schedule, terms)
+}
+
+/// The step schedule for the scene's model and the terms it runs.
+pub fn build_schedule(model: &SurfaceTension, disc: &Discretisation) -> (Schedule, Vec<&'static str>) {
+    match model {
+        SurfaceTension::None => step_schedule(&NoSurfaceTension, disc),
+        SurfaceTension::Csf(params) => step_schedule(params, disc),
+        SurfaceTension::Iif(params) => step_schedule(params, disc),
+    }
 }
 
 /// Measures the free surface (flags, normals, curvature) and refreshes the diagnostics at
-/// the current positions, for any model: the same systems a step runs, moving nothing. Its
-/// pair pass also sets DensityRate and the fluid part of Acceleration, which the next step
-/// computes again before it reads them.
-fn build_probe() -> Schedule {
+/// the current positions, for any model, moving nothing and writing no rate.
+fn build_probe(disc: &Discretisation) -> Schedule {
+    let support2 = disc.kernel.support() * disc.kernel.support();
+    let detect = fluid::Compile
+        .then((FreeSurface { threshold: disc.numerics.surface_threshold }, NearestPair { support2 }));
+    let curvature = surface::Compile.then(CurvatureTerm);
     let mut schedule = new_schedule();
     schedule.add_systems(
-        (neighbours::build_neighbours, interactions(false, true), surface::curvature, diagnostics::diagnose)
-            .chain(),
+        (neighbours::build_neighbours, detect.system, curvature.system, diagnostics::diagnose).chain(),
     );
     schedule
 }
@@ -164,6 +162,8 @@ fn build_probe() -> Schedule {
 pub struct Simulation {
     pub world: World,
     step: Schedule,
+    /// The pair terms a step runs, in order.
+    terms: Vec<&'static str>,
     probe: Schedule,
     /// The application's systems that observe the particles at sample times (a logger, say):
     /// the engine runs them and knows nothing of what they do.
@@ -179,18 +179,14 @@ impl Simulation {
         let (m, rho) = (disc.mass, disc.initial_density);
         let order = packing::spatial_order(positions, disc.kernel.support());
         world.spawn_batch(order.into_iter().map(|i| ParticleBundle::at_rest(positions[i], m, rho)));
-        let viscous = disc.fluid.viscosity > 0.0;
+        let (step, terms) = build_schedule(model, &disc);
+        let probe = build_probe(&disc);
         world.insert_resource(disc);
         world.insert_resource(Neighbours::default());
         world.insert_resource(SimClock::default());
         world.insert_resource(Diagnostics::default());
         world.insert_resource(StageTimings::default());
-        // CSF's only parameter (the delta form) picks its systems; IIF's strength is read
-        // by its force system.
-        if let SurfaceTension::Iif(p) = model {
-            world.insert_resource(p.clone());
-        }
-        Self { world, step: build_schedule(model, viscous), probe: build_probe(), sample: new_schedule() }
+        Self { world, step, terms, probe, sample: new_schedule() }
     }
 
     /// Advances one time step.
@@ -218,6 +214,11 @@ impl Simulation {
         self.probe_surface();
         let (schedule, world) = (&mut self.sample, &mut self.world);
         rayon::scope(|_| schedule.run(world));
+    }
+
+    /// The pair terms a step runs, in order: continuity, pressure_gradient, ...
+    pub fn terms(&self) -> &[&'static str] {
+        &self.terms
     }
 
     pub fn diagnostics(&self) -> &Diagnostics {

@@ -1,0 +1,171 @@
+//! Group 1, the fluid terms: they read particle state only (positions, velocities, volumes,
+//! pressures). The equation of state (Eq. 3) runs first and gives p/rho^2 per particle;
+//! [`Rates`] closes the step's chain and is the one place that sets [`DensityRate`] and
+//! [`Acceleration`] (the surface-tension group adds to the acceleration after it).
+
+use super::{Compiled, Needs, PairTerm, Then, names, run_pass};
+use crate::components::{
+    Acceleration, Density, DensityRate, Position, PressureTerm, Velocity, Volume, single_table,
+};
+use crate::kernel::Wendland2D;
+use crate::lanes::LANES;
+use crate::neighbours::Neighbours;
+use crate::params::Discretisation;
+use bevy_ecs::prelude::*;
+use glam::DVec2;
+use rayon::prelude::*;
+
+/// Group 1 of the pair terms.
+pub struct Fluid;
+
+/// What the fluid terms read.
+pub struct FluidInput<'a> {
+    pub x: &'a [Position],
+    pub v: &'a [Velocity],
+    pub vol: &'a [Volume],
+    pub p: &'a [PressureTerm],
+    pub rho: &'a [Density],
+    pub kernel: Wendland2D,
+}
+
+/// Up to [`LANES`] candidates j of i, a vector component per array. A lane left over holds a
+/// pair beyond the support at rest, with p_j = V_j = 0: its kernel factor is zero, and so is
+/// every term (1.2 supports keeps IIF's cosine within its range).
+pub struct FluidLanes {
+    pub r_ij: [[f64; LANES]; 2],
+    pub r2: [f64; LANES],
+    pub r: [f64; LANES],
+    /// F_ij = (1/r) dW/dr: grad_i W_ij = F_ij r_ij; zero beyond the support.
+    pub f_ij: [f64; LANES],
+    pub v_ij: [[f64; LANES]; 2],
+    pub p_j: [f64; LANES],
+    pub vol_j: [f64; LANES],
+}
+
+/// D rho_i/Dt and D v_i/Dt as the terms add to them.
+#[derive(Default)]
+pub struct FluidRates {
+    pub density_rate: f64,
+    pub acceleration: DVec2,
+}
+
+impl super::Group for Fluid {
+    type Input<'a> = FluidInput<'a>;
+    type Lanes = FluidLanes;
+    type Results = FluidRates;
+
+    #[inline(always)]
+    fn gather(inp: &FluidInput, needs: Needs, i: usize, js: &[u32]) -> FluidLanes {
+        let far = 1.2 * inp.kernel.support();
+        let mut lanes = FluidLanes {
+            r_ij: [[far; LANES], [0.0; LANES]],
+            r2: [0.0; LANES],
+            r: [0.0; LANES],
+            f_ij: [0.0; LANES],
+            v_ij: [[0.0; LANES]; 2],
+            p_j: [0.0; LANES],
+            vol_j: [0.0; LANES],
+        };
+        let (x_i, v_i) = (inp.x[i].0, inp.v[i].0);
+        for (k, &j) in js.iter().enumerate() {
+            let j = j as usize;
+            let r_ij = x_i - inp.x[j].0;
+            (lanes.r_ij[0][k], lanes.r_ij[1][k]) = (r_ij.x, r_ij.y);
+            if needs.velocity {
+                let v_ij = v_i - inp.v[j].0;
+                (lanes.v_ij[0][k], lanes.v_ij[1][k]) = (v_ij.x, v_ij.y);
+            }
+            if needs.pressure {
+                lanes.p_j[k] = inp.p[j].0;
+            }
+            if needs.volume {
+                lanes.vol_j[k] = inp.vol[j].0;
+            }
+        }
+        let [rx, ry] = &lanes.r_ij;
+        for k in 0..LANES {
+            lanes.r2[k] = rx[k] * rx[k] + ry[k] * ry[k];
+            lanes.r[k] = lanes.r2[k].sqrt();
+            lanes.f_ij[k] = inp.kernel.dw_dr_over_r(lanes.r[k]);
+        }
+        lanes
+    }
+
+    fn active(_: &FluidInput, _: usize) -> bool {
+        true
+    }
+}
+
+/// p = B ((rho/rho0)^7 - 1), Eq. 3, stored as p / rho^2.
+pub fn equation_of_state(mut query: Query<(&Density, &mut PressureTerm)>, disc: Res<Discretisation>) {
+    let Some((rho, term)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
+        return;
+    };
+    let fluid = &disc.fluid;
+    ContiguousMut::bypass_change_detection_split(term)
+        .0
+        .par_iter_mut()
+        .zip(rho.par_iter())
+        .for_each(|(t, rho)| t.0 = fluid.pressure(rho.0) / (rho.0 * rho.0));
+}
+
+type InputQuery<'w, 's> = Query<
+    'w,
+    's,
+    (&'static Position, &'static Velocity, &'static Volume, &'static PressureTerm, &'static Density),
+>;
+
+/// The pass of the fluid `terms` as a system.
+fn pass<T: PairTerm<Fluid>>(
+    terms: T,
+) -> impl FnMut(InputQuery, Query<T::Out>, Res<Neighbours>, Res<Discretisation>) + Send + Sync + 'static {
+    move |inputs: InputQuery,
+          mut outs: Query<T::Out>,
+          neighbours: Res<Neighbours>,
+          disc: Res<Discretisation>| {
+        let Some((x, v, vol, p, rho)) = single_table(inputs.contiguous_iter().expect("dense")) else {
+            return;
+        };
+        let out = single_table(outs.contiguous_iter_mut().expect("dense")).expect("the same table");
+        let input = FluidInput { x, v, vol, p, rho, kernel: disc.kernel };
+        run_pass(&terms, &input, out, x.len(), &neighbours);
+    }
+}
+
+/// Compiles the chain: the equation of state, then one pass of the terms.
+pub struct Compile;
+
+impl Then<Fluid> for Compile {
+    fn then<T: PairTerm<Fluid>>(self, terms: T) -> Compiled {
+        let terms_run = names(&terms);
+        Compiled { system: (equation_of_state, pass(terms)).chain(), terms: terms_run }
+    }
+}
+
+/// Sets [`DensityRate`] and [`Acceleration`] to what the terms before it summed: the last
+/// term of a step's fluid pass.
+pub struct Rates;
+
+impl PairTerm<Fluid> for Rates {
+    const NEEDS: Needs = Needs::NONE;
+    type Sums = ();
+    type Out = (&'static mut DensityRate, &'static mut Acceleration);
+
+    fn start(&self, _: &FluidInput, _: usize) {}
+    fn add(&self, _: &mut (), _: &FluidInput, _: usize, _: &FluidLanes) {}
+
+    #[inline(always)]
+    fn write(
+        &self,
+        _: &FluidInput,
+        _: usize,
+        _: &(),
+        (rate, acc): (&mut DensityRate, &mut Acceleration),
+        results: &mut FluidRates,
+    ) {
+        rate.0 = results.density_rate;
+        acc.0 = results.acceleration;
+    }
+
+    fn names(&self, _: &mut Vec<&'static str>) {}
+}

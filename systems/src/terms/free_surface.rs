@@ -1,0 +1,56 @@
+//! Free-surface detection (Eq. 27) and normals (Eq. 28): div r_i = -sum_j V_j r_ij . grad_i W_ij,
+//! about 2 with full support; particle i is on the surface when div r_i <= threshold, and there
+//! its inward normal is n_i = grad c_i / |grad c_i| with grad c_i = sum_j V_j grad_i W_ij.
+
+use super::fluid::{Fluid, FluidInput, FluidLanes, FluidRates};
+use super::{Needs, PairTerm, Scalar, Vector, vector_total};
+use crate::components::{Normal, PositionDivergence, SurfaceFlag};
+use crate::lanes::{LANES, total};
+use glam::DVec2;
+
+/// Eqs. 27 and 28.
+pub struct FreeSurface {
+    /// A particle is on the surface when div r <= this.
+    pub threshold: f64,
+}
+
+impl PairTerm<Fluid> for FreeSurface {
+    const NEEDS: Needs = Needs { volume: true, ..Needs::NONE };
+    /// div r_i and grad c_i.
+    type Sums = (Scalar, Vector);
+    type Out = (&'static mut PositionDivergence, (&'static mut SurfaceFlag, &'static mut Normal));
+
+    fn start(&self, _: &FluidInput, _: usize) -> Self::Sums {
+        ([0.0; LANES], [[0.0; LANES]; 2])
+    }
+
+    #[inline(always)]
+    fn add(&self, (div_r, grad_c): &mut Self::Sums, _: &FluidInput, _: usize, l: &FluidLanes) {
+        let [rx, ry] = &l.r_ij;
+        for k in 0..LANES {
+            let (gx, gy) = (l.f_ij[k] * rx[k], l.f_ij[k] * ry[k]);
+            let v_j = l.vol_j[k];
+            div_r[k] -= v_j * (rx[k] * gx + ry[k] * gy);
+            grad_c[0][k] += v_j * gx;
+            grad_c[1][k] += v_j * gy;
+        }
+    }
+
+    #[inline(always)]
+    fn write(
+        &self,
+        _: &FluidInput,
+        _: usize,
+        (div_r, grad_c): &Self::Sums,
+        (div, (flag, normal)): (&mut PositionDivergence, (&mut SurfaceFlag, &mut Normal)),
+        _: &mut FluidRates,
+    ) {
+        div.0 = total(div_r);
+        flag.0 = div.0 <= self.threshold;
+        normal.0 = if flag.0 { vector_total(grad_c).normalize_or_zero() } else { DVec2::ZERO };
+    }
+
+    fn names(&self, names: &mut Vec<&'static str>) {
+        names.push("free_surface");
+    }
+}
