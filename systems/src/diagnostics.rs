@@ -1,7 +1,7 @@
 //! Per-step diagnostics and the failure checks of SPEC.md section 5, plus wall time per stage.
 
 use crate::SphSystems;
-use crate::components::{Density, NearestNeighbour, Position, Velocity, single_table};
+use crate::components::{Density, NearestNeighbour, Position, Velocity, Volume, single_table};
 use crate::integrate::SimClock;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
@@ -68,7 +68,8 @@ pub struct Failure {
 /// State of the particles after the last step.
 #[derive(Resource, Clone, Debug, Default)]
 pub struct Diagnostics {
-    /// Total mass (kg per metre of depth).
+    /// Total mass sum_i rho_i V_i (kg per metre of depth): N m while the volumes the pair
+    /// terms read stay consistent with the densities.
     pub mass: f64,
     /// Total momentum (kg m/s per metre of depth).
     pub momentum: DVec2,
@@ -97,6 +98,7 @@ const CHUNK: usize = 1024;
 /// Sums and extremes over one chunk of particles.
 #[derive(Clone, Debug)]
 pub(crate) struct Partial {
+    mass: f64,
     momentum: DVec2,
     kinetic_energy: f64,
     max_density_error: f64,
@@ -111,13 +113,13 @@ pub(crate) struct Partial {
 
 /// Stage `Diagnostics`: refreshes [`Diagnostics`] and records the first failure.
 pub(crate) fn diagnose(
-    query: Query<(&Position, &Velocity, &Density, &NearestNeighbour)>,
+    query: Query<(&Position, &Velocity, &Density, &Volume, &NearestNeighbour)>,
     disc: Res<Discretisation>,
     clock: Res<SimClock>,
     mut diag: ResMut<Diagnostics>,
     mut partials: Local<Vec<Partial>>,
 ) {
-    let Some((x, v, rho, nearest)) = single_table(query.contiguous_iter().expect("dense")) else {
+    let Some((x, v, rho, vol, nearest)) = single_table(query.contiguous_iter().expect("dense")) else {
         return;
     };
     let (m, rho0) = (disc.mass, disc.fluid.density);
@@ -126,10 +128,12 @@ pub(crate) fn diagnose(
     x.par_chunks(CHUNK)
         .zip(v.par_chunks(CHUNK))
         .zip(rho.par_chunks(CHUNK))
+        .zip(vol.par_chunks(CHUNK))
         .zip(nearest.par_chunks(CHUNK))
         .enumerate()
-        .map(|(c, (((x, v), rho), nearest))| {
+        .map(|(c, ((((x, v), rho), vol), nearest))| {
             let mut p = Partial {
+                mass: 0.0,
                 momentum: DVec2::ZERO,
                 kinetic_energy: 0.0,
                 max_density_error: 0.0,
@@ -141,7 +145,9 @@ pub(crate) fn diagnose(
                 non_finite: None,
                 escaped: None,
             };
-            for (k, (((x, v), rho), nearest)) in x.iter().zip(v).zip(rho).zip(nearest).enumerate() {
+            for (k, ((((x, v), rho), vol), nearest)) in
+                x.iter().zip(v).zip(rho).zip(vol).zip(nearest).enumerate()
+            {
                 let particle = c * CHUNK + k;
                 if p.non_finite.is_none() {
                     p.non_finite = [
@@ -157,6 +163,7 @@ pub(crate) fn diagnose(
                 if p.escaped.is_none() && off > box_half {
                     p.escaped = Some(FailureReason::Escaped { particle, distance: off, limit: box_half });
                 }
+                p.mass += rho.0 * vol.0;
                 p.momentum += m * v.0;
                 p.kinetic_energy += 0.5 * m * v.0.length_squared();
                 p.max_density_error = p.max_density_error.max((rho.0 / rho0 - 1.0).abs());
@@ -169,15 +176,12 @@ pub(crate) fn diagnose(
             p
         })
         .collect_into_vec(&mut partials);
-    let mut d = Diagnostics {
-        failure: diag.failure.take(),
-        min_pair_distance: f64::INFINITY,
-        mass: m * x.len() as f64,
-        ..Default::default()
-    };
+    let mut d =
+        Diagnostics { failure: diag.failure.take(), min_pair_distance: f64::INFINITY, ..Default::default() };
     let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
     let (mut non_finite, mut escaped) = (None, None);
     for p in partials.iter() {
+        d.mass += p.mass;
         d.momentum += p.momentum;
         d.kinetic_energy += p.kinetic_energy;
         d.max_density_error = d.max_density_error.max(p.max_density_error);

@@ -247,10 +247,8 @@ mod tests {
     #[derive(Resource, Default)]
     struct Seen(Vec<(u64, usize)>);
 
-    /// The sample schedule runs after the probe, on the probed state, and only when asked.
-    #[test]
-    fn sample_systems_see_the_probed_surface() {
-        let fluid = Fluid { density: 1000.0, viscosity: 0.0, surface_tension: 0.07, sound_speed: 5.0 };
+    fn small_droplet(model: &SurfaceTension) -> Simulation {
+        let fluid = Fluid { density: 1000.0, viscosity: 1e-3, surface_tension: 0.07, sound_speed: 5.0 };
         let spacing = 1e-4;
         let x = packing::ring_packing(5.0 * spacing, 6);
         let layout = Layout {
@@ -260,7 +258,13 @@ mod tests {
             initial_pressure: 0.0,
         };
         let disc = Discretisation::new(fluid, Numerics::default(), layout);
-        let mut sim = Simulation::new(&x, disc, &SurfaceTension::None);
+        Simulation::new(&x, disc, model)
+    }
+
+    /// The sample schedule runs after the probe, on the probed state, and only when asked.
+    #[test]
+    fn sample_systems_see_the_probed_surface() {
+        let mut sim = small_droplet(&SurfaceTension::None);
         sim.world.insert_resource(Seen::default());
         sim.add_sample_systems(|q: Query<&Curvature>, clock: Res<SimClock>, mut seen: ResMut<Seen>| {
             seen.0.push((clock.step, q.iter().filter(|k| k.0 > 0.0).count()));
@@ -272,5 +276,25 @@ mod tests {
         assert_eq!(seen.len(), 1);
         // The outer ring of 30 particles is the surface, with positive curvature.
         assert_eq!(seen[0], (1, 30));
+    }
+
+    /// The probe measures the surface and leaves the rates the step computed alone.
+    #[test]
+    fn the_probe_writes_no_rate() {
+        use crate::components::{Acceleration, DensityRate};
+        let mut sim = small_droplet(&SurfaceTension::Iif(crate::iif::IifParams { strength: 1e-3 }));
+        // From rest the first step has no density rate; the second has.
+        sim.step();
+        sim.step();
+        let rates = |sim: &mut Simulation| -> Vec<(f64, DVec2)> {
+            let w = &mut sim.world;
+            w.query::<(&DensityRate, &Acceleration)>().iter(w).map(|(r, a)| (r.0, a.0)).collect()
+        };
+        let before = rates(&mut sim);
+        assert!(before.iter().any(|(r, a)| *r != 0.0 && *a != DVec2::ZERO));
+        sim.probe_surface();
+        assert_eq!(rates(&mut sim), before);
+        let surface = sim.world.query::<&Curvature>().iter(&sim.world).filter(|k| k.0 > 0.0).count();
+        assert_eq!(surface, 30, "the probe finds the surface of an IIF droplet");
     }
 }

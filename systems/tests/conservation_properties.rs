@@ -1,7 +1,8 @@
-//! Property test of conservation over a few steps of random small droplets: the mass never
-//! changes (particles carry it), and pressure, viscous and IIF forces act in equal and
-//! opposite pairs, so total momentum changes only by round-off. CSF, a body force on the
-//! surface, is checked for mass only.
+//! Property test of conservation over up to 200 steps of random small droplets from an
+//! irregular start: the mass sum_i rho_i V_i stays N m (particles carry their mass, and the
+//! volumes the pair terms read follow the densities), and pressure, viscous and IIF forces act
+//! in equal and opposite pairs (Eqs. 15, 35), so total momentum changes only by round-off.
+//! CSF, a body force on the surface, is checked for mass only.
 
 use droplet_systems::Simulation;
 use droplet_systems::components::{Position, PreviousVelocity, Velocity};
@@ -40,7 +41,7 @@ fn droplet() -> impl Strategy<Value = Droplet> {
         0.9f64..1.3,
         model,
         prop::collection::vec(kick, 217),
-        5usize..25,
+        5usize..200,
     )
         .prop_map(|(rings, spacing, sound_speed, viscosity, h_over_dx, model, kicks, steps)| Droplet {
             rings,
@@ -92,19 +93,18 @@ proptest! {
         let mut sim = simulation(&d);
         let particles = sim.world.query::<&Position>().iter(&sim.world).len();
         let before = momentum(&mut sim);
-        sim.step();
-        let mass = sim.diagnostics().mass;
-        prop_assert!((mass - particles as f64 * sim.discretisation().mass).abs() <= 1e-12 * mass);
-        for _ in 1..d.steps {
+        let mass = particles as f64 * sim.discretisation().mass;
+        for _ in 0..d.steps {
             sim.step();
+            // rho V = m per particle to round-off: a relative 1e-14 over ~200 particles.
+            let error = (sim.diagnostics().mass - mass).abs() / mass;
+            prop_assert!(error <= 1e-14, "mass error {:e} at step {}", error, sim.clock().step);
         }
         prop_assert!(sim.diagnostics().failure.is_none(), "{:?}", sim.diagnostics().failure);
-        prop_assert_eq!(sim.diagnostics().mass, mass);
-        prop_assert_eq!(sim.world.query::<&Position>().iter(&sim.world).len(), particles);
         if !matches!(d.model, SurfaceTension::Csf(_)) {
             let (after, scale) = momentum(&mut sim);
             let change = (after - before.0).length() / scale;
-            // Round-off of ~30 pair terms per particle over < 25 steps: far below 1e-12.
+            // Round-off of ~30 pair terms per particle over < 200 steps: far below 1e-12.
             prop_assert!(change < 1e-12, "|change of sum m v| / sum m |v| = {:e}", change);
         }
     }

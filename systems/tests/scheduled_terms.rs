@@ -1,0 +1,51 @@
+//! A scene schedules only the pair terms its physics needs: no viscosity without viscosity,
+//! no free surface or curvature for IIF or no surface tension, the IIF force only for IIF.
+
+use droplet_systems::Simulation;
+use droplet_systems::csf::{CsfDelta, CsfParams};
+use droplet_systems::iif::IifParams;
+use droplet_systems::packing::{ring_area_per_particle, ring_packing};
+use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension};
+
+fn terms(model: SurfaceTension, viscosity: f64) -> Vec<&'static str> {
+    let (radius, rings) = (1e-3, 6);
+    let x = ring_packing(radius, rings);
+    let spacing = radius / (rings - 1) as f64;
+    let fluid = Fluid { density: 1000.0, viscosity, surface_tension: 0.0728, sound_speed: 5.0 };
+    let area_per_particle = ring_area_per_particle(radius, spacing, x.len());
+    let layout = Layout { spacing, area_per_particle, radius, initial_pressure: 0.0 };
+    let mut sim = Simulation::new(&x, Discretisation::new(fluid, Numerics::default(), layout), &model);
+    // The schedule is built and its systems run without an access conflict.
+    sim.step();
+    assert!(sim.diagnostics().failure.is_none());
+    sim.terms().to_vec()
+}
+
+const FLUID: [&str; 3] = ["continuity", "pressure_gradient", "nearest_pair"];
+
+fn with(extra: &[&'static str]) -> Vec<&'static str> {
+    FLUID.iter().chain(extra).copied().collect()
+}
+
+#[test]
+fn no_surface_tension_runs_the_fluid_terms_only() {
+    assert_eq!(terms(SurfaceTension::None, 0.0), with(&[]));
+    assert_eq!(terms(SurfaceTension::None, 1e-3), with(&["morris_viscosity"]));
+}
+
+#[test]
+fn csf_runs_free_surface_curvature_and_its_force() {
+    let csf = |delta| SurfaceTension::Csf(CsfParams { delta });
+    assert_eq!(
+        terms(csf(CsfDelta::SurfaceSpacing), 1e-3),
+        with(&["morris_viscosity", "free_surface", "curvature", "csf_force_surface_spacing"])
+    );
+    assert_eq!(terms(csf(CsfDelta::Literal), 0.0), with(&["free_surface", "curvature", "csf_force_literal"]));
+}
+
+#[test]
+fn iif_runs_its_pair_force_and_no_free_surface() {
+    let iif = SurfaceTension::Iif(IifParams { strength: 1e-3 });
+    assert_eq!(terms(iif.clone(), 0.0), with(&["iif_force"]));
+    assert_eq!(terms(iif, 1e-3), with(&["morris_viscosity", "iif_force"]));
+}
