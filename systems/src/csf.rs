@@ -7,13 +7,12 @@
 //! pass: the curvature (Eq. 29), then this force, which reads the curvature it leaves.
 
 use crate::components::Acceleration;
-use crate::lanes::LANES;
 use crate::model::Model;
 use crate::params::Discretisation;
 use crate::terms::curvature::CurvatureTerm;
 use crate::terms::fluid::Fluid;
 use crate::terms::free_surface::FreeSurface;
-use crate::terms::surface::{self, Surface, SurfaceInput, SurfaceLanes, SurfaceResults};
+use crate::terms::surface::{self, Surface, SurfaceInput, SurfacePair, SurfaceResults};
 use crate::terms::{Compiled, Needs, PairTerm, Then};
 use bevy_ecs::prelude::*;
 use glam::DVec2;
@@ -73,7 +72,7 @@ pub trait LineElement: Send + Sync + 'static {
     const NAME: &'static str;
     type Sums: Copy;
     fn start(&self) -> Self::Sums;
-    fn add(&self, sums: &mut Self::Sums, input: &SurfaceInput, i: usize, lanes: &SurfaceLanes);
+    fn add(&self, sums: &mut Self::Sums, pair: &SurfacePair);
     fn length(&self, sums: &Self::Sums, input: &SurfaceInput, i: usize) -> f64;
 }
 
@@ -87,7 +86,7 @@ impl LineElement for Literal {
     const NAME: &'static str = "csf_force_literal";
     type Sums = ();
     fn start(&self) {}
-    fn add(&self, _: &mut (), _: &SurfaceInput, _: usize, _: &SurfaceLanes) {}
+    fn add(&self, _: &mut (), _: &SurfacePair) {}
     fn length(&self, _: &(), input: &SurfaceInput, i: usize) -> f64 {
         self.mass / (input.rho[i].0 * self.spacing)
     }
@@ -113,18 +112,14 @@ impl LineElement for SurfaceSpacing {
         ((f64::INFINITY, DVec2::ZERO), (f64::INFINITY, DVec2::ZERO))
     }
 
-    fn add(&self, (ahead, behind): &mut Self::Sums, input: &SurfaceInput, i: usize, l: &SurfaceLanes) {
-        let tangent = surface::tangent(input, i);
-        for k in 0..LANES {
-            let r_ij = DVec2::new(l.r_ij[0][k], l.r_ij[1][k]);
-            if l.on_surface[k] == 0.0 || l.r2[k] >= self.support2 {
-                continue;
-            }
-            // x_j - x_i = -r_ij.
-            let side = if (-r_ij).dot(tangent) >= 0.0 { &mut *ahead } else { &mut *behind };
-            if l.r2[k] < side.0 {
-                *side = (l.r2[k], r_ij);
-            }
+    fn add(&self, (ahead, behind): &mut Self::Sums, pair: &SurfacePair) {
+        if pair.on_surface == 0.0 || pair.r2 >= self.support2 {
+            return;
+        }
+        // x_j - x_i = -r_ij.
+        let side = if (-pair.r_ij).dot(pair.n_i.perp()) >= 0.0 { ahead } else { behind };
+        if pair.r2 < side.0 {
+            *side = (pair.r2, pair.r_ij);
         }
     }
 
@@ -155,8 +150,8 @@ impl<L: LineElement> PairTerm<Surface> for CsfForce<L> {
     }
 
     #[inline(always)]
-    fn add(&self, sums: &mut L::Sums, input: &SurfaceInput, i: usize, lanes: &SurfaceLanes) {
-        self.line.add(sums, input, i, lanes);
+    fn add(&self, sums: &mut L::Sums, _: usize, pair: &SurfacePair) {
+        self.line.add(sums, pair);
     }
 
     fn write(

@@ -6,8 +6,8 @@
 use crate::lanes::{self, LANES};
 use crate::model::Model;
 use crate::params::Discretisation;
-use crate::terms::fluid::{Fluid, FluidInput, FluidLanes, FluidRates};
-use crate::terms::{Compiled, Needs, PairTerm, Then, Vector, vector_total};
+use crate::terms::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
+use crate::terms::{Compiled, Needs, PairTerm, Then, Vector, add_to_lane, vector_total};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -57,17 +57,13 @@ impl PairTerm<Fluid> for IifForce {
     }
 
     #[inline(always)]
-    fn add(&self, sum: &mut Vector, _: &FluidInput, _: usize, l: &FluidLanes) {
-        let [rx, ry] = &l.r_ij;
-        for k in 0..LANES {
-            let r = l.r[k];
-            // The vectorisable cosine of crate::lanes: the library's is a call per pair.
-            let f = self.s_over_m * lanes::cos(self.phase * r) / r;
-            // The cosine does not vanish at the support: beyond it a pair adds nothing.
-            let f = if r < self.support { f } else { 0.0 };
-            sum[0][k] += f * rx[k];
-            sum[1][k] += f * ry[k];
-        }
+    fn add(&self, sum: &mut Vector, k: usize, pair: &FluidPair) {
+        let r = pair.r;
+        // The vectorisable cosine of crate::lanes: the library's is a call per pair.
+        let f = self.s_over_m * lanes::cos(self.phase * r) / r;
+        // The cosine does not vanish at the support: beyond it a pair adds nothing.
+        let f = if r < self.support { f } else { 0.0 };
+        add_to_lane(sum, k, f * pair.r_ij);
     }
 
     #[inline(always)]

@@ -58,6 +58,11 @@ impl Wendland2D {
         self.dw_norm * s * t * t * t
     }
 
+    /// (c, 1/(3h)) with F(r) = c max(1 - r/(3h), 0)^3.
+    pub fn factor_constants(&self) -> (f64, f64) {
+        (self.dw_norm * self.inv_support, self.inv_support)
+    }
+
     /// F(r) = (1/r) dW/dr, finite as r -> 0: grad_i W_ij = F r_ij for r_ij = x_i - x_j, and
     /// the Morris viscosity weight (Eq. 15).
     #[inline]

@@ -1,6 +1,6 @@
 //! Continuity (Eq. 14): D rho_i/Dt = sum_j m_j (v_i - v_j) . grad_i W_ij.
 
-use super::fluid::{Fluid, FluidInput, FluidLanes, FluidRates};
+use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar};
 use crate::lanes::{LANES, total};
 
@@ -21,12 +21,8 @@ impl PairTerm<Fluid> for Continuity {
     }
 
     #[inline(always)]
-    fn add(&self, sums: &mut Scalar, _: &FluidInput, _: usize, l: &FluidLanes) {
-        let ([rx, ry], [vx, vy]) = (&l.r_ij, &l.v_ij);
-        for k in 0..LANES {
-            let (gx, gy) = (l.f_ij[k] * rx[k], l.f_ij[k] * ry[k]);
-            sums[k] += vx[k] * gx + vy[k] * gy;
-        }
+    fn add(&self, sums: &mut Scalar, k: usize, pair: &FluidPair) {
+        sums[k] += pair.f_ij * pair.v_ij.dot(pair.r_ij);
     }
 
     #[inline(always)]

@@ -3,7 +3,7 @@
 //! [sum_j V_j |r_ij| dW/dr], both sums over surface neighbours j only (SPEC.md section 2);
 //! zero off the surface or with no surface neighbour.
 
-use super::surface::{Surface, SurfaceInput, SurfaceLanes, SurfaceResults};
+use super::surface::{Surface, SurfaceInput, SurfacePair, SurfaceResults};
 use super::{Needs, PairTerm, Scalar};
 use crate::components::Curvature;
 use crate::lanes::{LANES, total};
@@ -26,15 +26,11 @@ impl PairTerm<Surface> for CurvatureTerm {
     }
 
     #[inline(always)]
-    fn add(&self, (num, den): &mut Self::Sums, inp: &SurfaceInput, i: usize, l: &SurfaceLanes) {
-        let n_i = inp.normal[i].0;
-        let [rx, ry] = &l.r_ij;
-        for k in 0..LANES {
-            let w = l.on_surface[k] * l.vol_j[k] * l.f_ij[k];
-            // |r_ij| dW/dr = F_ij r^2.
-            num[k] += w * ((n_i.x - l.n_j[0][k]) * rx[k] + (n_i.y - l.n_j[1][k]) * ry[k]);
-            den[k] += w * l.r2[k];
-        }
+    fn add(&self, (num, den): &mut Self::Sums, k: usize, pair: &SurfacePair) {
+        let w = pair.on_surface * pair.vol_j * pair.f_ij;
+        num[k] += w * (pair.n_i - pair.n_j).dot(pair.r_ij);
+        // |r_ij| dW/dr = F_ij r^2.
+        den[k] += w * pair.r2;
     }
 
     #[inline(always)]

@@ -32,14 +32,31 @@ pub struct FluidInput<'a> {
 /// pair beyond the support at rest, with p_j = V_j = 0: its kernel factor is zero, and so is
 /// every term (1.2 supports keeps IIF's cosine within its range).
 pub struct FluidLanes {
-    pub r_ij: [[f64; LANES]; 2],
-    pub r2: [f64; LANES],
-    pub r: [f64; LANES],
-    /// F_ij = (1/r) dW/dr: grad_i W_ij = F_ij r_ij; zero beyond the support.
-    pub f_ij: [f64; LANES],
-    pub v_ij: [[f64; LANES]; 2],
-    pub p_j: [f64; LANES],
-    pub vol_j: [f64; LANES],
+    p_i: f64,
+    r_ij: [[f64; LANES]; 2],
+    r2: [f64; LANES],
+    r: [f64; LANES],
+    f_ij: [f64; LANES],
+    v_ij: [[f64; LANES]; 2],
+    p_j: [f64; LANES],
+    vol_j: [f64; LANES],
+}
+
+/// One pair i, j: r_ij = x_i - x_j, v_ij = v_i - v_j, and the kernel.
+pub struct FluidPair {
+    pub r_ij: DVec2,
+    pub r2: f64,
+    pub r: f64,
+    /// F_ij = (1/r) dW/dr; zero beyond the support.
+    pub f_ij: f64,
+    /// grad_i W_ij = F_ij r_ij.
+    pub grad_w: DVec2,
+    pub v_ij: DVec2,
+    /// p_i / rho_i^2 and p_j / rho_j^2.
+    pub p_i: f64,
+    pub p_j: f64,
+    /// V_j = m / rho_j.
+    pub vol_j: f64,
 }
 
 /// D rho_i/Dt and D v_i/Dt as the terms add to them.
@@ -52,12 +69,14 @@ pub struct FluidRates {
 impl super::Group for Fluid {
     type Input<'a> = FluidInput<'a>;
     type Lanes = FluidLanes;
+    type Pair = FluidPair;
     type Results = FluidRates;
 
     #[inline(always)]
     fn gather(inp: &FluidInput, needs: Needs, i: usize, js: &[u32]) -> FluidLanes {
         let far = 1.2 * inp.kernel.support();
         let mut lanes = FluidLanes {
+            p_i: if needs.pressure { inp.p[i].0 } else { 0.0 },
             r_ij: [[far; LANES], [0.0; LANES]],
             r2: [0.0; LANES],
             r: [0.0; LANES],
@@ -82,13 +101,24 @@ impl super::Group for Fluid {
                 lanes.vol_j[k] = inp.vol[j].0;
             }
         }
-        let [rx, ry] = &lanes.r_ij;
-        for k in 0..LANES {
-            lanes.r2[k] = rx[k] * rx[k] + ry[k] * ry[k];
-            lanes.r[k] = lanes.r2[k].sqrt();
-            lanes.f_ij[k] = inp.kernel.dw_dr_over_r(lanes.r[k]);
-        }
+        (lanes.r2, lanes.r, lanes.f_ij) = super::kernel_lanes(&lanes.r_ij, inp.kernel);
         lanes
+    }
+
+    #[inline(always)]
+    fn pair(_: &FluidInput, l: &FluidLanes, k: usize) -> FluidPair {
+        let (r_ij, f_ij) = (DVec2::new(l.r_ij[0][k], l.r_ij[1][k]), l.f_ij[k]);
+        FluidPair {
+            r_ij,
+            r2: l.r2[k],
+            r: l.r[k],
+            f_ij,
+            grad_w: DVec2::new(f_ij * r_ij.x, f_ij * r_ij.y),
+            v_ij: DVec2::new(l.v_ij[0][k], l.v_ij[1][k]),
+            p_i: l.p_i,
+            p_j: l.p_j[k],
+            vol_j: l.vol_j[k],
+        }
     }
 
     fn active(_: &FluidInput, _: usize) -> bool {
@@ -152,7 +182,7 @@ impl PairTerm<Fluid> for Rates {
     type Out = (&'static mut DensityRate, &'static mut Acceleration);
 
     fn start(&self, _: &FluidInput, _: usize) {}
-    fn add(&self, _: &mut (), _: &FluidInput, _: usize, _: &FluidLanes) {}
+    fn add(&self, _: &mut (), _: usize, _: &FluidPair) {}
 
     #[inline(always)]
     fn write(

@@ -2,8 +2,8 @@
 //! about 2 with full support; particle i is on the surface when div r_i <= threshold, and there
 //! its inward normal is n_i = grad c_i / |grad c_i| with grad c_i = sum_j V_j grad_i W_ij.
 
-use super::fluid::{Fluid, FluidInput, FluidLanes, FluidRates};
-use super::{Needs, PairTerm, Scalar, Vector, vector_total};
+use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
+use super::{Needs, PairTerm, Scalar, Vector, add_to_lane, vector_total};
 use crate::components::{Normal, PositionDivergence, SurfaceFlag};
 use crate::lanes::{LANES, total};
 use glam::DVec2;
@@ -25,15 +25,10 @@ impl PairTerm<Fluid> for FreeSurface {
     }
 
     #[inline(always)]
-    fn add(&self, (div_r, grad_c): &mut Self::Sums, _: &FluidInput, _: usize, l: &FluidLanes) {
-        let [rx, ry] = &l.r_ij;
-        for k in 0..LANES {
-            let (gx, gy) = (l.f_ij[k] * rx[k], l.f_ij[k] * ry[k]);
-            let v_j = l.vol_j[k];
-            div_r[k] -= v_j * (rx[k] * gx + ry[k] * gy);
-            grad_c[0][k] += v_j * gx;
-            grad_c[1][k] += v_j * gy;
-        }
+    fn add(&self, (div_r, grad_c): &mut Self::Sums, k: usize, pair: &FluidPair) {
+        // r_ij . grad_i W_ij = F_ij r_ij^2.
+        div_r[k] -= pair.vol_j * pair.f_ij * pair.r2;
+        add_to_lane(grad_c, k, pair.vol_j * pair.grad_w);
     }
 
     #[inline(always)]

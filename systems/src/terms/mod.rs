@@ -3,8 +3,10 @@
 //! particle's candidates, taken in lanes (see [`crate::lanes`]), sums them all.
 //!
 //! A term is one module named after its physics (with its equation numbers): per-lane partial
-//! sums, an `add` over a group of gathered lanes, and a `write` per particle that stores its
-//! own components or hands a rate on to the terms after it through the group's results. A
+//! sums, an `add` of one pair i, j into its lane, and a `write` per particle that stores its
+//! own components or hands a rate on to the terms after it through the group's results. The
+//! pass gathers [`LANES`] candidates with their kernel (r_ij^2, r_ij and F_ij, two lanes per
+//! vector instruction), then runs one loop over the lanes in which every term adds its pair. A
 //! tuple of terms is a term, so a pass is generic over the tuple and the compiler fuses the
 //! terms into one loop; an optional term is an [`Optional`] in the chain that builds the
 //! tuple, not a match arm.
@@ -38,10 +40,14 @@ pub trait Group: 'static {
     type Input<'a>: Sync;
     /// Up to [`LANES`] candidates j of a particle i, gathered once for all the terms.
     type Lanes;
+    /// One pair i, j of the lanes, with the kernel and what the terms read of i.
+    type Pair;
     /// What the terms of one particle hand on to the terms after them.
     type Results: Default;
     /// Gathers the candidates `js` of i, reading only what `needs` asks for.
     fn gather(input: &Self::Input<'_>, needs: Needs, i: usize, js: &[u32]) -> Self::Lanes;
+    /// The pair in lane `k`.
+    fn pair(input: &Self::Input<'_>, lanes: &Self::Lanes, k: usize) -> Self::Pair;
     /// Whether particle i has pairs in this group; the terms of the others only write.
     fn active(input: &Self::Input<'_>, i: usize) -> bool;
 }
@@ -116,8 +122,8 @@ pub trait PairTerm<G: Group>: Send + Sync + 'static {
     type Out: Stored;
     /// The sums before any pair.
     fn start(&self, input: &G::Input<'_>, i: usize) -> Self::Sums;
-    /// Adds the pairs of i in `lanes` to `sums`.
-    fn add(&self, sums: &mut Self::Sums, input: &G::Input<'_>, i: usize, lanes: &G::Lanes);
+    /// Adds the pair i, j to lane `k` of `sums`: straight-line code, no branch or library call.
+    fn add(&self, sums: &mut Self::Sums, k: usize, pair: &G::Pair);
     /// Stores what the sums give for particle i, or adds it to `results` for a later term.
     fn write(
         &self,
@@ -137,7 +143,7 @@ impl<G: Group> PairTerm<G> for () {
     type Sums = ();
     type Out = ();
     fn start(&self, _: &G::Input<'_>, _: usize) {}
-    fn add(&self, _: &mut (), _: &G::Input<'_>, _: usize, _: &G::Lanes) {}
+    fn add(&self, _: &mut (), _: usize, _: &G::Pair) {}
     fn write(&self, _: &G::Input<'_>, _: usize, _: &(), _: (), _: &mut G::Results) {}
     fn names(&self, _: &mut Vec<&'static str>) {}
 }
@@ -155,9 +161,9 @@ impl<G: Group, A: PairTerm<G>, B: PairTerm<G>> PairTerm<G> for (A, B) {
     }
 
     #[inline(always)]
-    fn add(&self, sums: &mut Self::Sums, input: &G::Input<'_>, i: usize, lanes: &G::Lanes) {
-        self.0.add(&mut sums.0, input, i, lanes);
-        self.1.add(&mut sums.1, input, i, lanes);
+    fn add(&self, sums: &mut Self::Sums, k: usize, pair: &G::Pair) {
+        self.0.add(&mut sums.0, k, pair);
+        self.1.add(&mut sums.1, k, pair);
     }
 
     #[inline(always)]
@@ -192,7 +198,10 @@ fn run_pass<G: Group, T: PairTerm<G>>(
         let mut sums = terms.start(input, i);
         if G::active(input, i) {
             for js in neighbours.of(i).chunks(LANES) {
-                terms.add(&mut sums, input, i, &G::gather(input, T::NEEDS, i, js));
+                let lanes = G::gather(input, T::NEEDS, i, js);
+                for k in 0..LANES {
+                    terms.add(&mut sums, k, &G::pair(input, &lanes, k));
+                }
             }
         }
         terms.write(input, i, &sums, row, &mut G::Results::default());
@@ -232,6 +241,42 @@ impl<G: Group, P: PairTerm<G>, K: Then<G>> Then<G> for Optional<P, K> {
     }
 }
 
+/// r_ij^2, r_ij and F_ij = (1/r) dW/dr of the lanes `r_ij`, two lanes per SSE2 instruction:
+/// written as plain arithmetic, the compiler left the square root and the kernel scalar, and
+/// the whole pass was 15-30% slower (measured).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub fn kernel_lanes([rx, ry]: &Vector, kernel: crate::kernel::Wendland2D) -> (Scalar, Scalar, Scalar) {
+    use std::arch::x86_64::*;
+    let (mut r2, mut r, mut f) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    let (c, inv_support) = kernel.factor_constants();
+    for h in [0, 2] {
+        // SAFETY: SSE2 is part of x86_64; each access is two f64 at h and h + 1 < LANES.
+        unsafe {
+            let (x, y) = (_mm_loadu_pd(rx[h..].as_ptr()), _mm_loadu_pd(ry[h..].as_ptr()));
+            let q = _mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y));
+            let s = _mm_sqrt_pd(q);
+            // F = c max(1 - r/(3h), 0)^3, as Wendland2D::dw_dr_over_r.
+            let one_minus = _mm_sub_pd(_mm_set1_pd(1.0), _mm_mul_pd(s, _mm_set1_pd(inv_support)));
+            let t = _mm_max_pd(one_minus, _mm_setzero_pd());
+            let w = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_set1_pd(c), t), t), t);
+            _mm_storeu_pd(r2[h..].as_mut_ptr(), q);
+            _mm_storeu_pd(r[h..].as_mut_ptr(), s);
+            _mm_storeu_pd(f[h..].as_mut_ptr(), w);
+        }
+    }
+    (r2, r, f)
+}
+
+/// r_ij^2, r_ij and F_ij = (1/r) dW/dr of the lanes `r_ij`.
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+pub fn kernel_lanes([rx, ry]: &Vector, kernel: crate::kernel::Wendland2D) -> (Scalar, Scalar, Scalar) {
+    let r2: Scalar = std::array::from_fn(|k| rx[k] * rx[k] + ry[k] * ry[k]);
+    let r = r2.map(f64::sqrt);
+    (r2, r, r.map(|r| kernel.dw_dr_over_r(r)))
+}
+
 /// Sums of a scalar over the lanes, in a fixed order.
 pub type Scalar = [f64; LANES];
 /// Sums of a vector over the lanes, a component per array.
@@ -241,4 +286,11 @@ pub type Vector = [[f64; LANES]; 2];
 #[inline(always)]
 pub fn vector_total([x, y]: &Vector) -> glam::DVec2 {
     glam::DVec2::new(crate::lanes::total(x), crate::lanes::total(y))
+}
+
+/// Adds `v` to lane `k` of `sums`.
+#[inline(always)]
+pub fn add_to_lane(sums: &mut Vector, k: usize, v: glam::DVec2) {
+    sums[0][k] += v.x;
+    sums[1][k] += v.y;
 }

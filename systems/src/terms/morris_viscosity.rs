@@ -3,8 +3,8 @@
 //! (2 mu / rho_i) sum_j V_j v_ij F_ij. At a free surface it dissipates mu |grad u|^2 rather than
 //! 2 mu e:e (SPEC.md section 8).
 
-use super::fluid::{Fluid, FluidInput, FluidLanes, FluidRates};
-use super::{Needs, PairTerm, Vector, vector_total};
+use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
+use super::{Needs, PairTerm, Vector, add_to_lane, vector_total};
 use crate::lanes::LANES;
 
 /// The viscous part of Eq. 15 for one dynamic viscosity.
@@ -24,12 +24,8 @@ impl PairTerm<Fluid> for MorrisViscosity {
     }
 
     #[inline(always)]
-    fn add(&self, sums: &mut Vector, _: &FluidInput, _: usize, l: &FluidLanes) {
-        for k in 0..LANES {
-            let f_v = l.f_ij[k] * l.vol_j[k];
-            sums[0][k] += f_v * l.v_ij[0][k];
-            sums[1][k] += f_v * l.v_ij[1][k];
-        }
+    fn add(&self, sums: &mut Vector, k: usize, pair: &FluidPair) {
+        add_to_lane(sums, k, (pair.f_ij * pair.vol_j) * pair.v_ij);
     }
 
     #[inline(always)]

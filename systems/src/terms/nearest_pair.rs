@@ -1,7 +1,7 @@
 //! The distance from each particle to its nearest neighbour within the support, for the
 //! clumping check of SPEC.md section 5.
 
-use super::fluid::{Fluid, FluidInput, FluidLanes, FluidRates};
+use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar};
 use crate::components::NearestNeighbour;
 use crate::lanes::LANES;
@@ -23,10 +23,8 @@ impl PairTerm<Fluid> for NearestPair {
     }
 
     #[inline(always)]
-    fn add(&self, nearest2: &mut Scalar, _: &FluidInput, _: usize, l: &FluidLanes) {
-        for k in 0..LANES {
-            nearest2[k] = if l.r2[k] < nearest2[k] { l.r2[k] } else { nearest2[k] };
-        }
+    fn add(&self, nearest2: &mut Scalar, k: usize, pair: &FluidPair) {
+        nearest2[k] = if pair.r2 < nearest2[k] { pair.r2 } else { nearest2[k] };
     }
 
     #[inline(always)]

@@ -2,8 +2,8 @@
 //! a_i = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij, antisymmetric in i and j, so
 //! momentum is conserved to round-off.
 
-use super::fluid::{Fluid, FluidInput, FluidLanes, FluidRates};
-use super::{Needs, PairTerm, Vector, vector_total};
+use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
+use super::{Needs, PairTerm, Vector, add_to_lane, vector_total};
 use crate::lanes::LANES;
 
 /// The pressure part of Eq. 15 with one mass m for every particle.
@@ -23,13 +23,9 @@ impl PairTerm<Fluid> for PressureGradient {
     }
 
     #[inline(always)]
-    fn add(&self, sums: &mut Vector, inp: &FluidInput, i: usize, l: &FluidLanes) {
-        let p_i = inp.p[i].0;
-        for k in 0..LANES {
-            let f_p = l.f_ij[k] * (p_i + l.p_j[k]);
-            sums[0][k] -= f_p * l.r_ij[0][k];
-            sums[1][k] -= f_p * l.r_ij[1][k];
-        }
+    fn add(&self, sums: &mut Vector, k: usize, pair: &FluidPair) {
+        let f_p = pair.f_ij * (pair.p_i + pair.p_j);
+        add_to_lane(sums, k, -(f_p * pair.r_ij));
     }
 
     #[inline(always)]

@@ -25,16 +25,27 @@ pub struct SurfaceInput<'a> {
 }
 
 /// Up to [`LANES`] candidates j of a surface particle i. A lane left over, like a neighbour
-/// off the surface, has `on_surface` 0 and V_j = 0.
+/// off the surface, has `on_surface` 0.
 pub struct SurfaceLanes {
-    pub r_ij: [[f64; LANES]; 2],
-    pub r2: [f64; LANES],
+    n_i: DVec2,
+    r_ij: [[f64; LANES]; 2],
+    on_surface: [f64; LANES],
+    n_j: [[f64; LANES]; 2],
+    vol_j: [f64; LANES],
+}
+
+/// One pair i, j of surface candidates.
+pub struct SurfacePair {
+    /// The inward normal of i (Eq. 28).
+    pub n_i: DVec2,
+    pub r_ij: DVec2,
+    pub r2: f64,
     /// F_ij = (1/r) dW/dr; zero beyond the support.
-    pub f_ij: [f64; LANES],
+    pub f_ij: f64,
     /// 1 where j is on the free surface, else 0.
-    pub on_surface: [f64; LANES],
-    pub n_j: [[f64; LANES]; 2],
-    pub vol_j: [f64; LANES],
+    pub on_surface: f64,
+    pub n_j: DVec2,
+    pub vol_j: f64,
 }
 
 /// The surface quantities of particle i as the terms find them.
@@ -47,14 +58,14 @@ pub struct SurfaceResults {
 impl super::Group for Surface {
     type Input<'a> = SurfaceInput<'a>;
     type Lanes = SurfaceLanes;
+    type Pair = SurfacePair;
     type Results = SurfaceResults;
 
     #[inline(always)]
     fn gather(inp: &SurfaceInput, _: Needs, i: usize, js: &[u32]) -> SurfaceLanes {
         let mut lanes = SurfaceLanes {
+            n_i: inp.normal[i].0,
             r_ij: [[1.2 * inp.kernel.support(); LANES], [0.0; LANES]],
-            r2: [0.0; LANES],
-            f_ij: [0.0; LANES],
             on_surface: [0.0; LANES],
             n_j: [[0.0; LANES]; 2],
             vol_j: [0.0; LANES],
@@ -68,11 +79,22 @@ impl super::Group for Surface {
             (lanes.n_j[0][k], lanes.n_j[1][k]) = (inp.normal[j].0.x, inp.normal[j].0.y);
             lanes.vol_j[k] = inp.vol[j].0;
         }
-        for k in 0..LANES {
-            lanes.r2[k] = lanes.r_ij[0][k] * lanes.r_ij[0][k] + lanes.r_ij[1][k] * lanes.r_ij[1][k];
-            lanes.f_ij[k] = inp.kernel.dw_dr_over_r(lanes.r2[k].sqrt());
-        }
         lanes
+    }
+
+    #[inline(always)]
+    fn pair(inp: &SurfaceInput, l: &SurfaceLanes, k: usize) -> SurfacePair {
+        let r_ij = DVec2::new(l.r_ij[0][k], l.r_ij[1][k]);
+        let r2 = r_ij.x * r_ij.x + r_ij.y * r_ij.y;
+        SurfacePair {
+            n_i: l.n_i,
+            r_ij,
+            r2,
+            f_ij: inp.kernel.dw_dr_over_r(r2.sqrt()),
+            on_surface: l.on_surface[k],
+            n_j: DVec2::new(l.n_j[0][k], l.n_j[1][k]),
+            vol_j: l.vol_j[k],
+        }
     }
 
     fn active(inp: &SurfaceInput, i: usize) -> bool {
@@ -106,9 +128,4 @@ impl Then<Surface> for Compile {
         };
         Compiled { system: system.into_configs(), terms: terms_run }
     }
-}
-
-/// The tangent of i's surface, for terms that tell one side of i from the other.
-pub fn tangent(inp: &SurfaceInput, i: usize) -> DVec2 {
-    inp.normal[i].0.perp()
 }
