@@ -11,3 +11,4 @@ pub mod rerun_log;
 pub mod run;
 pub mod scene;
 pub mod sweep;
+pub mod theory;
