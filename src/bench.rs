@@ -3,7 +3,7 @@
 //! particle. Larger droplets keep the spacing (Δs = 0.1 mm), so Δt and the work per particle
 //! stay those of the paper's N = 1261 case.
 
-use crate::figures::{LineChart, Series, SeriesStyle};
+use crate::charts::{LineChart, Series, SeriesStyle};
 use crate::heap;
 use crate::output::write_atomic;
 use crate::run::build;

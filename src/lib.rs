@@ -3,7 +3,7 @@
 
 pub mod analysis;
 pub mod bench;
-pub mod figures;
+pub mod charts;
 pub mod heap;
 pub mod output;
 pub mod report;

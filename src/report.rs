@@ -5,7 +5,7 @@
 //! drift apart. `--quick` runs the same sections on the coarsest cases and shorter times.
 
 use crate::analysis::Sample;
-use crate::figures::{LineChart, ParticleMaps, Particles, Series, SeriesStyle};
+use crate::charts::{LineChart, ParticleMaps, Particles, Series, SeriesStyle};
 use crate::output::{note, write_atomic};
 use crate::run::{self, RunRecord, Snapshot};
 use crate::scene::Scene;

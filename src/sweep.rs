@@ -8,7 +8,7 @@
 //! feeds them, so every scene field can be swept and is checked; a point that fails the
 //! check gets a row with outcome "invalid" and the message instead of stopping the sweep.
 
-use crate::figures::{
+use crate::charts::{
     CategoryCell, CategoryMap, CategoryPanel, FigureGrid, LabelledSeries, LineChart, ParetoChart, Series,
     SeriesStyle,
 };

@@ -1,10 +1,12 @@
 //! Report charts drawn with plotters: line charts (linear or log axes), particle maps
 //! coloured by a value, log-log scatters with a Pareto front, categorical maps, and grids of
-//! any of them, each written as a PNG and an SVG from one drawing routine.
+//! any of them, each written as a PNG and an SVG from one drawing routine. Text is set in
+//! DejaVu Sans, embedded in the binary (`fonts/`, Bitstream Vera licence beside it).
 
 use std::ffi::OsString;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
+use std::sync::Once;
 
 use crate::output::render_atomic;
 use anyhow::anyhow;
@@ -14,7 +16,10 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+/// The family every chart asks for; [`register_font`] gives it the embedded face.
 const FONT: &str = "sans-serif";
+/// DejaVu Sans 2.37 (Debian's fonts-dejavu-core), so that text renders on a machine without fonts.
+const FONT_BYTES: &[u8] = include_bytes!("fonts/DejaVuSans.ttf");
 const TITLE_PX: u32 = 24;
 const PANEL_TITLE_PX: u32 = 20;
 const DESC_PX: u32 = 18;
@@ -640,8 +645,19 @@ pub trait Figure {
     ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>;
 }
 
+/// Registers the embedded font under [`FONT`] once per process: plotters' ab_glyph backend
+/// knows no other fonts.
+fn register_font() {
+    static REGISTERED: Once = Once::new();
+    REGISTERED.call_once(|| {
+        let registered = plotters::style::register_font(FONT, FontStyle::Normal, FONT_BYTES);
+        assert!(registered.is_ok(), "the embedded DejaVu Sans is a valid TrueType font");
+    });
+}
+
 /// Writes `stem.png` and `stem.svg` of the figure.
 fn write_png_and_svg(figure: &impl Figure, stem: &Path) -> anyhow::Result<()> {
+    register_font();
     let size = figure.size();
     // Each file is drawn into a temporary file and renamed, so none is ever half-drawn.
     render_atomic(&with_suffix(stem, ".png"), |png| {
