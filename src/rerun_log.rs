@@ -152,6 +152,7 @@ mod with_sdk {
                     .with_colors([Color::from_rgb(230, 230, 230)]),
             )?;
             rec.log(OUTLINE, &LineStrips2D::new([strip]).with_colors([Color::from_rgb(255, 140, 0)]))?;
+            // The engine's max_density_error is the application's max_density_deviation.
             let values =
                 [d.r_x, d.r_y, d.kinetic_energy, d.max_density_error, clock.dt, surface_count as f64];
             for ((name, _), value) in SERIES.iter().zip(values) {

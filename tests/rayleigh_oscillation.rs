@@ -3,6 +3,7 @@
 
 use droplet::run::Summary;
 use droplet::scene::{DEFAULT_SCENE, Scene};
+use droplet::targets;
 use std::sync::OnceLock;
 
 fn default_run() -> &'static Summary {
@@ -11,7 +12,7 @@ fn default_run() -> &'static Summary {
         let scene = Scene::parse(DEFAULT_SCENE, &[]).unwrap();
         let out = tempfile::tempdir().unwrap();
         let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
-        assert!(summary.completed(), "{:?}", summary.outcome);
+        assert!(summary.completed(), "{:?}", summary.ending);
         summary
     })
 }
@@ -30,9 +31,9 @@ fn period_matches_rayleigh_mode_two_csf() {
     );
     assert!(osc.peaks.len() >= 4, "three full periods expected, got maxima {:?}", osc.peaks);
     // SPEC.md section 7: the error against T(R) is first order in Δs and R_eq = R + Δs/2
-    // absorbs it; the reference implementation gave -0.4% at N = 1261. Claim: within 1%.
+    // absorbs it; the reference implementation gave -0.4% at N = 1261.
     assert!(
-        osc.period_error_vs_req.abs() < 0.01,
+        osc.period_error_vs_req.abs() < targets::RX_PERIOD_ERROR,
         "period error vs T(R_eq) {:+.3}%",
         100.0 * osc.period_error_vs_req
     );
@@ -50,23 +51,38 @@ fn mode_two_period_within_paper_accuracy_csf() {
     );
     // The paper's 0.5%, against T(R_eq) (measured -0.24%): against T(R) the first-order
     // radius error, +3.8% here, dominates until N is large (SPEC.md section 7).
-    assert!(m.period_error_vs_req.abs() < 0.005, "{:+.3}%", 100.0 * m.period_error_vs_req);
+    assert!(
+        m.period_error_vs_req.abs() < targets::PAPER_PERIOD_ERROR,
+        "{:+.3}%",
+        100.0 * m.period_error_vs_req
+    );
 }
 
 #[test]
 fn density_deviation_within_paper_first_period_csf() {
-    let d = default_run().max_density_error_first_period;
+    let d = default_run().max_density_deviation_first_period;
     println!("max |rho/rho0 - 1| in the first period: {:.3}%", 100.0 * d);
     // Paper: 0.6% worst (measured 0.32% with the Laplace start).
-    assert!(d < 0.006, "{d}");
+    assert!(d < targets::PAPER_DENSITY_DEVIATION, "{d}");
 }
 
 #[test]
-fn mode_two_damping_within_a_factor_two_of_viscous_theory_csf() {
-    let m = default_run().oscillation.as_ref().and_then(|o| o.mode2.as_ref()).expect("mode-2 maxima");
-    let gamma = m.damping_rate.expect("a damping fit");
-    println!("gamma {gamma:.3} 1/s against 4 nu / R^2 = 1 1/s");
-    // Viscous theory: 1.0 1/s. The SPH damps faster at every resolution (1.3-1.5 1/s, see the
-    // report), so the claim is a factor of two: tens of oscillations, as the paper finds.
-    assert!(gamma > 0.5 && gamma < 2.0, "gamma {gamma}");
+fn mode_two_damping_excess_over_viscous_theory_stays_as_measured_csf() {
+    let osc = default_run().oscillation.as_ref().expect("an oscillation");
+    let gamma = osc.mode2.as_ref().and_then(|m| m.damping_rate).expect("a damping fit");
+    let excess = gamma / osc.theory_damping_rate - 1.0;
+    println!(
+        "gamma {gamma:.3} 1/s against 4 nu / R^2 = {:.3} 1/s: {:+.1}%",
+        osc.theory_damping_rate,
+        100.0 * excess
+    );
+    // The SPH damps faster than viscous theory at every resolution (README, Damping); the
+    // claim is that this excess is what was measured, so that a change of the dissipation
+    // shows, in either direction.
+    assert!(
+        (excess - targets::DEFAULT_SCENE_DAMPING_EXCESS).abs() < targets::DAMPING_EXCESS_TOLERANCE,
+        "damping {:+.1}% against 4 nu/R^2, measured {:+.0}%",
+        100.0 * excess,
+        100.0 * targets::DEFAULT_SCENE_DAMPING_EXCESS
+    );
 }

@@ -24,7 +24,7 @@ fn every_scenario_runs_a_few_steps() {
         assert!(text.starts_with('#'), "{} must open with a comment", path.display());
         let out = tempfile::tempdir().unwrap();
         let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
-        assert!(summary.completed(), "{}: {:?}", path.display(), summary.outcome);
+        assert!(summary.completed(), "{}: {:?}", path.display(), summary.ending);
         assert_eq!(summary.steps, 20);
         for file in ["timeseries.csv", "summary.json"] {
             assert!(out.path().join(file).exists(), "{}: no {file}", path.display());

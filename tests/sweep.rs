@@ -2,7 +2,8 @@
 //! charts, a bad point gets an "invalid" row, a resumed sweep skips finished points, and a bad
 //! sweep file exits with code 2 naming the field.
 
-use droplet::sweep::{Sweep, Table, sweep};
+use droplet::sweep::{Sweep, sweep};
+use droplet::tables::Table;
 use std::path::Path;
 use std::process::Command;
 
@@ -19,7 +20,7 @@ axes:
   - key: fluid.sound_speed
     values: [-1, 20, 5]
 charts:
-  accuracy: [kappa_rc_error, max_density_error]
+  accuracy: [kappa_rc_error, max_density_deviation]
   map: {x: fluid.sound_speed, y: model}
 "#;
 
@@ -46,7 +47,7 @@ fn small_sweep_writes_one_row_per_point_and_both_charts() {
     assert_eq!((report.points, report.ran, report.skipped), (9, 9, 0));
     let table = Table::read(&report.csv).unwrap();
     assert_eq!(table.rows().len(), 9);
-    let status = |row: &[String]| table.cell(row, "status").to_owned();
+    let status = |row: &csv::StringRecord| table.cell(row, "status").to_owned();
     let invalid: Vec<_> = table.rows().iter().filter(|r| status(r) == "invalid").collect();
     assert_eq!(invalid.len(), 3);
     assert!(invalid.iter().all(|r| table.cell(r, "reason").contains("fluid.sound_speed")));

@@ -1,17 +1,20 @@
 //! `droplet bench`: throughput of the oscillating droplet (particle-steps per second), per
 //! model, size and thread count, with the wall time per stage and the peak heap per
 //! particle. Larger droplets keep the spacing (Δs = 0.1 mm), so Δt and the work per particle
-//! stay those of the paper's N = 1261 case.
+//! stay those of the paper's N = 1261 case. The heap is counted by [`heap`]'s allocator,
+//! which the binary installs.
+
+pub mod heap;
 
 use crate::charts::{LineChart, Series, SeriesStyle};
-use crate::heap;
 use crate::output::write_atomic;
 use crate::run::build;
 use crate::scene::{DEFAULT_SCENE, Scene};
+use crate::tables::{header_line, header_of, line_of};
 use anyhow::{Context, Result};
 use droplet_systems::SphSystems;
 use droplet_systems::components::Position;
-use std::fmt::Write as _;
+use serde::Serialize;
 use std::fs;
 use std::io::{self, Write as _};
 use std::path::Path;
@@ -25,6 +28,18 @@ const PARTICLE_STEPS: usize = 40_000_000;
 const MIN_STEPS: usize = 10;
 const WARMUP_STEPS: usize = 3;
 const SPACING: f64 = 1.0e-4;
+
+/// The models measured: the default scene's CSF, and IIF at a strength that keeps the
+/// larger droplets stable (the cost does not depend on the strength; at the calibrated one
+/// they clump within a few thousand steps).
+const MODELS: [&[&str]; 2] = [
+    &[],
+    &[
+        "geometry.laplace_start=false",
+        "fluid.sound_speed=10",
+        "surface_tension={model: iif, strength: 0.001}",
+    ],
+];
 
 /// One measurement.
 struct Row {
@@ -49,18 +64,11 @@ fn rings_for(target: usize) -> usize {
     (nc.round() as usize).max(2)
 }
 
-fn scene(model: &str, target: usize) -> Result<Scene> {
+/// The oscillating droplet of about `target` particles with the `model` overrides.
+fn scene(model: &[&str], target: usize) -> Result<Scene> {
     let radius = SPACING * (rings_for(target) - 1) as f64;
     let mut overrides = vec![format!("geometry.radius={radius:e}"), format!("geometry.spacing={SPACING:e}")];
-    if model == "iif" {
-        // The cost does not depend on the strength; at the calibrated one the larger
-        // droplets clump within a few thousand steps, at this one they stay stable.
-        overrides.extend([
-            "geometry.laplace_start=false".into(),
-            "fluid.sound_speed=10".into(),
-            "surface_tension={model: iif, strength: 0.001}".into(),
-        ]);
-    }
+    overrides.extend(model.iter().map(|o| o.to_string()));
     Scene::parse(DEFAULT_SCENE, &overrides)
 }
 
@@ -72,8 +80,9 @@ const REPEATS: usize = 5;
 /// Times `model` at about `target` particles on each of `threads`: one simulation per thread
 /// count, stepped in turn for REPEATS repetitions of `work / REPEATS` particle-steps (at
 /// least MIN_STEPS steps); a row per thread count from its fastest repetition.
-fn measure(model: &'static str, target: usize, threads: &[usize], work: usize) -> Result<Vec<Row>> {
+fn measure(model: &[&str], target: usize, threads: &[usize], work: usize) -> Result<Vec<Row>> {
     let scene = scene(model, target)?;
+    let model = scene.model();
     let pools = threads
         .iter()
         .map(|&t| rayon::ThreadPoolBuilder::new().num_threads(t).build().context("thread pool"))
@@ -139,7 +148,7 @@ pub fn bench(quick: bool, out: &Path) -> Result<()> {
         stdout,
         "model threads        N  steps  particle-steps/s  ns/particle-step  heap B/particle  ms per step by stage"
     )?;
-    for model in ["csf", "iif"] {
+    for model in MODELS {
         for &target in sizes {
             for row in measure(model, target, &threads, PARTICLE_STEPS)? {
                 let stages: Vec<String> =
@@ -163,7 +172,9 @@ pub fn bench(quick: bool, out: &Path) -> Result<()> {
     write_csv(&rows, &out.join("bench.csv"))?;
     let series = |f: fn(&Row) -> f64| -> Vec<Series> {
         let mut out = Vec::new();
-        for model in ["csf", "iif"] {
+        let mut models: Vec<&str> = rows.iter().map(|r| r.model).collect();
+        models.dedup();
+        for model in models {
             for &t in &threads {
                 let points = rows
                     .iter()
@@ -171,7 +182,7 @@ pub fn bench(quick: bool, out: &Path) -> Result<()> {
                     .map(|r| (r.particles as f64, f(r)))
                     .collect();
                 out.push(Series {
-                    label: format!("{} {t} thread{}", model.to_uppercase(), if t == 1 { "" } else { "s" }),
+                    label: format!("{model} {t} thread{}", if t == 1 { "" } else { "s" }),
                     points,
                     style: SeriesStyle::LineAndMarkers,
                 });
@@ -203,45 +214,62 @@ pub fn bench(quick: bool, out: &Path) -> Result<()> {
     Ok(())
 }
 
-fn write_csv(rows: &[Row], path: &Path) -> Result<()> {
-    let mut text = String::from(
-        "model,threads,particles,steps,wall_seconds,particle_steps_per_second,peak_heap_bytes_per_particle",
-    );
-    for s in SphSystems::ALL {
-        let _ = write!(text, ",{}_ms_per_step", s.name());
-    }
-    text.push('\n');
-    for r in rows {
-        let _ = write!(
-            text,
-            "{},{},{},{},{:e},{:e},{:.1}",
-            r.model,
-            r.threads,
-            r.particles,
-            r.steps,
-            r.wall,
-            r.throughput(),
-            r.peak_heap as f64 / r.particles as f64
-        );
-        for s in SphSystems::ALL {
-            let ms = r.stage_ms.iter().find(|(x, _)| *x == s).map_or(0.0, |x| x.1);
-            let _ = write!(text, ",{ms:e}");
+/// The columns of bench.csv before the stages' ms per step.
+#[derive(Serialize)]
+struct CsvRow {
+    model: &'static str,
+    threads: usize,
+    particles: usize,
+    steps: usize,
+    /// s
+    wall_seconds: f64,
+    /// 1/s
+    particle_steps_per_second: f64,
+    peak_heap_bytes_per_particle: f64,
+}
+
+impl From<&Row> for CsvRow {
+    fn from(r: &Row) -> Self {
+        Self {
+            model: r.model,
+            threads: r.threads,
+            particles: r.particles,
+            steps: r.steps,
+            wall_seconds: r.wall,
+            particle_steps_per_second: r.throughput(),
+            peak_heap_bytes_per_particle: r.peak_heap as f64 / r.particles as f64,
         }
-        text.push('\n');
     }
-    write_atomic(path, text.as_bytes())
+}
+
+/// bench.csv: a row per measurement, then one column of ms per step for every stage.
+fn write_csv(rows: &[Row], path: &Path) -> Result<()> {
+    let Some(first) = rows.first() else { return write_atomic(path, b"") };
+    let mut columns = header_of(&CsvRow::from(first))?;
+    columns.extend(SphSystems::ALL.iter().map(|s| format!("{}_ms_per_step", s.name())));
+    let mut bytes = header_line(&columns)?;
+    for r in rows {
+        let stages: Vec<f64> = SphSystems::ALL
+            .into_iter()
+            .map(|s| r.stage_ms.iter().find(|(x, _)| *x == s).map_or(0.0, |x| x.1))
+            .collect();
+        bytes.extend(line_of(&(CsvRow::from(r), stages))?);
+    }
+    write_atomic(path, &bytes)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::ring_particles;
 
     #[test]
     fn a_measurement_times_every_stage_of_both_models() {
-        for model in ["csf", "iif"] {
+        for model in MODELS {
             let rows = measure(model, 331, &[1, 2], 0).unwrap();
             assert_eq!(rows.iter().map(|r| r.threads).collect::<Vec<_>>(), [1, 2]);
             let row = &rows[0];
+            let model = row.model;
             assert_eq!(row.particles, 331);
             assert!(row.steps == MIN_STEPS && row.throughput() > 0.0);
             let stages: Vec<&str> = row.stage_ms.iter().map(|(s, _)| s.name()).collect();
@@ -249,17 +277,14 @@ mod tests {
                 assert!(stages.contains(&stage), "{model}: {stage} not timed in {stages:?}");
             }
             // Only CSF needs the curvature every step.
-            assert_eq!(stages.contains(&"curvature"), model == "csf");
+            assert_eq!(stages.contains(&"curvature"), model == "CSF");
         }
     }
 
     #[test]
     fn ring_counts_round_to_the_packing() {
-        for (target, n) in
-            [(1261, 1261), (4921, 4921), (20_000, 1 + 3 * 82 * 81), (1_000_000, 1 + 3 * 578 * 577)]
-        {
-            let nc = rings_for(target);
-            assert_eq!(1 + 3 * nc * (nc - 1), n, "target {target}");
+        for (target, n) in [(1261, 1261), (4921, 4921), (20_000, 19_927), (1_000_000, 1_000_519)] {
+            assert_eq!(ring_particles(rings_for(target)), n, "target {target}");
         }
     }
 }

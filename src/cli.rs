@@ -1,0 +1,235 @@
+//! The command line: `droplet` runs the embedded default scene; `droplet run SCENE.yaml` runs a
+//! scene file; `bench`, `report` and `sweep` as their modules say. Exit codes: 0 completed,
+//! 1 the run failed (unstable), 2 bad input (a scene rejected, an output directory that holds
+//! results without `--force`), 130 interrupted (Ctrl-C, SIGTERM or SIGHUP). Output to a closed
+//! pipe (`droplet ... | head`) ends the printing quietly.
+
+use crate::output::{claim_directory, is_broken_pipe};
+use crate::run::{self, Outcome, Summary};
+use crate::scene::{DEFAULT_SCENE, RerunSink, Scene};
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand};
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Set by Ctrl-C (SIGINT), SIGTERM or SIGHUP: the run stops before its next step and writes
+/// what it has.
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+/// Exit code of an interrupted run: 128 + SIGINT, as shells report it.
+const EXIT_INTERRUPTED: u8 = 130;
+
+/// Where `droplet` with no arguments writes. It is the demo's own directory: each such run
+/// replaces it, so that the README's first command works on a fresh clone and when re-run.
+const DEFAULT_OUT: &str = "out/default";
+
+#[derive(Parser)]
+#[command(version, about = "2D SPH droplet with CSF or IIF surface tension (Ehigiamusoe et al. 2018)")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scene file.
+    Run {
+        /// The scene (YAML).
+        scene: PathBuf,
+        /// Output directory (default: the scene's output.directory, else out/<scene name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Override a scene field, e.g. --set numerics.h_over_dx=1.2 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        overrides: Vec<String>,
+        /// Replace the results an earlier run left in the output directory.
+        #[arg(long)]
+        force: bool,
+        /// Save a Rerun recording of every sample to FILE.rrd (needs the `rerun` feature).
+        #[arg(long, value_name = "FILE.rrd", conflicts_with = "rerun_connect")]
+        rerun: Option<PathBuf>,
+        /// Stream every sample to a running Rerun viewer at ADDR, by default
+        /// rerun+http://127.0.0.1:9876/proxy (needs the `rerun` feature).
+        #[arg(long, value_name = "ADDR", num_args = 0..=1)]
+        rerun_connect: Option<Option<String>>,
+    },
+    /// Measure particle-steps per second by model, size and thread count.
+    Bench {
+        /// Only N = 1261 and 4921.
+        #[arg(long)]
+        quick: bool,
+        /// Output directory for bench.csv and the charts.
+        #[arg(long, default_value = "out/bench")]
+        out: PathBuf,
+        /// Replace the results of an earlier benchmark in the output directory.
+        #[arg(long)]
+        force: bool,
+    },
+    /// Run a scene over a grid of overrides; one CSV row per point, resumable, and charts.
+    Sweep {
+        /// The sweep file (YAML).
+        sweep: PathBuf,
+        /// Points run at once, each on max(1, cores/K) threads.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// Output directory (default: the sweep's output, else out/sweeps/<sweep name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Run the paper's cases for both models and write report.md with figures.
+    Report {
+        /// The reduced version: coarsest cases, shorter runs (under a minute).
+        #[arg(long)]
+        quick: bool,
+        /// Cases run at once, each on max(1, cores/K) threads (default: one per two cores,
+        /// which measured fastest on 2 cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Output directory.
+        #[arg(long, default_value = "out/report")]
+        out: PathBuf,
+        /// Replace the results of an earlier report in the output directory.
+        #[arg(long)]
+        force: bool,
+    },
+}
+
+/// Parses the command line, runs the command and says how it ended.
+pub fn main() -> ExitCode {
+    match execute(Cli::parse().command) {
+        Ok(code) => code,
+        // The reader of the output has gone: nothing left to say.
+        Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
+        Err(e) => {
+            let _ = writeln!(io::stderr(), "error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn execute(command: Option<Command>) -> Result<ExitCode> {
+    match command {
+        None => {
+            let scene = Scene::parse(DEFAULT_SCENE, &[])?;
+            let out = scene.output.directory.clone().unwrap_or_else(|| PathBuf::from(DEFAULT_OUT));
+            run_scene(&scene, &out, true)
+        }
+        Some(Command::Run { scene, out, overrides, force, rerun, rerun_connect }) => {
+            let (mut parsed, _) = Scene::load(&scene, &overrides)?;
+            // The flags replace the scene's own output.rerun.
+            if let Some(sink) = rerun
+                .map(|path| RerunSink::Save { path })
+                .or(rerun_connect.map(|url| RerunSink::Connect { url }))
+            {
+                sink.check()?;
+                parsed.output.rerun = Some(sink);
+            }
+            let stem = scene.file_stem().map_or_else(|| "scene".into(), |s| s.to_string_lossy().into_owned());
+            let out = out
+                .or_else(|| parsed.output.directory.clone())
+                .unwrap_or_else(|| PathBuf::from("out").join(stem));
+            run_scene(&parsed, &out, force)
+        }
+        Some(Command::Bench { quick, out, force }) => {
+            claim_directory(&out, force)?;
+            crate::bench::bench(quick, &out)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Sweep { sweep, jobs, out }) => {
+            let r = crate::sweep::sweep(&sweep, jobs, out.as_deref())?;
+            println!("{} points: {} run, {} already done; {}", r.points, r.ran, r.skipped, r.csv.display());
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Report { quick, jobs, out, force }) => {
+            claim_directory(&out, force)?;
+            crate::report::report(quick, jobs.unwrap_or_else(crate::report::default_jobs), &out)?;
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+fn run_scene(scene: &Scene, out: &Path, force: bool) -> Result<ExitCode> {
+    claim_directory(out, force)?;
+    // Not a second-press exit: `timeout` and process-group signals deliver SIGINT twice,
+    // and the outputs take only the rest of one step to write.
+    ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed))
+        .context("cannot install the Ctrl-C handler")?;
+    let summary = run::run_until(scene, out, &INTERRUPTED, indicatif::ProgressBar::new(1000))?.summary;
+    let code = match summary.ending.outcome {
+        Outcome::Completed => ExitCode::SUCCESS,
+        Outcome::Interrupted => ExitCode::from(EXIT_INTERRUPTED),
+        Outcome::Failed { .. } => ExitCode::from(1),
+    };
+    match print_summary(&mut io::stdout().lock(), &summary, out) {
+        // The outputs are written; a reader that stopped early changes nothing.
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(code),
+        Err(e) => Err(e).context("cannot print the summary"),
+        Ok(()) => Ok(code),
+    }
+}
+
+fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> {
+    writeln!(w, "outcome           {}", s.ending.describe())?;
+    writeln!(w, "particles         {}", s.particles)?;
+    writeln!(w, "steps             {}  (simulated {:.6} s)", s.steps, s.simulated_time)?;
+    writeln!(
+        w,
+        "wall time         {:.2} s, {:.3e} particle-steps/s on {} threads",
+        s.wall_seconds, s.particle_steps_per_second, s.threads
+    )?;
+    let stages: Vec<String> = s.stage_ms_per_step.iter().map(|(k, v)| format!("{k} {:.3}", v)).collect();
+    writeln!(w, "ms per step       {}", stages.join(", "))?;
+    writeln!(
+        w,
+        "max |rho/rho0-1|  {:.4}% (first period {:.4}%)",
+        100.0 * s.max_density_deviation,
+        100.0 * s.max_density_deviation_first_period
+    )?;
+    if let Some(osc) = &s.oscillation {
+        writeln!(
+            w,
+            "period            {:.5} s over {} maxima: {:+.2}% vs Eq. 34 with R_eq ({:.5} s), {:+.2}% with R ({:.5} s)",
+            osc.period,
+            osc.peaks.len(),
+            100.0 * osc.period_error_vs_req,
+            osc.theory_period_req,
+            100.0 * osc.period_error_vs_r,
+            osc.theory_period_r
+        )?;
+        if let Some(m) = &osc.mode2 {
+            writeln!(
+                w,
+                "mode-2 period     {:.5} s over {} maxima of a_2: {:+.2}% vs R_eq, {:+.2}% vs R; damping {:.3} 1/s",
+                m.period,
+                m.peaks.len(),
+                100.0 * m.period_error_vs_req,
+                100.0 * m.period_error_vs_r,
+                m.damping_rate.unwrap_or(f64::NAN)
+            )?;
+        }
+        if let Some(g) = osc.damping_rate {
+            writeln!(
+                w,
+                "damping rate      {:.3} 1/s (viscous theory 4 nu/R^2 = {:.3} 1/s)",
+                g, osc.theory_damping_rate
+            )?;
+        }
+    }
+    if let Some(st) = &s.settled {
+        writeln!(
+            w,
+            "settled surface   kappa R_c {:.4} +- {:.4}; R_c {:.4e} m; interior p {:.2} Pa vs sigma/R_c {:.2} Pa ({:+.2}%); max speed {:.3e} m/s (Ca {:.2e})",
+            st.kappa_rc_mean,
+            st.kappa_rc_spread,
+            st.surface_radius,
+            st.interior_pressure,
+            st.laplace_pressure,
+            100.0 * st.pressure_error,
+            st.max_speed,
+            st.capillary_number
+        )?;
+    }
+    writeln!(w, "outputs           {}", out.display())
+}

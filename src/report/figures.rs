@@ -1,0 +1,314 @@
+//! The report's figures (PNG and SVG) from its results and the cases' records, each returned
+//! as the markdown lines that show it.
+
+use super::CaseRun;
+use super::plan::PAPER_WORST_DENSITY_TIME;
+use super::results::Results;
+use crate::analysis::rayleigh_period;
+use crate::charts::{LineChart, ParticleMaps, Particles, Series, SeriesStyle};
+use crate::run::Snapshot;
+use anyhow::Result;
+use std::path::Path;
+
+/// The markdown of each figure, for the section that shows it.
+pub(super) struct Figures {
+    pub static_curvature: String,
+    pub rx: String,
+    pub decay: String,
+    /// Quarter-period snapshots of the coarsest and, with three or more resolutions, the finest N.
+    pub snapshots: String,
+    pub density: String,
+    pub clumping: String,
+    pub convergence: String,
+}
+
+/// Writes a figure with `draw` and returns its markdown image line.
+fn figure(out: &Path, stem: &str, caption: &str, draw: impl FnOnce(&Path) -> Result<()>) -> Result<String> {
+    draw(&out.join(stem))?;
+    Ok(format!("![{caption}]({stem}.png)\n\n*{caption}* ([SVG]({stem}.svg))\n\n"))
+}
+
+/// "CSF N=1261", the label of a case in legends and panel titles.
+fn label(run: &CaseRun) -> String {
+    format!("{} N={}", run.result.model(), run.result.particles)
+}
+
+/// Draws every figure into `out`.
+pub(super) fn draw(
+    out: &Path,
+    results: &Results,
+    statics: &[&CaseRun],
+    oscillating: &[&CaseRun],
+) -> Result<Figures> {
+    Ok(Figures {
+        static_curvature: static_curvature(out, statics)?,
+        rx: rx(out, oscillating)?,
+        decay: decay(out, oscillating)?,
+        snapshots: snapshots(out, oscillating)?,
+        density: density(out, oscillating)?,
+        clumping: clumping(out, results)?,
+        convergence: convergence(out, results)?,
+    })
+}
+
+/// Figure 2: the settled static droplets coloured by kappa R.
+fn static_curvature(out: &Path, statics: &[&CaseRun]) -> Result<String> {
+    let panels: Vec<Particles> = statics
+        .iter()
+        .filter_map(|c| {
+            let snap = c.record.snapshots.last()?;
+            let radius = c.result.scene.geometry.radius;
+            Some(Particles {
+                title: format!("{} N = {}", c.result.model(), c.result.particles),
+                points: snap.particles.iter().map(|p| (p.x.x, p.x.y, p.curvature * radius)).collect(),
+            })
+        })
+        .collect();
+    let columns = panels.len().div_ceil(2).max(1);
+    figure(
+        out,
+        "fig2_static_curvature",
+        "Figure 2: settled static droplets, surface particles coloured by κR (interior particles carry no curvature: 0)",
+        |stem| {
+            ParticleMaps {
+                title: "Static droplet: curvature kappa R",
+                panels: &panels,
+                columns,
+                range: (0.0, 2.0),
+                value_label: "kappa R",
+                marker_px: 4,
+            }
+            .write(stem)
+        },
+    )
+}
+
+/// Figure 3: r_x(t) of every oscillating case.
+fn rx(out: &Path, oscillating: &[&CaseRun]) -> Result<String> {
+    let series: Vec<Series> = oscillating
+        .iter()
+        .map(|c| Series {
+            label: label(c),
+            points: c.record.samples.iter().map(|s| (s.time, 1e3 * s.r_x)).collect(),
+            style: SeriesStyle::Line,
+        })
+        .collect();
+    figure(out, "fig3_rx", "Figure 3: equatorial radius r_x(t)", |stem| {
+        LineChart {
+            title: "Equatorial radius r_x",
+            x_label: "t (s)",
+            y_label: "r_x (mm)",
+            series: &series,
+            log_x: false,
+            log_y: false,
+        }
+        .write(stem)
+    })
+}
+
+/// Figure 6: decay of the mode-2 maxima on a log scale, ln(A_k / A_0), against the viscous
+/// rate; slopes are the decay rates.
+fn decay(out: &Path, oscillating: &[&CaseRun]) -> Result<String> {
+    let mut series = Vec::new();
+    let mut theory_rate = f64::NAN;
+    for c in oscillating.iter().filter(|c| c.result.model() == "CSF") {
+        let Some(o) = c.result.oscillation.as_ref() else { continue };
+        let Some(m) = o.mode2.as_ref() else { continue };
+        let a0 = m.peaks[0].value;
+        theory_rate = o.theory_damping_rate;
+        series.push(Series {
+            label: format!("a_2 maxima N={}", c.result.particles),
+            points: m.peaks.iter().map(|p| (p.time, (p.value / a0).ln())).collect(),
+            style: SeriesStyle::LineAndMarkers,
+        });
+    }
+    let end = oscillating.first().map_or(0.1, |c| c.record.summary.simulated_time);
+    series.push(Series {
+        label: "viscous theory -4 nu t / R^2".into(),
+        points: vec![(0.0, 0.0), (end, -theory_rate * end)],
+        style: SeriesStyle::Dashed,
+    });
+    figure(
+        out,
+        "fig6_decay",
+        "Figure 6: decay of the mode-2 amplitude maxima (CSF), ln(A_k/A_0), against viscous theory",
+        |stem| {
+            LineChart {
+                title: "Mode-2 amplitude decay",
+                x_label: "t (s)",
+                y_label: "ln(A_k / A_0)",
+                series: &series,
+                log_x: false,
+                log_y: false,
+            }
+            .write(stem)
+        },
+    )
+}
+
+/// Whether a snapshot is one of the quarter periods (the other is the paper's worst time).
+fn quarter(snap: &Snapshot) -> bool {
+    (snap.time - PAPER_WORST_DENSITY_TIME).abs() > 1e-4
+}
+
+/// Figures 4 and 5: snapshots a quarter period apart, coarsest and finest N.
+fn snapshots(out: &Path, oscillating: &[&CaseRun]) -> Result<String> {
+    let mut md = String::new();
+    let spacing = |c: Option<&&CaseRun>| c.map(|c| c.result.spacing());
+    for (fig, pick) in [("fig4", spacing(oscillating.first())), ("fig5", spacing(oscillating.last()))] {
+        let Some(dx) = pick else { continue };
+        if fig == "fig5" && oscillating.len() <= 2 {
+            continue;
+        }
+        let mut panels = Vec::new();
+        let mut columns = 1;
+        for c in oscillating.iter().filter(|c| c.result.spacing() == dx) {
+            let quarters: Vec<&Snapshot> = c.record.snapshots.iter().filter(|s| quarter(s)).collect();
+            columns = columns.max(quarters.len());
+            for snap in quarters {
+                panels.push(Particles {
+                    title: format!("{} t={:.3} s", label(c), snap.time),
+                    points: snap.particles.iter().map(|p| (p.x.x, p.x.y, 1e3 * p.v.length())).collect(),
+                });
+            }
+        }
+        let caption = format!(
+            "Figure {}: particles at quarter periods, N = {}, CSF (top) and IIF (bottom), coloured by speed",
+            &fig[3..],
+            oscillating.iter().find(|c| c.result.spacing() == dx).map_or(0, |c| c.result.particles)
+        );
+        md.push_str(&figure(out, &format!("{fig}_snapshots"), &caption, |stem| {
+            ParticleMaps {
+                title: "Oscillating droplet: speed",
+                panels: &panels,
+                columns,
+                range: (0.0, 40.0),
+                value_label: "|v| (mm/s)",
+                marker_px: 3,
+            }
+            .write(stem)
+        })?);
+    }
+    Ok(md)
+}
+
+/// Figure 7: the density deviation over the first period (Eq. 34 with R_eq), and its field
+/// at the paper's worst time.
+fn density(out: &Path, oscillating: &[&CaseRun]) -> Result<String> {
+    let series: Vec<Series> = oscillating
+        .iter()
+        .map(|c| {
+            let (f, g) = (&c.result.scene.fluid, &c.result.scene.geometry);
+            let period = rayleigh_period(f.density, f.surface_tension, g.equivalent_radius());
+            Series {
+                label: label(c),
+                points: c
+                    .record
+                    .samples
+                    .iter()
+                    .filter(|s| s.time <= period)
+                    .map(|s| (s.time, 100.0 * s.max_density_deviation))
+                    .collect(),
+                style: SeriesStyle::Line,
+            }
+        })
+        .collect();
+    let mut md =
+        figure(out, "fig7_density_history", "Figure 7a: max |ρ/ρ0 − 1| over the first period", |stem| {
+            LineChart {
+                title: "Largest density deviation",
+                x_label: "t (s)",
+                y_label: "max |rho/rho0 - 1| (%)",
+                series: &series,
+                log_x: false,
+                log_y: false,
+            }
+            .write(stem)
+        })?;
+    let panels: Vec<Particles> = oscillating
+        .iter()
+        .filter_map(|c| {
+            let snap = c.record.snapshots.iter().find(|s| !quarter(s))?;
+            let rho0 = c.result.scene.fluid.density;
+            Some(Particles {
+                title: format!("{} t={:.3} s", label(c), snap.time),
+                points: snap.particles.iter().map(|p| (p.x.x, p.x.y, p.density / rho0 - 1.0)).collect(),
+            })
+        })
+        .collect();
+    let columns = panels.len().div_ceil(2).max(1);
+    let title = format!("Density deviation at t = {PAPER_WORST_DENSITY_TIME} s");
+    let caption = format!(
+        "Figure 7b: density deviation ρ/ρ0 − 1 at t = {PAPER_WORST_DENSITY_TIME} s (the paper's worst time)"
+    );
+    md.push_str(&figure(out, "fig7_density_field", &caption, |stem| {
+        ParticleMaps {
+            title: &title,
+            panels: &panels,
+            columns,
+            range: (-0.01, 0.01),
+            value_label: "rho/rho0 - 1",
+            marker_px: 3,
+        }
+        .write(stem)
+    })?);
+    Ok(md)
+}
+
+/// Figure 8: the close-pair fraction against N, per case kind and model.
+fn clumping(out: &Path, results: &Results) -> Result<String> {
+    let mut series = Vec::new();
+    for (kind, cases) in [("static", &results.statics), ("oscillating", &results.oscillating)] {
+        for model in ["CSF", "IIF"] {
+            series.push(Series {
+                label: format!("{kind} {model}"),
+                points: cases
+                    .iter()
+                    .filter(|c| c.model() == model)
+                    .map(|c| (c.particles as f64, c.close_pair_fraction.max(1e-5)))
+                    .collect(),
+                style: SeriesStyle::LineAndMarkers,
+            });
+        }
+    }
+    figure(
+        out,
+        "fig8_clumping",
+        "Figure 8: clumping against resolution (floored at 1e-5 for the log axis)",
+        |stem| {
+            LineChart {
+                title: "Particles with a neighbour closer than ds/2",
+                x_label: "N",
+                y_label: "fraction",
+                series: &series,
+                log_x: true,
+                log_y: true,
+            }
+            .write(stem)
+        },
+    )
+}
+
+/// Figure 9: CSF's errors against resolution.
+fn convergence(out: &Path, results: &Results) -> Result<String> {
+    let series: Vec<Series> = results
+        .convergence()
+        .into_iter()
+        .map(|row| Series {
+            label: row.quantity.to_owned(),
+            points: row.points.iter().map(|&(x, e)| (x, e.max(1e-6))).collect(),
+            style: SeriesStyle::LineAndMarkers,
+        })
+        .collect();
+    figure(out, "fig9_convergence", "Figure 9: CSF errors against resolution", |stem| {
+        LineChart {
+            title: "Convergence",
+            x_label: "ds / R",
+            y_label: "relative error",
+            series: &series,
+            log_x: true,
+            log_y: true,
+        }
+        .write(stem)
+    })
+}

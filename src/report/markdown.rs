@@ -1,0 +1,332 @@
+//! report.md from the report's results: the table against the paper and the targets, a
+//! section per case kind with its figures, the IIF calibration, convergence and the error
+//! budget of the period. Writes no number it did not get from [`Results`].
+
+use super::Report;
+use super::figures::Figures;
+use super::plan::{
+    CALIBRATION_NU_OVER_CH, CALIBRATION_SOUND_SPEED, IIF_PAPER_STRENGTH, IIF_REFERENCE_STRENGTH,
+    IIF_SOUND_SPEED,
+};
+use super::results::{CaseResult, Results, Target};
+use crate::analysis::viscous_damping_rate;
+use crate::run::{Ending, Outcome};
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+
+/// The whole of report.md.
+pub(super) fn render(report: &Report, figures: &Figures) -> String {
+    let r = &report.results;
+    let mut md = String::new();
+    header(&mut md, report);
+    claims(&mut md, r);
+    static_section(&mut md, r, figures);
+    oscillating_section(&mut md, r, figures);
+    clumping_section(&mut md, r, figures);
+    calibration_section(&mut md, r);
+    convergence_section(&mut md, r, figures);
+    budget_section(&mut md, r);
+    md
+}
+
+fn pct(x: f64) -> String {
+    if x.is_finite() { format!("{:+.2}%", 100.0 * x) } else { "—".into() }
+}
+
+fn num(x: f64, digits: usize) -> String {
+    if x.is_finite() { format!("{x:.digits$}") } else { "—".into() }
+}
+
+fn yes_no(ok: bool) -> &'static str {
+    if ok { "yes" } else { "**no**" }
+}
+
+/// "completed", or "failed (class) at t = ... s".
+fn outcome(e: &Ending) -> String {
+    match &e.outcome {
+        Outcome::Failed { class, .. } => format!("failed ({class}) at t = {:.4} s", e.time),
+        other => other.status().to_owned(),
+    }
+}
+
+/// "R = 1 mm, μ = 0.01 Pa s, c_s = 5 m/s": the fluid and size of a case's scene.
+fn fluid(c: &CaseResult) -> String {
+    let (g, f) = (&c.scene.geometry, &c.scene.fluid);
+    format!(
+        "R = {} mm, ρ = {} kg/m³, μ = {} Pa s, σ = {} N/m, c_s = {} m/s",
+        1e3 * g.radius,
+        f.density,
+        f.viscosity,
+        f.surface_tension,
+        f.sound_speed
+    )
+}
+
+fn header(md: &mut String, report: &Report) {
+    let radius = report.results.oscillating.first().map_or(f64::NAN, |c| c.scene.geometry.radius);
+    let _ = writeln!(
+        md,
+        "# Validation report: 2D droplet surface tension in SPH\n\n\
+         Reproduces Ehigiamusoe, Maxutov & Lee (2018), doi:10.1002/fld.4663, for CSF (surface-spacing \
+         delta unless named) and IIF. Written by `droplet report{}` in {:.0} s of wall time, {} case{} at a time \
+         on {} thread{} each. Every case's scene, time series and summary are under `cases/`. CSF droplets start at the \
+         Laplace pressure σ/R_eq (no acoustic ringing as the surface force switches on); IIF droplets \
+         start at zero pressure, since their equilibrium pressure is not σ/R_eq.\n\n\
+         Periods are stated against Eq. 34 with the nominal R = {} mm and with the area-equivalent \
+         R_eq = R + Δs/2 (the particles fill π R_eq²). The period is measured two ways: from the maxima of \
+         r_x(t) as the paper does, and from the maxima of the surface's mode-2 Fourier amplitude a_2(t), \
+         which the higher modes of the elliptic start and the jitter of the extreme particle do not shift.\n",
+        if report.quick { " --quick" } else { "" },
+        report.wall_seconds,
+        report.runner.jobs,
+        if report.runner.jobs == 1 { "" } else { "s" },
+        report.runner.threads,
+        if report.runner.threads == 1 { "" } else { "s" },
+        1e3 * radius,
+    );
+}
+
+fn target(t: &Option<Target>) -> (String, &'static str) {
+    t.as_ref().map_or(("—".into(), "—"), |t| (t.text.clone(), yes_no(t.met)))
+}
+
+fn claims(md: &mut String, r: &Results) {
+    let _ = writeln!(md, "## Against the paper and the targets\n");
+    let _ = writeln!(md, "Worst case over the resolutions run, CSF unless stated.\n");
+    let _ = writeln!(md, "| quantity | paper | ours | parity target | met | beyond-paper target | met |");
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|");
+    for row in r.claims.rows() {
+        let ((parity, p_met), (beyond, b_met)) = (target(&row.parity), target(&row.beyond));
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {parity} | {p_met} | {beyond} | {b_met} |",
+            row.quantity, row.paper, row.ours
+        );
+    }
+    md.push('\n');
+}
+
+fn static_section(md: &mut String, r: &Results, figures: &Figures) {
+    let _ = writeln!(md, "## Static droplet (paper section 4.1)\n");
+    let about = r.statics.iter().find(|c| c.model() == "CSF").map_or_else(String::new, fluid);
+    let _ = writeln!(
+        md,
+        "{about} (IIF: {IIF_SOUND_SPEED} m/s, calibrated strength), averaged over the \
+         second half of the run. R_c is the circle through the surface particle centres; the Laplace jump is \
+         compared with σ/R_c and σ/R_eq.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| model | N | κ R_c mean | spread (std) | R_c (mm) | interior p (Pa) | vs σ/R_c | vs σ/R_eq | max speed (m/s) | Ca | outcome |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|");
+    for c in &r.statics {
+        if let (Some(s), Some(vs_req)) = (c.settled(), c.pressure_error_vs_req()) {
+            let _ = writeln!(
+                md,
+                "| {} | {} | {:.4} | {:.2}% | {:.4} | {:.2} | {} | {} | {:.2e} | {:.1e} | {} |",
+                c.model(),
+                c.particles,
+                s.kappa_rc_mean,
+                100.0 * s.kappa_rc_spread,
+                1e3 * s.surface_radius,
+                s.interior_pressure,
+                pct(s.pressure_error),
+                pct(vs_req),
+                s.max_speed,
+                s.capillary_number,
+                outcome(&c.ending)
+            );
+        } else {
+            let _ =
+                writeln!(md, "| {} | {} | | | | | | | | | {} |", c.model(), c.particles, outcome(&c.ending));
+        }
+    }
+    md.push('\n');
+    md.push_str(&figures.static_curvature);
+}
+
+fn oscillating_section(md: &mut String, r: &Results, figures: &Figures) {
+    let _ = writeln!(md, "## Oscillating droplet (paper section 4.2)\n");
+    if let Some(c) = r.oscillating.iter().find(|c| c.model() == "CSF") {
+        let (g, f) = (&c.scene.geometry, &c.scene.fluid);
+        let _ = writeln!(
+            md,
+            "{} (IIF: {IIF_SOUND_SPEED} m/s), released from the Eq. 33 ellipse, θ = {:.3}π. γ is fitted to \
+             the maxima of a_2(t); theory 4ν/R² = {:.3} 1/s.\n",
+            fluid(c),
+            g.stretch_theta.unwrap_or(f64::NAN) / PI,
+            viscous_damping_rate(f.kinematic_viscosity(), g.radius)
+        );
+    }
+    let _ = writeln!(
+        md,
+        "| model | N | T from r_x (s) | vs T(R) | vs T(R_eq) | T from a_2 (s) | vs T(R) | vs T(R_eq) | 2 × first trough of a_2 (s) | vs T(R_eq) | γ (1/s) | periods to 5% | max δρ/ρ0, 1st period | outcome |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for c in r.oscillating.iter().chain(std::iter::once(&r.literal)) {
+        let o = c.oscillation.as_ref();
+        let m = c.mode2();
+        let t = c.trough.as_ref();
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2}% | {} |",
+            c.model(),
+            c.particles,
+            num(o.map_or(f64::NAN, |o| o.period), 5),
+            pct(o.map_or(f64::NAN, |o| o.period_error_vs_r)),
+            pct(o.map_or(f64::NAN, |o| o.period_error_vs_req)),
+            num(m.map_or(f64::NAN, |m| m.period), 5),
+            pct(m.map_or(f64::NAN, |m| m.period_error_vs_r)),
+            pct(m.map_or(f64::NAN, |m| m.period_error_vs_req)),
+            num(t.map_or(f64::NAN, |t| t.period), 5),
+            pct(t.map_or(f64::NAN, |t| t.period_error_vs_req)),
+            num(m.and_then(|m| m.damping_rate).unwrap_or(f64::NAN), 2),
+            num(o.and_then(|o| o.periods_to_5_percent).unwrap_or(f64::NAN), 0),
+            100.0 * c.max_density_deviation_first_period,
+            outcome(&c.ending)
+        );
+    }
+    md.push('\n');
+    md.push_str(&figures.rx);
+    md.push_str(&figures.decay);
+    md.push_str(&figures.snapshots);
+    md.push_str(&figures.density);
+}
+
+fn clumping_section(md: &mut String, r: &Results, figures: &Figures) {
+    let _ = writeln!(md, "## Clumping\n");
+    let _ = writeln!(
+        md,
+        "Fraction of particles whose nearest neighbour is closer than Δs/2, averaged over the samples \
+         (static: second half; oscillating: whole run).\n"
+    );
+    let _ = writeln!(md, "| case | model | N | close-pair fraction |");
+    let _ = writeln!(md, "|---|---|---|---|");
+    for (kind, cases) in [("static", &r.statics), ("oscillating", &r.oscillating)] {
+        for model in ["CSF", "IIF"] {
+            for c in cases.iter().filter(|c| c.model() == model) {
+                let _ = writeln!(md, "| {kind} | {model} | {} | {:.4} |", c.particles, c.close_pair_fraction);
+            }
+        }
+    }
+    md.push('\n');
+    md.push_str(&figures.clumping);
+}
+
+fn calibration_section(md: &mut String, r: &Results) {
+    let sigma = r.paper_iif.scene.fluid.surface_tension;
+    let _ = writeln!(md, "## IIF calibration\n");
+    let _ = writeln!(
+        md,
+        "Eq. 35's strength s_ij has no unit or rule in the paper. A static droplet's interior pressure under IIF is \
+         p(R) = σ_eff/R + P_v, where P_v, the bulk virial of the pair force, does not depend on R and dominates: a \
+         single radius cannot measure σ. Two radii at the same spacing (R = 1 and 2 mm, R_eq = R + Δs/2, \
+         s = {IIF_REFERENCE_STRENGTH} N/m, c_s = {CALIBRATION_SOUND_SPEED} m/s, ν = {CALIBRATION_NU_OVER_CH} c_s h to damp the \
+         breathing mode) give σ_eff = (p_1 − p_2)/(1/R_1 − 1/R_2); \
+         σ_eff is linear in s, so s_water = s σ/σ_eff.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| Δs (mm) | p(1 mm) (Pa) | p(2 mm) (Pa) | σ_eff at s = {IIF_REFERENCE_STRENGTH} (N/m) | s for σ = {sigma} N/m |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|");
+    for c in &r.calibrations {
+        let _ = writeln!(
+            md,
+            "| {:.4} | {:.2} | {:.2} | {:.5} | {:.5} |",
+            1e3 * c.spacing,
+            c.pressures[0],
+            c.pressures[1],
+            c.sigma_eff,
+            c.strength
+        );
+    }
+    for f in &r.failed_calibrations {
+        let _ = writeln!(md, "\nCalibration failed at {f}; the nearest calibrated spacing serves there.");
+    }
+    let check: Vec<String> = r
+        .oscillating
+        .iter()
+        .filter(|c| c.model() == "IIF")
+        .map(|c| {
+            let t = c.trough.as_ref();
+            format!(
+                "N = {}: 2 × first trough of a_2 = {} s, {} vs T(R_eq) ({})",
+                c.particles,
+                num(t.map_or(f64::NAN, |t| t.period), 5),
+                pct(t.map_or(f64::NAN, |t| t.period_error_vs_req)),
+                outcome(&c.ending)
+            )
+        })
+        .collect();
+    let _ = writeln!(
+        md,
+        "\nCheck by the period of the oscillating IIF droplet at the calibrated strength: {}.\n",
+        check.join("; ")
+    );
+    let p = &r.paper_iif;
+    let e = &p.ending;
+    let _ = writeln!(
+        md,
+        "The paper's s_ij = {IIF_PAPER_STRENGTH}, as given (N/m, static droplet N = {}, c_s = {} m/s): {} at t = {:.4} s{}.\n",
+        p.particles,
+        p.scene.fluid.sound_speed,
+        e.outcome.status(),
+        e.time,
+        e.outcome.reason().map_or(String::new(), |r| format!(" ({r})"))
+    );
+}
+
+fn convergence_section(md: &mut String, r: &Results, figures: &Figures) {
+    let _ = writeln!(md, "## Convergence (CSF)\n");
+    let _ = writeln!(
+        md,
+        "Absolute errors against Δs/R; the observed order between successive resolutions is log(e_1/e_2)/log(Δs_1/Δs_2).\n"
+    );
+    let _ = writeln!(md, "| quantity | Δs/R: error | observed orders |");
+    let _ = writeln!(md, "|---|---|---|");
+    for row in r.convergence() {
+        let values: Vec<String> =
+            row.points.iter().map(|(x, e)| format!("{x:.4}: {:.3}%", 100.0 * e)).collect();
+        let orders: Vec<String> = row.orders.iter().map(|o| format!("{o:.2}")).collect();
+        let _ = writeln!(md, "| {} | {} | {} |", row.quantity, values.join(", "), orders.join(", "));
+    }
+    md.push('\n');
+    md.push_str(&figures.convergence);
+}
+
+fn budget_section(md: &mut String, r: &Results) {
+    let Some(base) = r.oscillating.iter().find(|c| c.model() == "CSF") else { return };
+    let _ = writeln!(md, "## Error budget of the period (CSF, one factor at a time)\n");
+    let _ = writeln!(md, "Each change is against the CSF case at the same N.\n");
+    let _ = writeln!(
+        md,
+        "| factor | change | N | T from a_2 (s) | change of T | T from r_x (s) | change of T | outcome |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|");
+    for row in r.budget_rows() {
+        let e = row.ending;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {} | {}{} |",
+            row.factor,
+            row.value,
+            row.particles,
+            num(row.period_a2, 5),
+            pct(row.change_a2),
+            num(row.period_rx, 5),
+            pct(row.change_rx),
+            e.outcome.status(),
+            e.outcome.reason().map_or(String::new(), |r| format!(": {r} at t = {:.4} s", e.time))
+        );
+    }
+    let r_def = base.oscillation.as_ref().map_or(f64::NAN, |o| o.theory_period_req / o.theory_period_r - 1.0);
+    let _ = writeln!(
+        md,
+        "| radius definition | R_eq = R + Δs/2 instead of R in Eq. 34 | {} | — | theory {} | — | — | — |",
+        base.particles,
+        pct(r_def)
+    );
+    let _ = writeln!(md, "| resolution | see the convergence table | | | | | | |\n");
+}

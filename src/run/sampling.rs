@@ -1,0 +1,114 @@
+//! What a run measures at its sample times (one row of timeseries.csv) and at its snapshot
+//! times (every particle), both after probing the free surface.
+
+use crate::analysis::{self, Sample};
+use bevy_ecs::world::World;
+use droplet_systems::Simulation;
+use droplet_systems::components::{
+    Curvature, Density, Normal, Position, PositionDivergence, SurfaceFlag, Velocity,
+};
+use droplet_systems::neighbours::Neighbours;
+use glam::DVec2;
+
+/// Measures the state now, probing the free surface for every model.
+pub(super) fn sample(sim: &mut Simulation) -> Sample {
+    sim.probe_surface();
+    let clock = sim.clock();
+    let d = sim.diagnostics().clone();
+    let fluid = sim.discretisation().fluid.clone();
+    let centre = d.centre;
+    let half_spacing = 0.5 * sim.discretisation().spacing;
+    let world = &mut sim.world;
+    let mut surface = Vec::new();
+    let mut polar = Vec::new();
+    for (x, flag, kappa) in world.query::<(&Position, &SurfaceFlag, &Curvature)>().iter(world) {
+        if flag.0 {
+            let d = x.0 - centre;
+            surface.push((d.length(), kappa.0));
+            polar.push((d.y.atan2(d.x), d.length()));
+        }
+    }
+    let close_pair_fraction = close_pair_fraction(world, half_spacing);
+    let n_s = surface.len().max(1) as f64;
+    let surface_radius = surface.iter().map(|s| s.0).sum::<f64>() / n_s;
+    let kappa_rc: Vec<f64> = surface.iter().map(|s| s.1 * surface_radius).collect();
+    let kappa_rc_mean = kappa_rc.iter().sum::<f64>() / n_s;
+    let kappa_rc_std = (kappa_rc.iter().map(|k| (k - kappa_rc_mean).powi(2)).sum::<f64>() / n_s).sqrt();
+    let (mut p_sum, mut p_count) = (0.0, 0usize);
+    for (x, rho) in world.query::<(&Position, &Density)>().iter(world) {
+        if (x.0 - centre).length() < 0.5 * surface_radius {
+            p_sum += fluid.pressure(rho.0);
+            p_count += 1;
+        }
+    }
+    Sample {
+        time: clock.time,
+        step: clock.step,
+        dt: clock.dt,
+        r_x: d.r_x,
+        r_y: d.r_y,
+        kinetic_energy: d.kinetic_energy,
+        // The engine's name for it; the application's is the Rerun series' one.
+        max_density_deviation: d.max_density_error,
+        surface_count: surface.len(),
+        surface_radius,
+        kappa_rc_mean,
+        kappa_rc_std,
+        interior_pressure: p_sum / p_count.max(1) as f64,
+        max_speed: d.max_speed,
+        mode2_amplitude: analysis::fourier_cosine(&mut polar, 2),
+        close_pair_fraction,
+    }
+}
+
+/// Fraction of particles with a neighbour closer than `limit`, from the probe's neighbour lists.
+fn close_pair_fraction(world: &mut World, limit: f64) -> f64 {
+    let x: Vec<DVec2> = world.query::<&Position>().iter(world).map(|p| p.0).collect();
+    let nb = world.resource::<Neighbours>();
+    let close =
+        (0..x.len()).filter(|&i| nb.of(i).iter().any(|&j| (x[i] - x[j as usize]).length() < limit)).count();
+    close as f64 / x.len().max(1) as f64
+}
+
+/// The state of one particle in a snapshot.
+#[derive(Clone, Copy, Debug)]
+pub struct ParticleState {
+    pub x: DVec2,
+    pub v: DVec2,
+    pub density: f64,
+    pub pressure: f64,
+    pub div_r: f64,
+    pub surface: bool,
+    pub normal: DVec2,
+    pub curvature: f64,
+}
+
+/// All particles at one time, with the free surface probed.
+#[derive(Clone, Debug)]
+pub struct Snapshot {
+    pub time: f64,
+    pub particles: Vec<ParticleState>,
+}
+
+pub(super) fn take_snapshot(sim: &mut Simulation) -> Snapshot {
+    sim.probe_surface();
+    let time = sim.clock().time;
+    let fluid = sim.discretisation().fluid.clone();
+    let world = &mut sim.world;
+    let mut q = world
+        .query::<(&Position, &Velocity, &Density, &PositionDivergence, &SurfaceFlag, &Normal, &Curvature)>();
+    let particles = q
+        .iter(world)
+        .map(|(x, v, rho, div, s, n, k)| ParticleState {
+            x: x.0,
+            v: v.0,
+            density: rho.0,
+            pressure: fluid.pressure(rho.0),
+            div_r: div.0,
+            surface: s.0,
+            normal: n.0,
+            curvature: k.0,
+        })
+        .collect();
+    Snapshot { time, particles }
+}

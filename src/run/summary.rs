@@ -1,0 +1,265 @@
+//! What summary.json holds: the run's outcome, cost and the measured quantities of SPEC.md
+//! section 4, from the samples of a finished run.
+
+use crate::analysis::{self, Peak, Sample, SettledSurface};
+use crate::scene::Scene;
+use droplet_systems::Simulation;
+use droplet_systems::diagnostics::FailureReason;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// How a run ended (SPEC.md section 5).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum Outcome {
+    /// It reached its end time or step count.
+    Completed,
+    /// A failure check stopped it.
+    Failed { class: FailureClass, reason: String },
+    /// A signal (Ctrl-C, SIGTERM, SIGHUP) stopped it before its end.
+    Interrupted,
+}
+
+impl Outcome {
+    /// Why it ended other than completed, in words.
+    pub fn reason(&self) -> Option<&str> {
+        match self {
+            Self::Completed => None,
+            Self::Failed { reason, .. } => Some(reason),
+            Self::Interrupted => Some("stopped on request (Ctrl-C or a termination signal) before the end"),
+        }
+    }
+
+    /// The word summary.json gives as `status`.
+    pub fn status(&self) -> &'static str {
+        match self {
+            Self::Completed => "completed",
+            Self::Failed { .. } => "failed",
+            Self::Interrupted => "interrupted",
+        }
+    }
+}
+
+/// The kind of a failure, as the stability map colours it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FailureClass {
+    /// A value not finite, or the density limit passed.
+    Diverged,
+    /// A particle left the escape box.
+    Escaped,
+    /// A pair closer than the clumping limit.
+    Clumped,
+}
+
+impl std::fmt::Display for FailureClass {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Diverged => "diverged",
+            Self::Escaped => "escaped",
+            Self::Clumped => "clumped",
+        })
+    }
+}
+
+impl From<&FailureReason> for FailureClass {
+    fn from(reason: &FailureReason) -> Self {
+        match reason {
+            FailureReason::NonFinite { .. } | FailureReason::DensityLimit { .. } => Self::Diverged,
+            FailureReason::Escaped { .. } => Self::Escaped,
+            FailureReason::Clumped { .. } => Self::Clumped,
+        }
+    }
+}
+
+/// The outcome with the step and time it came at: summary.json's `outcome`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Ending {
+    #[serde(flatten)]
+    pub outcome: Outcome,
+    pub step: u64,
+    /// s
+    pub time: f64,
+}
+
+impl Ending {
+    /// "completed at step N (t = T s)", with the reason after a colon when there is one.
+    pub fn describe(&self) -> String {
+        let reason = self.outcome.reason().map_or(String::new(), |r| format!(": {r}"));
+        format!("{} at step {} (t = {:.6} s){reason}", self.outcome.status(), self.step, self.time)
+    }
+}
+
+/// Period and damping of r_x(t).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Oscillation {
+    pub peaks: Vec<Peak>,
+    /// Mean spacing of successive maxima (s).
+    pub period: f64,
+    /// Eq. 34 with the nominal R and with R_eq = R + Δs/2 (s).
+    pub theory_period_r: f64,
+    pub theory_period_req: f64,
+    pub period_error_vs_r: f64,
+    pub period_error_vs_req: f64,
+    /// Fitted decay rate of r_x peak - R (1/s), against 4 nu / R^2 (1/s).
+    pub damping_rate: Option<f64>,
+    pub theory_damping_rate: f64,
+    /// Periods until the amplitude falls below 5% of its start, from the fitted rate.
+    pub periods_to_5_percent: Option<f64>,
+    /// The same from the maxima of the mode-2 Fourier amplitude a_2(t) of the surface, which
+    /// the higher modes of the elliptic start do not shift.
+    pub mode2: Option<ModeTwo>,
+}
+
+/// Period and damping of the mode-2 amplitude a_2(t).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModeTwo {
+    pub peaks: Vec<Peak>,
+    /// s
+    pub period: f64,
+    pub period_error_vs_r: f64,
+    pub period_error_vs_req: f64,
+    /// Fitted decay rate of the a_2 maxima (1/s).
+    pub damping_rate: Option<f64>,
+}
+
+/// A period from the first trough of a_2(t).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TroughPeriod {
+    pub trough: Peak,
+    /// s
+    pub period: f64,
+    pub period_error_vs_req: f64,
+}
+
+/// Everything summary.json holds.
+#[derive(Clone, Debug, Serialize)]
+pub struct Summary {
+    pub scene: Scene,
+    pub particles: usize,
+    pub steps: u64,
+    /// s
+    pub simulated_time: f64,
+    /// s
+    pub wall_seconds: f64,
+    pub threads: usize,
+    /// N x steps / wall seconds of the stepping loop (1/s).
+    pub particle_steps_per_second: f64,
+    /// Wall milliseconds per step in each stage.
+    pub stage_ms_per_step: BTreeMap<&'static str, f64>,
+    #[serde(rename = "outcome")]
+    pub ending: Ending,
+    /// max |rho/rho0 - 1| over the run, and over the first period (Eq. 34 with R_eq when no
+    /// period was measured).
+    pub max_density_deviation: f64,
+    pub max_density_deviation_first_period: f64,
+    pub oscillation: Option<Oscillation>,
+    /// For a stretched start: twice the time of the first trough of a_2(t), the period of an
+    /// oscillation too damped for a second maximum (IIF), against Eq. 34 with R_eq.
+    pub mode2_trough_period: Option<TroughPeriod>,
+    /// For a droplet started circular: the surface over the second half of the run.
+    pub settled: Option<SettledSurface>,
+}
+
+impl Summary {
+    pub fn completed(&self) -> bool {
+        self.ending.outcome == Outcome::Completed
+    }
+}
+
+/// Why the stepping loop stopped.
+pub(super) enum End {
+    Completed,
+    Failed(droplet_systems::diagnostics::Failure),
+    Interrupted,
+}
+
+/// The summary of a run that ended with `end` after `wall` seconds of stepping.
+pub(super) fn summarise(
+    scene: &Scene,
+    sim: &Simulation,
+    samples: &[Sample],
+    particles: usize,
+    wall: f64,
+    end: End,
+) -> Summary {
+    let clock = sim.clock();
+    let fluid = &scene.fluid;
+    let g = &scene.geometry;
+    let t_r = analysis::rayleigh_period(fluid.density, fluid.surface_tension, g.radius);
+    let t_req = analysis::rayleigh_period(fluid.density, fluid.surface_tension, g.equivalent_radius());
+    let times: Vec<f64> = samples.iter().map(|s| s.time).collect();
+    let r_x: Vec<f64> = samples.iter().map(|s| s.r_x).collect();
+    // Mode-2 analysis only for a stretched start: a static droplet's r_x rings acoustically.
+    let peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &r_x) } else { Vec::new() };
+    let a2: Vec<f64> = samples.iter().map(|s| s.mode2_amplitude).collect();
+    let mode2_peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &a2) } else { Vec::new() };
+    let mode2 = analysis::period(&mode2_peaks).map(|period| ModeTwo {
+        period,
+        period_error_vs_r: period / t_r - 1.0,
+        period_error_vs_req: period / t_req - 1.0,
+        damping_rate: analysis::damping_rate(&mode2_peaks, 0.0),
+        peaks: mode2_peaks.clone(),
+    });
+    let oscillation = analysis::period(&peaks).map(|period| {
+        let gamma = analysis::damping_rate(&peaks, g.radius);
+        Oscillation {
+            period,
+            theory_period_r: t_r,
+            theory_period_req: t_req,
+            period_error_vs_r: period / t_r - 1.0,
+            period_error_vs_req: period / t_req - 1.0,
+            damping_rate: gamma,
+            theory_damping_rate: analysis::viscous_damping_rate(fluid.kinematic_viscosity(), g.radius),
+            periods_to_5_percent: gamma.filter(|&g| g > 0.0).map(|g| 20f64.ln() / g / period),
+            peaks: peaks.clone(),
+            mode2,
+        }
+    });
+    let mode2_trough_period =
+        g.stretch_theta.and_then(|_| analysis::first_trough(&times, &a2)).map(|trough| TroughPeriod {
+            trough,
+            period: 2.0 * trough.time,
+            period_error_vs_req: 2.0 * trough.time / t_req - 1.0,
+        });
+    let first_period = oscillation.as_ref().map_or(t_req, |o| o.period);
+    let max_over = |until: f64| {
+        samples.iter().filter(|s| s.time <= until).map(|s| s.max_density_deviation).fold(0.0, f64::max)
+    };
+    let steps = clock.step;
+    let stage_ms_per_step = sim
+        .timings()
+        .per_stage()
+        .map(|(stage, t)| (stage.name(), 1e3 * t.as_secs_f64() / steps.max(1) as f64))
+        .collect();
+    let ending = match end {
+        End::Completed => Ending { outcome: Outcome::Completed, step: steps, time: clock.time },
+        End::Failed(f) => Ending {
+            outcome: Outcome::Failed { class: (&f.reason).into(), reason: f.reason.to_string() },
+            step: f.step,
+            time: f.time,
+        },
+        End::Interrupted => Ending { outcome: Outcome::Interrupted, step: steps, time: clock.time },
+    };
+    Summary {
+        scene: scene.clone(),
+        particles,
+        steps,
+        simulated_time: clock.time,
+        wall_seconds: wall,
+        threads: rayon::current_num_threads(),
+        particle_steps_per_second: particles as f64 * steps as f64 / wall,
+        stage_ms_per_step,
+        ending,
+        max_density_deviation: max_over(f64::INFINITY),
+        max_density_deviation_first_period: max_over(first_period),
+        oscillation,
+        mode2_trough_period,
+        // Only a droplet started at rest in its equilibrium shape settles.
+        settled: if g.stretch_theta.is_none() {
+            analysis::settled_surface(samples, fluid.surface_tension, fluid.viscosity)
+        } else {
+            None
+        },
+    }
+}

@@ -1,0 +1,278 @@
+//! Value checks of a parsed scene ([`Scene::check`]) and the error that names a rejected
+//! field, where its value came from and what is allowed.
+
+use super::positions::Sources;
+use super::{RerunSink, Scene};
+use droplet_systems::packing::stretch;
+use droplet_systems::params::SurfaceTension;
+use glam::DVec2;
+use std::f64::consts::PI;
+use std::fmt;
+
+impl Scene {
+    /// Rejects values the physics cannot run with, before anything runs.
+    pub(super) fn check(&self, c: &Checker) -> Result<(), SceneError> {
+        let g = &self.geometry;
+        c.number("geometry.radius", g.radius, Allowed::positive("m"))?;
+        c.number("geometry.spacing", g.spacing, Allowed::positive("m"))?;
+        if g.spacing >= g.radius {
+            return Err(c.value(
+                "geometry.spacing",
+                g.spacing,
+                format!("below geometry.radius = {} m", g.radius),
+            ));
+        }
+        let rings = g.radius / g.spacing;
+        if (rings - rings.round()).abs() >= 1e-6 * rings {
+            return Err(c.value(
+                "geometry.spacing",
+                g.spacing,
+                format!("geometry.radius / k for a whole number k of rings (Eqs. 30, 31); radius / spacing = {rings}"),
+            ));
+        }
+        let particles = g.particles() as f64;
+        if particles > MAX_PARTICLES {
+            return Err(c.value(
+                "geometry.spacing",
+                g.spacing,
+                format!(
+                    "at least geometry.radius / {MAX_RINGS} (this spacing gives {particles:.3e} particles, at most {MAX_PARTICLES:.0e} are allowed)"
+                ),
+            ));
+        }
+        if let Some(theta) = g.stretch_theta {
+            c.number("geometry.stretch_theta", theta, Allowed::open(0.0, PI, "rad"))?;
+        }
+        let f = &self.fluid;
+        c.number("fluid.density", f.density, Allowed::positive("kg/m^3"))?;
+        c.number("fluid.viscosity", f.viscosity, Allowed::non_negative("Pa s"))?;
+        // Every liquid has a surface tension; `surface_tension: {model: none}` switches its force off.
+        c.number("fluid.surface_tension", f.surface_tension, Allowed::positive("N/m"))?;
+        c.number("fluid.sound_speed", f.sound_speed, Allowed::positive("m/s"))?;
+        let n = &self.numerics;
+        // Below 0.5 the support 3h holds little more than the nearest ring, too few neighbours
+        // for the kernel sums; above 3 it holds hundreds, at ten times the cost, and the
+        // div r threshold no longer singles out the outer ring (SPEC.md section 2).
+        c.number("numerics.h_over_dx", n.h_over_dx, Allowed::closed(0.5, 3.0, ""))?;
+        // div r is about 2 inside the fluid (Eq. 27).
+        c.number("numerics.surface_threshold", n.surface_threshold, Allowed::open(0.0, 2.0, ""))?;
+        // A factor above 1 exceeds the acoustic limit h/c_s itself.
+        c.number("numerics.dt_safety", n.dt_safety, Allowed::upper_closed(0.0, 1.0, ""))?;
+        if n.euler_interval == 0 {
+            return Err(c.value("numerics.euler_interval", 0, "an integer >= 1 (steps)"));
+        }
+        c.number("numerics.density_limit", n.density_limit, Allowed::upper_closed(0.0, 1.0, ""))?;
+        c.number("numerics.clump_fraction", n.clump_fraction, Allowed::lower_closed(0.0, 1.0, ""))?;
+        // The box must hold the droplet (1 R), and it bounds the neighbour grid, which spans
+        // every particle that has not yet failed the run.
+        c.number("numerics.escape_radii", n.escape_radii, Allowed::upper_closed(1.0, MAX_ESCAPE_RADII, "R"))?;
+        if let Some(theta) = g.stretch_theta {
+            let mut axes = [DVec2::X, DVec2::Y];
+            stretch(&mut axes, theta);
+            let semi_axis = axes[0].x.max(axes[1].y);
+            if semi_axis >= n.escape_radii {
+                return Err(c.value(
+                    "geometry.stretch_theta",
+                    theta,
+                    format!(
+                        "a stretch (Eq. 33) whose longer semi-axis, now {semi_axis:.3} R, lies inside the escape box of numerics.escape_radii = {} R",
+                        n.escape_radii
+                    ),
+                ));
+            }
+        }
+        if let Some(dt) = n.fixed_dt {
+            c.number("numerics.fixed_dt", dt, Allowed::positive("s"))?;
+            let limit = self.stability_limit();
+            if dt > limit && !n.allow_unstable_dt {
+                return Err(c.value(
+                    "numerics.fixed_dt",
+                    dt,
+                    format!(
+                        "at most the stability limit {limit:.4e} s (Eqs. 21-24 with the capillary and viscous limits), unless numerics.allow_unstable_dt is true"
+                    ),
+                ));
+            }
+        }
+        match &self.surface_tension {
+            SurfaceTension::Iif(p) => {
+                // `model: none` is the way to no surface force; a negative s_ij pushes apart.
+                c.number("surface_tension.strength", p.strength, Allowed::positive("N/m"))?
+            }
+            SurfaceTension::None | SurfaceTension::Csf(_) => {}
+        }
+        match (self.run.end_time, self.run.steps) {
+            (Some(t), None) => c.number("run.end_time", t, Allowed::positive("s"))?,
+            (None, Some(s)) if s == 0 => return Err(c.value("run.steps", s, "an integer >= 1")),
+            (None, Some(_)) => {}
+            (Some(_), Some(_)) => {
+                return Err(c.message("run", "needs exactly one of end_time (s) and steps, not both"));
+            }
+            (None, None) => return Err(c.message("run", "needs one of end_time (s) and steps")),
+        }
+        c.number("output.sample_interval", self.output.sample_interval, Allowed::positive("s"))?;
+        for (k, &t) in self.output.snapshot_times.iter().enumerate() {
+            c.number(&format!("output.snapshot_times[{k}]"), t, Allowed::non_negative("s"))?;
+        }
+        if let Some(path) = self.output.rerun.as_ref().and_then(RerunSink::bad_path) {
+            return Err(c.value("output.rerun.path", path.display(), "a file name ending in .rrd"));
+        }
+        Ok(())
+    }
+}
+
+/// The most particles a scene may ask for: about 12 GB of neighbour rows.
+pub const MAX_PARTICLES: f64 = 1.0e7;
+/// The most rings R/Δs + 1 - 1 with N = 1 + 3 Nc (Nc - 1) <= MAX_PARTICLES.
+const MAX_RINGS: usize = 1825;
+/// Largest escape box (in R): the neighbour grid may span it, in cells of about 3h.
+const MAX_ESCAPE_RADII: f64 = 10.0;
+
+/// Where a scene value came from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Origin {
+    /// Line and column (from 1) of the value in the scene text.
+    Text { line: usize, column: usize },
+    /// A `--set KEY=VALUE` override, as given.
+    Set(String),
+    /// Not written in the scene: the field's default.
+    Default,
+    /// The parser gave no position.
+    Unplaced,
+}
+
+impl fmt::Display for Origin {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Text { line, column } => write!(f, "at line {line}, column {column}"),
+            Self::Set(assignment) => write!(f, "from --set {assignment}"),
+            Self::Default => write!(f, "(its default: not in the scene)"),
+            Self::Unplaced => write!(f, "(no position)"),
+        }
+    }
+}
+
+/// What is wrong with a field.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Problem {
+    /// A value outside what is allowed.
+    Value { value: String, allowed: String },
+    /// Anything else: a syntax error, a wrong type, an unknown or missing key.
+    Message(String),
+}
+
+/// A scene rejected before anything runs.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SceneError {
+    /// Dotted path of the field, e.g. `fluid.surface_tension`; empty for the whole scene.
+    pub field: String,
+    pub origin: Origin,
+    pub problem: Problem,
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let field = if self.field.is_empty() { "scene" } else { &self.field };
+        match &self.problem {
+            Problem::Value { value, allowed } => {
+                write!(f, "{field} = {value} {}: must be {allowed}", self.origin)
+            }
+            Problem::Message(message) => write!(f, "{field} {}: {message}", self.origin),
+        }
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+/// The allowed values of a number: a finite number in an interval, each end open or closed.
+#[derive(Clone, Copy, Debug)]
+struct Allowed {
+    lo: f64,
+    lo_closed: bool,
+    hi: f64,
+    hi_closed: bool,
+    unit: &'static str,
+}
+
+impl Allowed {
+    const fn new(lo: f64, lo_closed: bool, hi: f64, hi_closed: bool, unit: &'static str) -> Self {
+        Self { lo, lo_closed, hi, hi_closed, unit }
+    }
+    const fn positive(unit: &'static str) -> Self {
+        Self::new(0.0, false, f64::INFINITY, false, unit)
+    }
+    const fn non_negative(unit: &'static str) -> Self {
+        Self::new(0.0, true, f64::INFINITY, false, unit)
+    }
+    const fn open(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self::new(lo, false, hi, false, unit)
+    }
+    const fn closed(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self::new(lo, true, hi, true, unit)
+    }
+    const fn upper_closed(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self::new(lo, false, hi, true, unit)
+    }
+    const fn lower_closed(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self::new(lo, true, hi, false, unit)
+    }
+
+    fn contains(&self, v: f64) -> bool {
+        v.is_finite()
+            && (if self.lo_closed { v >= self.lo } else { v > self.lo })
+            && (if self.hi_closed { v <= self.hi } else { v < self.hi })
+    }
+}
+
+impl fmt::Display for Allowed {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let bound = |v: f64| {
+            if v == PI {
+                "pi".to_owned()
+            } else if v == f64::INFINITY {
+                "inf".to_owned()
+            } else {
+                v.to_string()
+            }
+        };
+        write!(
+            f,
+            "a finite number in {}{}, {}{}",
+            if self.lo_closed { '[' } else { '(' },
+            bound(self.lo),
+            bound(self.hi),
+            if self.hi_closed { ']' } else { ')' }
+        )?;
+        if !self.unit.is_empty() {
+            write!(f, " {}", self.unit)?;
+        }
+        Ok(())
+    }
+}
+
+/// Builds the errors of [`Scene::check`] with their origins.
+pub(super) struct Checker<'a> {
+    pub(super) sources: Sources<'a>,
+}
+
+impl Checker<'_> {
+    fn number(&self, field: &str, v: f64, allowed: Allowed) -> Result<(), SceneError> {
+        if allowed.contains(v) { Ok(()) } else { Err(self.value(field, v, allowed)) }
+    }
+
+    fn value(&self, field: &str, value: impl fmt::Display, allowed: impl fmt::Display) -> SceneError {
+        SceneError {
+            field: field.to_owned(),
+            origin: self.sources.origin(field),
+            problem: Problem::Value { value: value.to_string(), allowed: allowed.to_string() },
+        }
+    }
+
+    fn message(&self, field: &str, message: &str) -> SceneError {
+        SceneError {
+            field: field.to_owned(),
+            origin: self.sources.origin(field),
+            problem: Problem::Message(message.to_owned()),
+        }
+    }
+}

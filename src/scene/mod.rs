@@ -1,0 +1,276 @@
+//! Scenes: the typed YAML schema and its loading with `--set` overrides ([`overrides`]);
+//! the value checks ([`checks`]) and where a rejected value came from ([`positions`]).
+//!
+//! Sections come in a fixed order: geometry, fluid, numerics, surface_tension, run, output.
+//! Unknown keys are errors. All quantities are SI. Every rejection is a [`SceneError`] that
+//! names the field, where its value came from (line and column in the text, or the `--set`
+//! that gave it), the value and what is allowed.
+
+mod checks;
+mod overrides;
+mod positions;
+
+pub use checks::{MAX_PARTICLES, Origin, Problem, SceneError};
+
+use anyhow::{Context, Result};
+use checks::Checker;
+use droplet_systems::csf::CsfDelta;
+use droplet_systems::integrate::time_step;
+use droplet_systems::packing::ring_area_per_particle;
+use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension};
+use overrides::apply_override;
+use positions::Sources;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The scene `droplet` runs with no arguments: the paper's oscillating water droplet, CSF,
+/// N = 1261, three periods.
+pub const DEFAULT_SCENE: &str = include_str!("../../scenarios/oscillating_csf_1261.yaml");
+
+/// A complete scene.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    pub geometry: Geometry,
+    pub fluid: Fluid,
+    #[serde(default)]
+    pub numerics: Numerics,
+    pub surface_tension: SurfaceTension,
+    pub run: RunLength,
+    #[serde(default)]
+    pub output: Output,
+}
+
+/// A ring-packed droplet (Eqs. 30, 31), optionally stretched by Eq. 33.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Geometry {
+    /// Droplet radius R (m): the radius of the outer ring of particle centres.
+    pub radius: f64,
+    /// Initial particle spacing Δs (m); R/Δs must be a whole number of rings.
+    pub spacing: f64,
+    /// Eccentricity theta of Eq. 33 (rad, in (0, pi)); pi/2 or absent is a circle.
+    #[serde(default)]
+    pub stretch_theta: Option<f64>,
+    /// Start at the Laplace pressure sigma/R_eq (R_eq = R + Δs/2) instead of at zero: the
+    /// weakly compressible fluid then does not ring acoustically as the surface force
+    /// switches on.
+    #[serde(default)]
+    pub laplace_start: bool,
+}
+
+impl Geometry {
+    /// Number of rings Nc = R/Δs + 1 (saturating for a spacing too small to count).
+    pub fn rings(&self) -> usize {
+        ((self.radius / self.spacing).round() as usize).saturating_add(1)
+    }
+
+    /// Number of particles of the ring packing.
+    pub fn particles(&self) -> usize {
+        ring_particles(self.rings())
+    }
+
+    /// The area-equivalent radius R_eq = R + Δs/2 (m): the particles fill pi R_eq^2
+    /// (SPEC.md section 7), so the Laplace pressure and Eq. 34 read it.
+    pub fn equivalent_radius(&self) -> f64 {
+        self.radius + 0.5 * self.spacing
+    }
+}
+
+/// Particles of a ring packing of `rings` rings, N = 1 + 3 Nc (Nc - 1) (Eqs. 30, 31),
+/// saturating where it would overflow.
+pub fn ring_particles(rings: usize) -> usize {
+    rings.saturating_mul(rings.saturating_sub(1)).saturating_mul(3).saturating_add(1)
+}
+
+/// The name of a surface tension model in tables, charts and CSV rows.
+pub fn model_label(model: &SurfaceTension) -> &'static str {
+    match model {
+        SurfaceTension::None => "none",
+        SurfaceTension::Csf(p) if p.delta == CsfDelta::Literal => "CSF literal",
+        SurfaceTension::Csf(_) => "CSF",
+        SurfaceTension::Iif(_) => "IIF",
+    }
+}
+
+/// How long to run: exactly one of the two.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunLength {
+    /// Simulated end time (s).
+    #[serde(default)]
+    pub end_time: Option<f64>,
+    /// Number of steps.
+    #[serde(default)]
+    pub steps: Option<u64>,
+}
+
+/// What a run writes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Output {
+    /// Output directory; `out/<scene file stem>` when absent.
+    pub directory: Option<PathBuf>,
+    /// Time between rows of timeseries.csv (s); also the sampling of the analysis.
+    pub sample_interval: f64,
+    /// Times (s) at which to write particle snapshots.
+    pub snapshot_times: Vec<f64>,
+    /// Log every sample to Rerun (needs the `rerun` feature); `--rerun` and
+    /// `--rerun-connect` set it from the command line.
+    pub rerun: Option<RerunSink>,
+}
+
+impl Default for Output {
+    fn default() -> Self {
+        Self { directory: None, sample_interval: 1.0e-4, snapshot_times: Vec::new(), rerun: None }
+    }
+}
+
+/// Where the Rerun recording goes: `{sink: save, path: FILE.rrd}` or `{sink: connect}`
+/// (`url:` to name a viewer other than the default).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "sink", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RerunSink {
+    /// Save the recording to this `.rrd` file (relative to the working directory).
+    Save { path: PathBuf },
+    /// Stream to a running viewer at this gRPC URL; absent is the viewer's default,
+    /// `rerun+http://127.0.0.1:9876/proxy`.
+    Connect {
+        #[serde(default)]
+        url: Option<String>,
+    },
+}
+
+impl RerunSink {
+    /// The file to save to, when it does not end in .rrd (the viewer goes by the extension).
+    fn bad_path(&self) -> Option<&Path> {
+        match self {
+            Self::Save { path } if path.extension().is_none_or(|e| e != "rrd") => Some(path),
+            _ => None,
+        }
+    }
+
+    /// Rejects a sink given on the command line as the scene check rejects one in a scene.
+    pub fn check(&self) -> Result<()> {
+        if let Some(path) = self.bad_path() {
+            anyhow::bail!("--rerun {}: must name a .rrd file", path.display());
+        }
+        Ok(())
+    }
+}
+
+impl Scene {
+    /// Parses `text` and applies `overrides` (`dotted.key=yaml value`), then checks values.
+    /// An error is a [`SceneError`] (`downcast_ref` finds it).
+    pub fn parse(text: &str, overrides: &[String]) -> Result<Self> {
+        Ok(Self::parse_checked(text, overrides)?)
+    }
+
+    fn parse_checked(text: &str, overrides: &[String]) -> Result<Self, SceneError> {
+        let sources = Sources { text, overrides };
+        let scene: Scene = if overrides.is_empty() {
+            // Straight from the text, so that errors carry their position.
+            serde_path_to_error::deserialize(serde_yaml::Deserializer::from_str(text))
+                .map_err(|e| sources.serde_error(e))?
+        } else {
+            let mut value: serde_yaml::Value =
+                serde_yaml::from_str(text).map_err(|e| sources.yaml_error(String::new(), e))?;
+            for o in overrides {
+                apply_override(&mut value, o)?;
+            }
+            serde_path_to_error::deserialize(value).map_err(|e| sources.serde_error(e))?
+        };
+        scene.check(&Checker { sources })?;
+        Ok(scene)
+    }
+
+    /// Reads and parses a scene file.
+    pub fn load(path: &Path, overrides: &[String]) -> Result<(Self, String)> {
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("cannot read scene {}", path.display()))?;
+        let scene =
+            Self::parse(&text, overrides).with_context(|| format!("invalid scene {}", path.display()))?;
+        Ok((scene, text))
+    }
+
+    /// The model's label ([`model_label`]).
+    pub fn model(&self) -> &'static str {
+        model_label(&self.surface_tension)
+    }
+
+    /// The engine's constants for this scene.
+    pub fn discretisation(&self) -> Discretisation {
+        let g = &self.geometry;
+        // The Laplace start holds the interior at sigma / R_eq from the first step, so that
+        // no breathing mode is excited by the surface force switching on.
+        let initial_pressure =
+            if g.laplace_start { self.fluid.surface_tension / g.equivalent_radius() } else { 0.0 };
+        let layout = Layout {
+            spacing: g.spacing,
+            area_per_particle: ring_area_per_particle(g.radius, g.spacing, g.particles()),
+            radius: g.radius,
+            initial_pressure,
+        };
+        Discretisation::new(self.fluid.clone(), self.numerics.clone(), layout)
+    }
+
+    /// The engine's time step at rest without `fixed_dt`: the acoustic, capillary and
+    /// viscous limits (s). The force limit of Eq. 23 needs accelerations, so it is left out.
+    pub fn stability_limit(&self) -> f64 {
+        let mut disc = self.discretisation();
+        disc.numerics.fixed_dt = None;
+        time_step(&disc, 0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ring_counts_of_the_paper() {
+        // SPEC.md section 4: 331, 1261, 2791, 4921 particles for Nc = 11, 21, 31, 41.
+        assert_eq!([11, 21, 31, 41].map(ring_particles), [331, 1261, 2791, 4921]);
+        assert_eq!(ring_particles(usize::MAX), usize::MAX);
+    }
+
+    #[test]
+    fn default_scene_parses() {
+        let scene = Scene::parse(DEFAULT_SCENE, &[]).unwrap();
+        assert_eq!(scene.geometry.rings(), 21);
+    }
+
+    #[test]
+    fn overrides_reach_nested_fields_and_are_checked() {
+        let scene = Scene::parse(
+            DEFAULT_SCENE,
+            &["numerics.h_over_dx=1.2".into(), "surface_tension={model: iif, strength: 0.02}".into()],
+        )
+        .unwrap();
+        assert_eq!(scene.numerics.h_over_dx, 1.2);
+        assert!(matches!(scene.surface_tension, SurfaceTension::Iif(_)));
+        let err = Scene::parse(DEFAULT_SCENE, &["fluid.density=-1".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains("fluid.density"), "{err:#}");
+        let err = Scene::parse(DEFAULT_SCENE, &["fluid.colour=3".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains("colour"), "{err:#}");
+    }
+
+    #[test]
+    fn rerun_sink_reads_as_save_or_connect_and_wants_an_rrd_file() {
+        let save = |path: &str| Some(RerunSink::Save { path: path.into() });
+        let scene =
+            Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: save, path: out/a.rrd}".into()]).unwrap();
+        assert_eq!(scene.output.rerun, save("out/a.rrd"));
+        let text = DEFAULT_SCENE.replace("output:\n", "output:\n  rerun: {sink: save, path: out/b.rrd}\n");
+        assert_eq!(Scene::parse(&text, &[]).unwrap().output.rerun, save("out/b.rrd"));
+        let scene = Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: connect}".into()]).unwrap();
+        assert_eq!(scene.output.rerun, Some(RerunSink::Connect { url: None }));
+        let err =
+            Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: save, path: out/a.csv}".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains(".rrd"), "{err:#}");
+        let err = Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: stream}".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains("stream"), "{err:#}");
+        let err = Scene::parse(DEFAULT_SCENE, &["output.rerun={sink: connect, port: 1}".into()]).unwrap_err();
+        assert!(format!("{err:#}").contains("port"), "{err:#}");
+    }
+}

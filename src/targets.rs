@@ -1,0 +1,44 @@
+//! The paper's results, the targets the report checks, and the tolerances of the validation
+//! tests: each named once, with why it is what it is. All are relative errors (1 = 100%)
+//! unless a unit is given.
+
+/// Paper: kappa R error of the static CSF droplet, 0.4% (SPEC.md section 4).
+pub const PAPER_CSF_KAPPA_ERROR: f64 = 0.004;
+/// Paper: kappa R error of the static IIF droplet, about 3%.
+pub const PAPER_IIF_KAPPA_ERROR: f64 = 0.03;
+/// Paper: mode-2 period error of the oscillating droplet, about 0.5%.
+pub const PAPER_PERIOD_ERROR: f64 = 0.005;
+/// Paper: max |rho/rho0 - 1| over the first period, 0.6% (at t = 0.015 s).
+pub const PAPER_DENSITY_DEVIATION: f64 = 0.006;
+
+/// Beyond the paper (issue 3): kappa R_c within 0.1% of 1, four times the paper's accuracy.
+pub const KAPPA_ERROR: f64 = 0.001;
+/// Beyond the paper: the mode-2 period within 0.2% at the finest resolution.
+pub const PERIOD_ERROR_FINEST: f64 = 0.002;
+/// Beyond the paper: the mode-2 damping rate within 10% of viscous theory.
+pub const DAMPING_ERROR: f64 = 0.1;
+/// Beyond the paper: spurious currents of the static droplet below a capillary number
+/// mu |v|max / sigma of 1e-4.
+pub const CAPILLARY_NUMBER: f64 = 1e-4;
+/// The static droplet's interior pressure, averaged over the second half of a Laplace start,
+/// within 1% of sigma/R_eq: the scenes' stated expectation, ten times the curvature target.
+pub const LAPLACE_PRESSURE_ERROR: f64 = 0.01;
+
+/// Spread (std) of kappa R_c over the static CSF surface below 2%: twice the measured 0.9%
+/// at N = 331, so that an uneven surface force fails.
+pub const KAPPA_SPREAD: f64 = 0.02;
+/// Drift of the static droplet's R_c from R below a tenth of a spacing (in Δs).
+pub const SURFACE_RADIUS_DRIFT: f64 = 0.1;
+/// The IIF surface at least ten times as unevenly curved as CSF's (measured 30 times):
+/// the paper's Figure 2 contrast.
+pub const IIF_SPREAD_RATIO: f64 = 10.0;
+/// The period of r_x within 1% of T(R_eq): its single maxima scatter by about 0.8% from
+/// period to period (the extreme particle jitters), so it cannot be held to the paper's 0.5%.
+pub const RX_PERIOD_ERROR: f64 = 0.01;
+/// The default scene's mode-2 decay rate, measured 1.34 1/s against 4 nu/R^2 = 1.0 1/s:
+/// +34% of numerical dissipation at N = 1261 (README, Damping).
+pub const DEFAULT_SCENE_DAMPING_EXCESS: f64 = 0.34;
+/// How far that excess may move: 5 points of 4 nu/R^2, more than run-to-run round-off
+/// (none: runs are bit-identical) and less than a change of the viscous or surface operator
+/// moves it (tens of points, SPEC.md section 9).
+pub const DAMPING_EXCESS_TOLERANCE: f64 = 0.05;
