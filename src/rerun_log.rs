@@ -1,7 +1,11 @@
-//! Rerun logging (the `rerun` feature): at every output sample the particles, the surface
+//! Rerun logging (the `rerun` feature), as an ECS system of the application: at every output
+//! sample ([`droplet_systems::Simulation::sample`] runs it after the surface probe) the particles, the surface
 //! normals, the droplet outline and the scalar series go to a `.rrd` file or a running
 //! viewer, on a `sim_time` timeline (s) and a `step` sequence; the scene and the run's
-//! summary go as text documents. The logger only reads the simulation.
+//! summary go as text documents. The system only reads the simulation: Position,
+//! SurfaceFlag, Normal, Curvature, Density, the Diagnostics and SimClock resources, and the
+//! logger resource that holds the recording stream; a frame's error goes into a resource
+//! that the run loop checks after each sample ([`take_error`]).
 //!
 //! Entity paths:
 //! - `droplet/particles`: points at radius Δs/2; surface particles coloured by kappa R
@@ -14,17 +18,20 @@
 //! - `scene` (YAML of the scene as run) and `summary` (summary.json), static.
 
 #[cfg(feature = "rerun")]
-pub use with_sdk::Logger;
+pub use with_sdk::{Logger, finish, take_error};
 #[cfg(not(feature = "rerun"))]
-pub use without_sdk::Logger;
+pub use without_sdk::{Logger, finish, take_error};
 
 #[cfg(feature = "rerun")]
 mod with_sdk {
     use crate::run::Summary;
     use crate::scene::{RerunSink, Scene};
     use anyhow::{Context, Result};
+    use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
     use droplet_systems::Simulation;
     use droplet_systems::components::{Curvature, Density, Normal, Position, SurfaceFlag};
+    use droplet_systems::diagnostics::Diagnostics;
+    use droplet_systems::integrate::SimClock;
     use glam::DVec2;
     use plotters::style::colors::colormaps::ViridisRGB;
     use rerun::{
@@ -58,7 +65,8 @@ mod with_sdk {
     /// reading fails the run's end instead of hanging it.
     const FLUSH_TIMEOUT: Duration = Duration::from_secs(60);
 
-    /// Logs one frame per output sample to a recording stream.
+    /// The recording stream and the scales its frames use: a resource once attached.
+    #[derive(Resource)]
     pub struct Logger {
         rec: RecordingStream,
         /// Where the data goes, for error messages.
@@ -70,6 +78,10 @@ mod with_sdk {
         /// rho0 (kg/m^3).
         rest_density: f64,
     }
+
+    /// The first error a frame met, for the run loop to report.
+    #[derive(Resource, Default)]
+    struct FrameError(Option<anyhow::Error>);
 
     impl Logger {
         /// Opens the sink (creating the file's directory) and logs the scene.
@@ -107,18 +119,24 @@ mod with_sdk {
             Ok(Self { rec, target, radius: g.radius, spacing: g.spacing, rest_density: scene.fluid.density })
         }
 
+        /// Makes the logger a sample system of `sim`: every [`Simulation::sample`] logs a frame.
+        pub fn attach(self, sim: &mut Simulation) {
+            sim.world.insert_resource(self);
+            sim.world.insert_resource(FrameError::default());
+            sim.add_sample_systems(log_frame);
+        }
+
         /// Logs the state at the current sample (after the free surface was probed).
-        pub fn frame(&mut self, sim: &Simulation) -> Result<()> {
-            let clock = sim.clock();
-            let d = sim.diagnostics();
-            let world = &sim.world;
-            let mut query = world
-                .try_query::<(&Position, &Density, &SurfaceFlag, &Normal, &Curvature)>()
-                .context("the simulation holds no particles")?;
+        fn frame(
+            &self,
+            clock: SimClock,
+            d: &Diagnostics,
+            particles: &Query<(&Position, &Density, &SurfaceFlag, &Normal, &Curvature)>,
+        ) -> Result<()> {
             let mut points = Vec::new();
             let mut colours = Vec::new();
             let (mut origins, mut normals, mut outline) = (Vec::new(), Vec::new(), Vec::new());
-            for (x, rho, surface, n, kappa) in query.iter(world) {
+            for (x, rho, surface, n, kappa) in particles {
                 points.push(f32x2(x.0));
                 if surface.0 {
                     colours.push(kappa_colour(kappa.0 * self.radius));
@@ -160,15 +178,39 @@ mod with_sdk {
             }
             Ok(())
         }
+    }
 
-        /// Logs the summary and waits until everything has reached the file or the viewer.
-        pub fn finish(self, summary: &Summary) -> Result<()> {
-            let json = serde_json::to_string_pretty(summary)?;
-            self.rec.log_static(SUMMARY, &TextDocument::new(json))?;
-            self.rec
-                .flush_with_timeout(FLUSH_TIMEOUT)
-                .with_context(|| format!("the Rerun recording did not reach {}", self.target))
+    /// The sample system: one frame of the probed state; its error is kept for the run loop.
+    fn log_frame(
+        logger: Res<Logger>,
+        clock: Res<SimClock>,
+        diagnostics: Res<Diagnostics>,
+        particles: Query<(&Position, &Density, &SurfaceFlag, &Normal, &Curvature)>,
+        mut error: ResMut<FrameError>,
+    ) {
+        if error.0.is_none() {
+            error.0 = logger.frame(*clock, &diagnostics, &particles).err();
         }
+    }
+
+    /// The error of the last frames, if one failed.
+    pub fn take_error(sim: &mut Simulation) -> Result<()> {
+        match sim.world.get_resource_mut::<FrameError>().and_then(|mut e| e.0.take()) {
+            Some(e) => Err(e.context("cannot log a frame to Rerun")),
+            None => Ok(()),
+        }
+    }
+
+    /// Logs the summary and waits until everything has reached the file or the viewer;
+    /// nothing when no logger is attached.
+    pub fn finish(sim: &mut Simulation, summary: &Summary) -> Result<()> {
+        let Some(logger) = sim.world.remove_resource::<Logger>() else { return Ok(()) };
+        let json = serde_json::to_string_pretty(summary)?;
+        logger.rec.log_static(SUMMARY, &TextDocument::new(json))?;
+        logger
+            .rec
+            .flush_with_timeout(FLUSH_TIMEOUT)
+            .with_context(|| format!("the Rerun recording did not reach {}", logger.target))
     }
 
     fn f32x2(v: DVec2) -> [f32; 2] {
@@ -208,12 +250,18 @@ mod without_sdk {
             anyhow::bail!("built without the `rerun` feature; rebuild with `--features rerun`")
         }
 
-        pub fn frame(&mut self, _: &Simulation) -> Result<()> {
+        pub fn attach(self, _: &mut Simulation) {
             match self.0 {}
         }
+    }
 
-        pub fn finish(self, _: &Summary) -> Result<()> {
-            match self.0 {}
-        }
+    /// No logger, no frame errors.
+    pub fn take_error(_: &mut Simulation) -> Result<()> {
+        Ok(())
+    }
+
+    /// No logger, nothing to finish.
+    pub fn finish(_: &mut Simulation, _: &Summary) -> Result<()> {
+        Ok(())
     }
 }

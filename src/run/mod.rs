@@ -12,7 +12,7 @@ pub use summary::{Ending, FailureClass, ModeTwo, Oscillation, Outcome, Summary, 
 
 use crate::analysis::Sample;
 use crate::output::write_atomic;
-use crate::rerun_log::Logger;
+use crate::rerun_log::{self, Logger};
 use crate::scene::Scene;
 use anyhow::{Context, Result};
 use droplet_systems::Simulation;
@@ -56,10 +56,13 @@ pub fn run(scene: &Scene, out: &Path) -> Result<RunRecord> {
 /// `out`: its files are removed first, so that the directory never mixes two runs.
 pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: ProgressBar) -> Result<RunRecord> {
     // First, so that a missing feature or an unreachable sink fails before any output.
-    let mut logger = scene.output.rerun.as_ref().map(|sink| Logger::open(sink, scene)).transpose()?;
+    let logger = scene.output.rerun.as_ref().map(|sink| Logger::open(sink, scene)).transpose()?;
     fs::create_dir_all(out).with_context(|| format!("cannot create output directory {}", out.display()))?;
     remove_earlier_run(out)?;
     let mut sim = build(scene);
+    if let Some(logger) = logger {
+        logger.attach(&mut sim);
+    }
     let particles = sim.world.query::<&Position>().iter(&sim.world).len();
     let mut series = SeriesWriter::create(&out.join("timeseries.csv"))?;
     let mut snapshots: Vec<f64> = scene.output.snapshot_times.clone();
@@ -93,10 +96,8 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
         let interrupted = stop.load(Ordering::Relaxed);
         if clock.time >= next_sample || finished || interrupted {
             let s = sample(&mut sim);
+            rerun_log::take_error(&mut sim)?;
             series.row(&s)?;
-            if let Some(logger) = &mut logger {
-                logger.frame(&sim)?;
-            }
             samples.push(s);
             progress.set_position((1000.0 * fraction(clock)) as u64);
             progress.set_message(format!("t = {:.4} s", clock.time));
@@ -123,8 +124,6 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
     let summary = summarise(scene, &sim, &samples, particles, wall, end);
     let json = serde_json::to_string_pretty(&summary)?;
     write_atomic(&out.join("summary.json"), (json + "\n").as_bytes())?;
-    if let Some(logger) = logger {
-        logger.finish(&summary)?;
-    }
+    rerun_log::finish(&mut sim, &summary)?;
     Ok(RunRecord { summary, samples, snapshots: taken })
 }

@@ -10,9 +10,10 @@ use droplet_systems::components::{
 use droplet_systems::neighbours::Neighbours;
 use glam::DVec2;
 
-/// Measures the state now, probing the free surface for every model.
+/// Measures the state now, probing the free surface for every model; the application's
+/// sample systems (the Rerun logger) run on the probed state.
 pub(super) fn sample(sim: &mut Simulation) -> Sample {
-    sim.probe_surface();
+    sim.sample();
     let clock = sim.clock();
     let d = sim.diagnostics().clone();
     let fluid = sim.discretisation().fluid.clone();
