@@ -32,8 +32,9 @@ pub struct Report {
 }
 
 /// Jobs the report runs at once by default: one per two cores. Its critical path is one
-/// chain (the 2 mm calibration, then the IIF oscillation), which runs 1.5 times slower on one
-/// thread than on two; on 2 cores `--quick` took 40.5 s with 1 job against 43.8 s with 2.
+/// chain (the 2 mm calibration, then the IIF oscillation), which runs about 1.5 times slower
+/// on one thread than on two; on 2 idle cores `--quick` took 24.6 and 26.6 s with 1 job,
+/// 25.9 and 27.7 s with 2.
 pub fn default_jobs() -> usize {
     (crate::jobs::cores() / 2).max(1)
 }
