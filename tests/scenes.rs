@@ -24,11 +24,22 @@ fn every_scenario_runs_a_few_steps() {
         assert!(text.starts_with('#'), "{} must open with a comment", path.display());
         let out = tempfile::tempdir().unwrap();
         let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
-        assert!(summary.completed(), "{}: {:?}", path.display(), summary.outcome);
+        assert!(summary.completed(), "{}: {:?}", path.display(), summary.ending);
         assert_eq!(summary.steps, 20);
         for file in ["timeseries.csv", "summary.json"] {
             assert!(out.path().join(file).exists(), "{}: no {file}", path.display());
         }
+        // summary.json names the terms that ran; the engine's scheduled_terms test checks
+        // that they are only those the physics needs.
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap()).unwrap();
+        let terms: Vec<&str> =
+            json["terms"].as_array().unwrap().iter().map(|t| t.as_str().unwrap()).collect();
+        assert_eq!(terms[..2], ["continuity", "pressure_gradient"], "{}", path.display());
+        let model = &scene.surface_tension;
+        let csf = matches!(model, droplet_systems::params::SurfaceTension::Csf(_));
+        assert_eq!(terms.contains(&"curvature"), csf, "{}: {terms:?}", path.display());
+        assert_eq!(terms.contains(&"morris_viscosity"), scene.fluid.viscosity > 0.0, "{}", path.display());
     }
 }
 

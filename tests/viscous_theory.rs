@@ -1,9 +1,11 @@
-//! The exact linear theory of a viscous 2D drop (`droplet::theory`) against SPEC.md section 8:
+//! The exact linear theory of a viscous 2D drop (`droplet::analysis::theory`) against SPEC.md section 8:
 //! its reference table, its limits (mu -> 0, small Oh, the onset of overdamping, Stokes) and
 //! independent high-precision roots for modes 2 and 3.
 
 use droplet::analysis::rayleigh_period;
-use droplet::theory::{Mode, critical_ohnesorge, inviscid_frequency, ohnesorge, viscous_mode, weak_damping};
+use droplet::analysis::theory::{
+    Mode, critical_ohnesorge, inviscid_frequency, ohnesorge, viscous_mode, weak_damping,
+};
 use droplet_systems::params::Fluid;
 
 /// shared/reference/viscous_drop_2d.csv (SPEC.md section 8's Python reference), copied.

@@ -567,7 +567,7 @@ mod tests {
     fn terms_the_reference_drops_need() {
         // The widest |S| of the reference table is mercury's (Oh = 8.4e-4, |S| = 2900),
         // then the Apfel drop's (water, R = 11.6 mm, |S| = 2250). Terms are counted at the root.
-        let table = include_str!("../tests/fixtures/viscous_drop_2d.csv");
+        let table = include_str!("../../tests/fixtures/viscous_drop_2d.csv");
         let mut worst = (0, 0.0);
         for line in table.lines().skip(1) {
             let oh: f64 = line.split(',').nth(5).unwrap().parse().unwrap();
