@@ -70,7 +70,7 @@ impl Model for CsfParams {
 /// How a CSF force finds the length of surface l_i that particle i carries.
 pub trait LineElement: Send + Sync + 'static {
     const NAME: &'static str;
-    type Sums: Copy;
+    type Sums: Copy + Default;
     fn start(&self) -> Self::Sums;
     fn add(&self, sums: &mut Self::Sums, pair: &SurfacePair);
     fn length(&self, sums: &Self::Sums, input: &SurfaceInput, i: usize) -> f64;

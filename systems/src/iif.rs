@@ -3,7 +3,7 @@
 //! attractive between h and 3h; the acceleration of i is sum_j F_ij / m_i. The model adds this
 //! one pair term to the fluid pass and needs no free surface.
 
-use crate::lanes::{self, LANES};
+use crate::lanes;
 use crate::model::Model;
 use crate::params::Discretisation;
 use crate::terms::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
@@ -51,10 +51,6 @@ impl PairTerm<Fluid> for IifForce {
     const NEEDS: Needs = Needs::NONE;
     type Sums = Vector;
     type Out = ();
-
-    fn start(&self, _: &FluidInput, _: usize) -> Vector {
-        [[0.0; LANES]; 2]
-    }
 
     #[inline(always)]
     fn add(&self, sum: &mut Vector, k: usize, pair: &FluidPair) {

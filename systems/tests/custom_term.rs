@@ -5,7 +5,6 @@
 use bevy_ecs::prelude::*;
 use droplet_systems::Simulation;
 use droplet_systems::components::Position;
-use droplet_systems::lanes::LANES;
 use droplet_systems::neighbours::build_neighbours;
 use droplet_systems::packing::{ring_area_per_particle, ring_packing};
 use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension};
@@ -23,10 +22,6 @@ impl PairTerm<FluidGroup> for CountNeighbours {
     const NEEDS: Needs = Needs::NONE;
     type Sums = Scalar;
     type Out = &'static mut NeighbourCount;
-
-    fn start(&self, _: &FluidInput, _: usize) -> Scalar {
-        [0.0; LANES]
-    }
 
     fn add(&self, count: &mut Scalar, k: usize, pair: &FluidPair) {
         count[k] += if pair.f_ij != 0.0 { 1.0 } else { 0.0 };

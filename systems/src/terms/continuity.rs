@@ -2,7 +2,7 @@
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar};
-use crate::lanes::{LANES, total};
+use crate::lanes::total;
 
 /// Eq. 14 with one mass m for every particle.
 pub struct Continuity {
@@ -15,10 +15,6 @@ impl PairTerm<Fluid> for Continuity {
     /// sum_j v_ij . grad_i W_ij.
     type Sums = Scalar;
     type Out = ();
-
-    fn start(&self, _: &FluidInput, _: usize) -> Scalar {
-        [0.0; LANES]
-    }
 
     #[inline(always)]
     fn add(&self, sums: &mut Scalar, k: usize, pair: &FluidPair) {

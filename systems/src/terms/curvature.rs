@@ -6,7 +6,7 @@
 use super::surface::{Surface, SurfaceInput, SurfacePair, SurfaceResults};
 use super::{Needs, PairTerm, Scalar};
 use crate::components::Curvature;
-use crate::lanes::{LANES, total};
+use crate::lanes::total;
 
 /// epsilon * d of Eq. 29 (epsilon = 0.5, d = 2): the reading of SPEC.md section 2, under which
 /// points on a circle with radial normals give kappa = 1/R exactly.
@@ -20,10 +20,6 @@ impl PairTerm<Surface> for CurvatureTerm {
     /// The numerator and the denominator of Eq. 29.
     type Sums = (Scalar, Scalar);
     type Out = &'static mut Curvature;
-
-    fn start(&self, _: &SurfaceInput, _: usize) -> Self::Sums {
-        ([0.0; LANES], [0.0; LANES])
-    }
 
     #[inline(always)]
     fn add(&self, (num, den): &mut Self::Sums, k: usize, pair: &SurfacePair) {

@@ -181,7 +181,6 @@ impl PairTerm<Fluid> for Rates {
     type Sums = ();
     type Out = (&'static mut DensityRate, &'static mut Acceleration);
 
-    fn start(&self, _: &FluidInput, _: usize) {}
     fn add(&self, _: &mut (), _: usize, _: &FluidPair) {}
 
     #[inline(always)]

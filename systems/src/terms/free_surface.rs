@@ -5,7 +5,7 @@
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar, Vector, add_to_lane, vector_total};
 use crate::components::{Normal, PositionDivergence, SurfaceFlag};
-use crate::lanes::{LANES, total};
+use crate::lanes::total;
 use glam::DVec2;
 
 /// Eqs. 27 and 28.
@@ -19,10 +19,6 @@ impl PairTerm<Fluid> for FreeSurface {
     /// div r_i and grad c_i.
     type Sums = (Scalar, Vector);
     type Out = (&'static mut PositionDivergence, (&'static mut SurfaceFlag, &'static mut Normal));
-
-    fn start(&self, _: &FluidInput, _: usize) -> Self::Sums {
-        ([0.0; LANES], [[0.0; LANES]; 2])
-    }
 
     #[inline(always)]
     fn add(&self, (div_r, grad_c): &mut Self::Sums, k: usize, pair: &FluidPair) {

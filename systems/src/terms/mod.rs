@@ -117,11 +117,13 @@ pub trait PairTerm<G: Group>: Send + Sync + 'static {
     /// Candidate data the term reads.
     const NEEDS: Needs;
     /// Per-lane partial sums of one particle.
-    type Sums: Copy;
+    type Sums: Copy + Default;
     /// The components the term stores per particle.
     type Out: Stored;
-    /// The sums before any pair.
-    fn start(&self, input: &G::Input<'_>, i: usize) -> Self::Sums;
+    /// The sums before any pair: zero unless the term says otherwise.
+    fn start(&self, _input: &G::Input<'_>, _i: usize) -> Self::Sums {
+        Self::Sums::default()
+    }
     /// Adds the pair i, j to lane `k` of `sums`: straight-line code, no branch or library call.
     fn add(&self, sums: &mut Self::Sums, k: usize, pair: &G::Pair);
     /// Stores what the sums give for particle i, or adds it to `results` for a later term.
@@ -142,7 +144,6 @@ impl<G: Group> PairTerm<G> for () {
     const NEEDS: Needs = Needs::NONE;
     type Sums = ();
     type Out = ();
-    fn start(&self, _: &G::Input<'_>, _: usize) {}
     fn add(&self, _: &mut (), _: usize, _: &G::Pair) {}
     fn write(&self, _: &G::Input<'_>, _: usize, _: &(), _: (), _: &mut G::Results) {}
     fn names(&self, _: &mut Vec<&'static str>) {}

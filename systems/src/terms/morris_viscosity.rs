@@ -5,7 +5,6 @@
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Vector, add_to_lane, vector_total};
-use crate::lanes::LANES;
 
 /// The viscous part of Eq. 15 for one dynamic viscosity.
 pub struct MorrisViscosity {
@@ -18,10 +17,6 @@ impl PairTerm<Fluid> for MorrisViscosity {
     /// sum_j V_j v_ij F_ij.
     type Sums = Vector;
     type Out = ();
-
-    fn start(&self, _: &FluidInput, _: usize) -> Vector {
-        [[0.0; LANES]; 2]
-    }
 
     #[inline(always)]
     fn add(&self, sums: &mut Vector, k: usize, pair: &FluidPair) {

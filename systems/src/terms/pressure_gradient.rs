@@ -4,7 +4,6 @@
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Vector, add_to_lane, vector_total};
-use crate::lanes::LANES;
 
 /// The pressure part of Eq. 15 with one mass m for every particle.
 pub struct PressureGradient {
@@ -17,10 +16,6 @@ impl PairTerm<Fluid> for PressureGradient {
     /// -sum_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij.
     type Sums = Vector;
     type Out = ();
-
-    fn start(&self, _: &FluidInput, _: usize) -> Vector {
-        [[0.0; LANES]; 2]
-    }
 
     #[inline(always)]
     fn add(&self, sums: &mut Vector, k: usize, pair: &FluidPair) {
