@@ -86,3 +86,22 @@ fn mode_two_damping_excess_over_viscous_theory_stays_as_measured_csf() {
         100.0 * targets::DEFAULT_SCENE_DAMPING_EXCESS
     );
 }
+
+#[test]
+fn summary_states_the_exact_viscous_mode_two_at_r_and_req_csf() {
+    let osc = default_run().oscillation.as_ref().expect("an oscillation");
+    // SPEC.md section 8's table (water, R = 2 and 2.05 mm), printed to six digits.
+    let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-5;
+    assert_eq!((osc.exact_r.radius, osc.exact_req.radius), (2.0e-3, 2.05e-3));
+    assert!(close(osc.exact_r.period.unwrap(), 0.0268924) && close(osc.exact_r.damping_rate, 0.976720));
+    assert!(close(osc.exact_req.period.unwrap(), 0.0279071) && close(osc.exact_req.damping_rate, 0.929794));
+    let m = osc.mode2.as_ref().expect("mode-2 maxima");
+    let gamma = m.damping_rate.expect("a damping fit");
+    println!(
+        "a_2: period {:+.3}%, damping {:+.1}% against the exact mode 2 at R_eq",
+        100.0 * m.period_error_vs_exact_req.unwrap(),
+        100.0 * m.damping_error_vs_exact_req.unwrap()
+    );
+    assert_eq!(m.damping_error_vs_exact_req, Some(gamma / osc.exact_req.damping_rate - 1.0));
+    assert_eq!(m.period_error_vs_exact_req, Some(m.period / osc.exact_req.period.unwrap() - 1.0));
+}

@@ -153,24 +153,27 @@ fn oscillating_section(md: &mut String, r: &Results, figures: &Figures) {
         let _ = writeln!(
             md,
             "{} (IIF: {IIF_SOUND_SPEED} m/s), released from the Eq. 33 ellipse, θ = {:.3}π. γ is fitted to \
-             the maxima of a_2(t); theory 4ν/R² = {:.3} 1/s.\n",
+             the maxima of a_2(t); theory 4ν/R² = {:.3} 1/s; the exact linear viscous mode 2 (SPEC.md \
+             section 8) at R_eq of this N: T = {} s, γ = {} 1/s.\n",
             fluid(c),
             g.stretch_theta.unwrap_or(f64::NAN) / PI,
-            viscous_damping_rate(f.kinematic_viscosity(), g.radius)
+            viscous_damping_rate(f.kinematic_viscosity(), g.radius),
+            num(c.oscillation.as_ref().and_then(|o| o.exact_req.period).unwrap_or(f64::NAN), 5),
+            num(c.oscillation.as_ref().map_or(f64::NAN, |o| o.exact_req.damping_rate), 4)
         );
     }
     let _ = writeln!(
         md,
-        "| model | N | T from r_x (s) | vs T(R) | vs T(R_eq) | T from a_2 (s) | vs T(R) | vs T(R_eq) | 2 × first trough of a_2 (s) | vs T(R_eq) | γ (1/s) | periods to 5% | max δρ/ρ0, 1st period | outcome |"
+        "| model | N | T from r_x (s) | vs T(R) | vs T(R_eq) | T from a_2 (s) | vs T(R) | vs T(R_eq) | 2 × first trough of a_2 (s) | vs T(R_eq) | γ (1/s) | γ vs exact γ(R_eq) | periods to 5% | max δρ/ρ0, 1st period | outcome |"
     );
-    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for c in r.oscillating.iter().chain(std::iter::once(&r.literal)) {
         let o = c.oscillation.as_ref();
         let m = c.mode2();
         let t = c.trough.as_ref();
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2}% | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2}% | {} |",
             c.model(),
             c.particles,
             num(o.map_or(f64::NAN, |o| o.period), 5),
@@ -182,6 +185,7 @@ fn oscillating_section(md: &mut String, r: &Results, figures: &Figures) {
             num(t.map_or(f64::NAN, |t| t.period), 5),
             pct(t.map_or(f64::NAN, |t| t.period_error_vs_req)),
             num(m.and_then(|m| m.damping_rate).unwrap_or(f64::NAN), 2),
+            pct(m.and_then(|m| m.damping_error_vs_exact_req).unwrap_or(f64::NAN)),
             num(o.and_then(|o| o.periods_to_5_percent).unwrap_or(f64::NAN), 0),
             100.0 * c.max_density_deviation_first_period,
             outcome(&c.ending)

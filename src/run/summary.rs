@@ -1,7 +1,7 @@
 //! What summary.json holds: the run's outcome, cost and the measured quantities of SPEC.md
 //! section 4, from the samples of a finished run.
 
-use crate::analysis::{self, Peak, Sample, SettledSurface};
+use crate::analysis::{self, Peak, Sample, SettledSurface, theory};
 use crate::scene::Scene;
 use droplet_systems::Simulation;
 use droplet_systems::diagnostics::FailureReason;
@@ -104,6 +104,12 @@ pub struct Oscillation {
     /// Fitted decay rate of r_x peak - R (1/s), against 4 nu / R^2 (1/s).
     pub damping_rate: Option<f64>,
     pub theory_damping_rate: f64,
+    /// The exact linear viscous mode 2 (SPEC.md section 8) at R and at R_eq.
+    pub exact_r: ExactMode,
+    pub exact_req: ExactMode,
+    /// Period and fitted damping of r_x against the exact mode 2 at R_eq.
+    pub period_error_vs_exact_req: Option<f64>,
+    pub damping_error_vs_exact_req: Option<f64>,
     /// Periods until the amplitude falls below 5% of its start, from the fitted rate.
     pub periods_to_5_percent: Option<f64>,
     /// The same from the maxima of the mode-2 Fourier amplitude a_2(t) of the surface, which
@@ -121,6 +127,36 @@ pub struct ModeTwo {
     pub period_error_vs_req: f64,
     /// Fitted decay rate of the a_2 maxima (1/s).
     pub damping_rate: Option<f64>,
+    /// Period and damping against the exact mode 2 at R_eq (SPEC.md section 8).
+    pub period_error_vs_exact_req: Option<f64>,
+    pub damping_error_vs_exact_req: Option<f64>,
+}
+
+/// The exact linear mode 2 of a viscous 2D drop of one radius (SPEC.md section 8).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ExactMode {
+    /// m
+    pub radius: f64,
+    /// s; none for an overdamped mode (Oh above 0.845).
+    pub period: Option<f64>,
+    /// The amplitude's decay rate gamma (1/s).
+    pub damping_rate: f64,
+}
+
+impl ExactMode {
+    fn of(fluid: &droplet_systems::params::Fluid, radius: f64) -> Self {
+        let mode = theory::viscous_mode(2, fluid, radius);
+        Self { radius, period: mode.period(), damping_rate: mode.decay_rate() }
+    }
+
+    /// (measured period / exact - 1, measured rate / exact - 1); a rate against an exact 0 has
+    /// no relative error.
+    fn errors(&self, period: Option<f64>, damping_rate: Option<f64>) -> (Option<f64>, Option<f64>) {
+        let relative = |measured: Option<f64>, exact: Option<f64>| {
+            measured.zip(exact.filter(|&e| e > 0.0)).map(|(m, e)| m / e - 1.0)
+        };
+        (relative(period, self.period), relative(damping_rate, Some(self.damping_rate)))
+    }
 }
 
 /// A period from the first trough of a_2(t).
@@ -196,15 +232,24 @@ pub(super) fn summarise(
     let peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &r_x) } else { Vec::new() };
     let a2: Vec<f64> = samples.iter().map(|s| s.mode2_amplitude).collect();
     let mode2_peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &a2) } else { Vec::new() };
-    let mode2 = analysis::period(&mode2_peaks).map(|period| ModeTwo {
-        period,
-        period_error_vs_r: period / t_r - 1.0,
-        period_error_vs_req: period / t_req - 1.0,
-        damping_rate: analysis::damping_rate(&mode2_peaks, 0.0),
-        peaks: mode2_peaks.clone(),
+    let (exact_r, exact_req) = (ExactMode::of(fluid, g.radius), ExactMode::of(fluid, g.equivalent_radius()));
+    let mode2 = analysis::period(&mode2_peaks).map(|period| {
+        let damping_rate = analysis::damping_rate(&mode2_peaks, 0.0);
+        let (period_error_vs_exact_req, damping_error_vs_exact_req) =
+            exact_req.errors(Some(period), damping_rate);
+        ModeTwo {
+            period,
+            period_error_vs_r: period / t_r - 1.0,
+            period_error_vs_req: period / t_req - 1.0,
+            damping_rate,
+            period_error_vs_exact_req,
+            damping_error_vs_exact_req,
+            peaks: mode2_peaks.clone(),
+        }
     });
     let oscillation = analysis::period(&peaks).map(|period| {
         let gamma = analysis::damping_rate(&peaks, g.radius);
+        let (period_error_vs_exact_req, damping_error_vs_exact_req) = exact_req.errors(Some(period), gamma);
         Oscillation {
             period,
             theory_period_r: t_r,
@@ -213,6 +258,10 @@ pub(super) fn summarise(
             period_error_vs_req: period / t_req - 1.0,
             damping_rate: gamma,
             theory_damping_rate: analysis::viscous_damping_rate(fluid.kinematic_viscosity(), g.radius),
+            exact_r,
+            exact_req,
+            period_error_vs_exact_req,
+            damping_error_vs_exact_req,
             periods_to_5_percent: gamma.filter(|&g| g > 0.0).map(|g| 20f64.ln() / g / period),
             peaks: peaks.clone(),
             mode2,
