@@ -15,6 +15,11 @@ use std::f64::consts::PI;
 pub const CAPILLARY_COEFFICIENT: f64 = 0.25;
 /// Coefficient of the viscous diffusion limit dt <= 0.125 h^2 / nu (Morris et al. 1997).
 pub const VISCOUS_COEFFICIENT: f64 = 0.125;
+/// The leapfrog (Eqs. 16, 17) amplifies a viscous mode between its Euler steps (Eqs. 19, 20),
+/// so its limit is dt <= C h^2 / (nu M) with M the Euler interval. Measured at 100 times
+/// water's viscosity, N = 1261: nu dt M / h^2 = 1.75 completed 50 ms and 2.5 failed the density
+/// limit within 2 ms at M = 50, 1.25 completed at M = 25, 5 failed at M = 100.
+pub const LEAPFROG_VISCOUS_COEFFICIENT: f64 = 1.5;
 
 /// Simulated time.
 #[derive(Resource, Clone, Copy, Debug, Default, PartialEq)]
@@ -45,7 +50,8 @@ pub fn time_step(disc: &Discretisation, max_acceleration: f64) -> f64 {
         );
     }
     if fluid.viscosity > 0.0 {
-        dt = dt.min(VISCOUS_COEFFICIENT * h * h / fluid.kinematic_viscosity());
+        let (nu, m) = (fluid.kinematic_viscosity(), f64::from(disc.numerics.euler_interval));
+        dt = dt.min(VISCOUS_COEFFICIENT * h * h / nu).min(LEAPFROG_VISCOUS_COEFFICIENT * h * h / (nu * m));
     }
     dt
 }
