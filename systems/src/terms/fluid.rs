@@ -75,34 +75,27 @@ impl super::Group for Fluid {
     #[inline(always)]
     fn gather(inp: &FluidInput, needs: Needs, i: usize, js: &[u32]) -> FluidLanes {
         let far = 1.2 * inp.kernel.support();
-        let mut lanes = FluidLanes {
-            p_i: if needs.pressure { inp.p[i].0 } else { 0.0 },
-            r_ij: [[far; LANES], [0.0; LANES]],
-            r2: [0.0; LANES],
-            r: [0.0; LANES],
-            f_ij: [0.0; LANES],
-            v_ij: [[0.0; LANES]; 2],
-            p_j: [0.0; LANES],
-            vol_j: [0.0; LANES],
-        };
+        let mut r_ij = [[far; LANES], [0.0; LANES]];
+        let (mut v_ij, mut p_j, mut vol_j) = ([[0.0; LANES]; 2], [0.0; LANES], [0.0; LANES]);
         let (x_i, v_i) = (inp.x[i].0, inp.v[i].0);
         for (k, &j) in js.iter().enumerate() {
             let j = j as usize;
-            let r_ij = x_i - inp.x[j].0;
-            (lanes.r_ij[0][k], lanes.r_ij[1][k]) = (r_ij.x, r_ij.y);
+            let r = x_i - inp.x[j].0;
+            (r_ij[0][k], r_ij[1][k]) = (r.x, r.y);
             if needs.velocity {
-                let v_ij = v_i - inp.v[j].0;
-                (lanes.v_ij[0][k], lanes.v_ij[1][k]) = (v_ij.x, v_ij.y);
+                let v = v_i - inp.v[j].0;
+                (v_ij[0][k], v_ij[1][k]) = (v.x, v.y);
             }
             if needs.pressure {
-                lanes.p_j[k] = inp.p[j].0;
+                p_j[k] = inp.p[j].0;
             }
             if needs.volume {
-                lanes.vol_j[k] = inp.vol[j].0;
+                vol_j[k] = inp.vol[j].0;
             }
         }
-        (lanes.r2, lanes.r, lanes.f_ij) = super::kernel_lanes(&lanes.r_ij, inp.kernel);
-        lanes
+        let (r2, r, f_ij) = super::kernel_lanes(&r_ij, inp.kernel);
+        let p_i = if needs.pressure { inp.p[i].0 } else { 0.0 };
+        FluidLanes { p_i, r_ij, r2, r, f_ij, v_ij, p_j, vol_j }
     }
 
     #[inline(always)]
