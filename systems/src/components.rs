@@ -64,6 +64,11 @@ pub struct Curvature(pub f64);
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct NearestNeighbour(pub f64);
 
+/// (2h)^2 sum_j [1 + R (W_ij/W(Δs))^4] grad_i W_ij V_j, projected at the free surface: the
+/// direction and size of particle shifting before its factor (see `terms::shifting`).
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct ShiftDirection(pub DVec2);
+
 /// Everything a particle is spawned with.
 #[derive(Bundle, Clone, Copy, Debug, Default)]
 pub struct ParticleBundle {
@@ -81,6 +86,7 @@ pub struct ParticleBundle {
     pub normal: Normal,
     pub curvature: Curvature,
     pub nearest: NearestNeighbour,
+    pub shift: ShiftDirection,
 }
 
 impl ParticleBundle {

@@ -13,7 +13,8 @@ use std::f64::consts::PI;
 /// Coefficient of the capillary wave limit dt <= 0.25 sqrt(rho h^3 / (2 pi sigma))
 /// (Brackbill et al. 1992, as used by Morris 2000).
 pub const CAPILLARY_COEFFICIENT: f64 = 0.25;
-/// Coefficient of the viscous diffusion limit dt <= 0.125 h^2 / nu (Morris et al. 1997).
+/// Coefficient of the viscous diffusion limit dt <= 0.125 h^2 / nu (Morris et al. 1997); nu is
+/// scaled by the operator's stiffness ([`crate::params::ViscousOperator::stiffness`]).
 pub const VISCOUS_COEFFICIENT: f64 = 0.125;
 /// The leapfrog (Eqs. 16, 17) amplifies a viscous mode between its Euler steps (Eqs. 19, 20),
 /// so its limit is dt <= C h^2 / (nu M) with M the Euler interval. Measured at 100 times
@@ -50,7 +51,8 @@ pub fn time_step(disc: &Discretisation, max_acceleration: f64) -> f64 {
         );
     }
     if fluid.viscosity > 0.0 {
-        let (nu, m) = (fluid.kinematic_viscosity(), f64::from(disc.numerics.euler_interval));
+        let nu = fluid.kinematic_viscosity() * disc.numerics.viscous_operator.stiffness();
+        let m = f64::from(disc.numerics.euler_interval);
         dt = dt.min(VISCOUS_COEFFICIENT * h * h / nu).min(LEAPFROG_VISCOUS_COEFFICIENT * h * h / (nu * m));
     }
     dt

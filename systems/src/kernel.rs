@@ -40,10 +40,8 @@ impl Wendland2D {
     #[inline]
     pub fn w(&self, r: f64) -> f64 {
         let s = r * self.inv_support;
-        if s >= 1.0 {
-            return 0.0;
-        }
-        let t = 1.0 - s;
+        // Branch-free (zero from t = 0 beyond the support), so a loop over pairs can vectorise.
+        let t = (1.0 - s).max(0.0);
         self.w_norm * t * t * t * t * (1.0 + 4.0 * s)
     }
 

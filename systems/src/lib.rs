@@ -27,14 +27,18 @@ use glam::DVec2;
 use integrate::SimClock;
 use model::{Model, ModelTerms, NoSurfaceTension};
 use neighbours::Neighbours;
-use params::{Discretisation, SurfaceTension};
+use params::{Discretisation, SurfaceTension, ViscousOperator};
 use terms::continuity::Continuity;
 use terms::curvature::CurvatureTerm;
+use terms::density_diffusion::DensityDiffusion;
 use terms::fluid::{self, Rates};
 use terms::free_surface::FreeSurface;
+use terms::monaghan_cleary_viscosity::{self, MonaghanClearyViscosity};
 use terms::morris_viscosity::MorrisViscosity;
 use terms::nearest_pair::NearestPair;
 use terms::pressure_gradient::PressureGradient;
+use terms::shifting::{self, Shifting};
+use terms::tensile_control::TensileControl;
 use terms::{Compiled, Optional, Then, surface};
 
 /// Declares the stages once: the enum, their order (the chain) and their names.
@@ -104,11 +108,31 @@ fn add_stage<M>(
 fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
     let mass = disc.mass;
     let support2 = disc.kernel.support() * disc.kernel.support();
-    let viscosity = disc.fluid.viscosity;
-    let morris = (viscosity > 0.0).then_some(MorrisViscosity { two_mu: 2.0 * viscosity });
+    let (mu, operator) = (disc.fluid.viscosity, disc.numerics.viscous_operator);
+    let morris =
+        (mu > 0.0 && operator == ViscousOperator::Morris).then_some(MorrisViscosity { two_mu: 2.0 * mu });
+    let monaghan_cleary = (mu > 0.0 && operator == ViscousOperator::MonaghanCleary).then(|| {
+        let h = disc.h();
+        MonaghanClearyViscosity { k_mu: monaghan_cleary_viscosity::K * mu, eta2: 0.01 * h * h }
+    });
+    let numerics = &disc.numerics;
+    let diffusion = (numerics.density_diffusion > 0.0).then(|| DensityDiffusion {
+        coefficient: -2.0 * numerics.density_diffusion * disc.h() * disc.fluid.sound_speed,
+    });
+    let shifting = (numerics.shifting > 0.0).then(|| Shifting {
+        kernel: disc.kernel,
+        inv_w_dx: 1.0 / disc.kernel.w(disc.spacing),
+        surface_threshold: numerics.surface_threshold,
+    });
+    let tensile = numerics.tensile_control.then_some(TensileControl { mass });
     let rates = Optional { term: Some(Rates), next: fluid::Compile };
     let base = ((Continuity { mass }, PressureGradient { mass }), NearestPair { support2 });
-    Optional { term: morris, next: ModelTerms { model, disc, next: rates } }.then(base)
+    let model = ModelTerms { model, disc, next: rates };
+    let stabilisation = Optional {
+        term: diffusion,
+        next: Optional { term: shifting, next: Optional { term: tensile, next: model } },
+    };
+    Optional { term: morris, next: Optional { term: monaghan_cleary, next: stabilisation } }.then(base)
 }
 
 /// The schedule of one step for `model`, and the names of the terms it runs: only the
@@ -130,7 +154,11 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
         add_stage(&mut schedule, SphSystems::SurfaceTension, surface.system);
         terms.extend(surface.terms);
     }
-    add_stage(&mut schedule, SphSystems::Integrate, integrate::integrate);
+    if disc.numerics.shifting > 0.0 {
+        add_stage(&mut schedule, SphSystems::Integrate, (integrate::integrate, shifting::shift).chain());
+    } else {
+        add_stage(&mut schedule, SphSystems::Integrate, integrate::integrate);
+    }
     add_stage(&mut schedule, SphSystems::Diagnostics, diagnostics::diagnose);
     (schedule, terms)
 }

@@ -73,6 +73,39 @@ pub struct Numerics {
     /// The run fails when a particle leaves the box of this many droplet radii about the
     /// initial centre.
     pub escape_radii: f64,
+    /// The viscous term of the momentum equation (Eq. 15).
+    pub viscous_operator: ViscousOperator,
+    /// delta of the delta-SPH density diffusion (Molteni & Colagrossi 2009); 0 for none.
+    pub density_diffusion: f64,
+    /// Factor C on Sun et al. (2017)'s particle shifting; 0 for none.
+    pub shifting: f64,
+    /// Sun et al. (2018)'s tensile-instability control of the pressure gradient.
+    pub tensile_control: bool,
+}
+
+/// The pairwise form of the viscous term.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ViscousOperator {
+    /// Morris et al. (1997), the paper's Eq. 15.
+    #[default]
+    Morris,
+    /// Monaghan & Cleary (2005) / Español & Revenga (2003), K = 8.
+    MonaghanCleary,
+}
+
+impl ViscousOperator {
+    /// The operator's stiffness against Morris's: its fastest viscous mode decays this many
+    /// times faster, so the viscous limits of the time step are this many times shorter.
+    /// Measured at 100 times water's viscosity (N = 1261, M = 50): Monaghan-Cleary failed at
+    /// nu dt M / h^2 = 0.75 and completed 60 ms at 0.375, where Morris completes at 1.75.
+    pub fn stiffness(self) -> f64 {
+        match self {
+            Self::Morris => 1.0,
+            // K/2: the pair acts along r_ij with K = 8 where Morris has 2 mu.
+            Self::MonaghanCleary => 4.0,
+        }
+    }
 }
 
 impl Default for Numerics {
@@ -87,6 +120,10 @@ impl Default for Numerics {
             density_limit: 0.1,
             clump_fraction: 0.2,
             escape_radii: 4.0,
+            viscous_operator: ViscousOperator::default(),
+            density_diffusion: 0.0,
+            shifting: 0.0,
+            tensile_control: false,
         }
     }
 }

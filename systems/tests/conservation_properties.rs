@@ -1,7 +1,8 @@
 //! Property test of conservation over up to 200 steps of random small droplets from an
 //! irregular start: the mass sum_i rho_i V_i stays N m (particles carry their mass, and the
 //! volumes the pair terms read follow the densities), and pressure, viscous and IIF forces act
-//! in equal and opposite pairs (Eqs. 15, 35), so total momentum changes only by round-off.
+//! in equal and opposite pairs (Eqs. 15, 35, with either viscous operator and with or without
+//! density diffusion), so total momentum changes only by round-off.
 //! CSF, a body force on the surface, is checked for mass only.
 
 use droplet_systems::Simulation;
@@ -9,7 +10,7 @@ use droplet_systems::components::{Position, PreviousVelocity, Velocity};
 use droplet_systems::csf::{CsfDelta, CsfParams};
 use droplet_systems::iif::IifParams;
 use droplet_systems::packing::{ring_area_per_particle, ring_packing};
-use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension};
+use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension, ViscousOperator};
 use glam::DVec2;
 use proptest::prelude::*;
 
@@ -20,6 +21,8 @@ struct Droplet {
     sound_speed: f64,
     viscosity: f64,
     h_over_dx: f64,
+    viscous_operator: ViscousOperator,
+    density_diffusion: f64,
     model: SurfaceTension,
     /// Per particle: jitter (fraction of Δs, angle) and velocity (m/s, angle).
     kicks: Vec<(f64, f64, f64, f64)>,
@@ -38,21 +41,38 @@ fn droplet() -> impl Strategy<Value = Droplet> {
         5.0e-5f64..2.0e-4,
         5.0f64..20.0,
         prop_oneof![Just(0.0), 1.0e-4f64..1.0e-2],
-        0.9f64..1.3,
+        (0.9f64..1.3, prop_oneof![Just(ViscousOperator::Morris), Just(ViscousOperator::MonaghanCleary)]),
+        prop_oneof![Just(0.0), 0.05f64..0.2],
         model,
         prop::collection::vec(kick, 217),
         5usize..200,
     )
-        .prop_map(|(rings, spacing, sound_speed, viscosity, h_over_dx, model, kicks, steps)| Droplet {
-            rings,
-            spacing,
-            sound_speed,
-            viscosity,
-            h_over_dx,
-            model,
-            kicks,
-            steps,
-        })
+        .prop_map(
+            |(
+                rings,
+                spacing,
+                sound_speed,
+                viscosity,
+                (h_over_dx, viscous_operator),
+                density_diffusion,
+                model,
+                kicks,
+                steps,
+            )| {
+                Droplet {
+                    rings,
+                    spacing,
+                    sound_speed,
+                    viscosity,
+                    h_over_dx,
+                    viscous_operator,
+                    density_diffusion,
+                    model,
+                    kicks,
+                    steps,
+                }
+            },
+        )
 }
 
 fn simulation(d: &Droplet) -> Simulation {
@@ -64,7 +84,12 @@ fn simulation(d: &Droplet) -> Simulation {
         surface_tension: 0.0728,
         sound_speed: d.sound_speed,
     };
-    let numerics = Numerics { h_over_dx: d.h_over_dx, ..Default::default() };
+    let numerics = Numerics {
+        h_over_dx: d.h_over_dx,
+        viscous_operator: d.viscous_operator,
+        density_diffusion: d.density_diffusion,
+        ..Default::default()
+    };
     let area_per_particle = ring_area_per_particle(radius, d.spacing, x.len());
     let layout = Layout { spacing: d.spacing, area_per_particle, radius, initial_pressure: 0.0 };
     let mut sim = Simulation::new(&x, Discretisation::new(fluid, numerics, layout), &d.model);

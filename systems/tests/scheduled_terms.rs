@@ -1,20 +1,25 @@
 //! A scene schedules only the pair terms its physics needs: no viscosity without viscosity,
-//! no free surface or curvature for IIF or no surface tension, the IIF force only for IIF.
+//! no free surface or curvature for IIF or no surface tension, the IIF force only for IIF, and
+//! each stabilisation term only when the scene's numerics ask for it.
 
 use droplet_systems::Simulation;
 use droplet_systems::csf::{CsfDelta, CsfParams};
 use droplet_systems::iif::IifParams;
 use droplet_systems::packing::{ring_area_per_particle, ring_packing};
-use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension};
+use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension, ViscousOperator};
 
 fn terms(model: SurfaceTension, viscosity: f64) -> Vec<&'static str> {
+    terms_with(model, viscosity, Numerics::default())
+}
+
+fn terms_with(model: SurfaceTension, viscosity: f64, numerics: Numerics) -> Vec<&'static str> {
     let (radius, rings) = (1e-3, 6);
     let x = ring_packing(radius, rings);
     let spacing = radius / (rings - 1) as f64;
     let fluid = Fluid { density: 1000.0, viscosity, surface_tension: 0.0728, sound_speed: 5.0 };
     let area_per_particle = ring_area_per_particle(radius, spacing, x.len());
     let layout = Layout { spacing, area_per_particle, radius, initial_pressure: 0.0 };
-    let mut sim = Simulation::new(&x, Discretisation::new(fluid, Numerics::default(), layout), &model);
+    let mut sim = Simulation::new(&x, Discretisation::new(fluid, numerics, layout), &model);
     // The schedule is built and its systems run without an access conflict.
     sim.step();
     assert!(sim.diagnostics().failure.is_none());
@@ -48,4 +53,26 @@ fn iif_runs_its_pair_force_and_no_free_surface() {
     let iif = SurfaceTension::Iif(IifParams { strength: 1e-3 });
     assert_eq!(terms(iif.clone(), 0.0), with(&["iif_force"]));
     assert_eq!(terms(iif, 1e-3), with(&["morris_viscosity", "iif_force"]));
+}
+
+#[test]
+fn each_stabilisation_term_runs_only_when_asked() {
+    let numerics = |f: fn(&mut Numerics)| {
+        let mut n = Numerics::default();
+        f(&mut n);
+        n
+    };
+    let iif = SurfaceTension::Iif(IifParams { strength: 1e-3 });
+    let mc = numerics(|n| n.viscous_operator = ViscousOperator::MonaghanCleary);
+    assert_eq!(terms_with(iif.clone(), 1e-3, mc.clone()), with(&["monaghan_cleary_viscosity", "iif_force"]));
+    assert_eq!(terms_with(iif.clone(), 0.0, mc), with(&["iif_force"]), "no viscosity without viscosity");
+    let all = numerics(|n| {
+        n.density_diffusion = 0.1;
+        n.shifting = 1.0;
+        n.tensile_control = true;
+    });
+    assert_eq!(
+        terms_with(iif, 0.0, all),
+        with(&["density_diffusion", "shifting", "tensile_control", "iif_force"])
+    );
 }

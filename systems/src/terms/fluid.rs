@@ -30,7 +30,7 @@ pub struct FluidInput<'a> {
 
 /// Up to [`LANES`] candidates j of i, a vector component per array. A lane left over holds a
 /// pair beyond the support at rest, with p_j = V_j = 0: its kernel factor is zero, and so is
-/// every term (1.2 supports keeps IIF's cosine within its range).
+/// every term (1.2 supports keeps IIF's cosine within its range), and rho_j = rho_i.
 pub struct FluidLanes {
     p_i: f64,
     r_ij: [[f64; LANES]; 2],
@@ -40,6 +40,7 @@ pub struct FluidLanes {
     v_ij: [[f64; LANES]; 2],
     p_j: [f64; LANES],
     vol_j: [f64; LANES],
+    rho_j: [f64; LANES],
 }
 
 /// One pair i, j: r_ij = x_i - x_j, v_ij = v_i - v_j, and the kernel.
@@ -57,6 +58,8 @@ pub struct FluidPair {
     pub p_j: f64,
     /// V_j = m / rho_j.
     pub vol_j: f64,
+    /// rho_j - rho_i.
+    pub rho_ji: f64,
 }
 
 /// D rho_i/Dt and D v_i/Dt as the terms add to them.
@@ -77,6 +80,8 @@ impl super::Group for Fluid {
         let far = 1.2 * inp.kernel.support();
         let mut r_ij = [[far; LANES], [0.0; LANES]];
         let (mut v_ij, mut p_j, mut vol_j) = ([[0.0; LANES]; 2], [0.0; LANES], [0.0; LANES]);
+        let rho_i = if needs.density { inp.rho[i].0 } else { 0.0 };
+        let mut rho_j = [rho_i; LANES];
         let (x_i, v_i) = (inp.x[i].0, inp.v[i].0);
         for (k, &j) in js.iter().enumerate() {
             let j = j as usize;
@@ -92,10 +97,16 @@ impl super::Group for Fluid {
             if needs.volume {
                 vol_j[k] = inp.vol[j].0;
             }
+            if needs.density {
+                rho_j[k] = inp.rho[j].0;
+            }
         }
         let (r2, r, f_ij) = super::kernel_lanes(&r_ij, inp.kernel);
         let p_i = if needs.pressure { inp.p[i].0 } else { 0.0 };
-        FluidLanes { p_i, r_ij, r2, r, f_ij, v_ij, p_j, vol_j }
+        for rho_j in &mut rho_j {
+            *rho_j -= rho_i;
+        }
+        FluidLanes { p_i, r_ij, r2, r, f_ij, v_ij, p_j, vol_j, rho_j }
     }
 
     #[inline(always)]
@@ -111,6 +122,7 @@ impl super::Group for Fluid {
             p_i: l.p_i,
             p_j: l.p_j[k],
             vol_j: l.vol_j[k],
+            rho_ji: l.rho_j[k],
         }
     }
 

@@ -19,12 +19,16 @@
 
 pub mod continuity;
 pub mod curvature;
+pub mod density_diffusion;
 pub mod fluid;
 pub mod free_surface;
+pub mod monaghan_cleary_viscosity;
 pub mod morris_viscosity;
 pub mod nearest_pair;
 pub mod pressure_gradient;
+pub mod shifting;
 pub mod surface;
+pub mod tensile_control;
 
 use crate::lanes::LANES;
 use crate::neighbours::Neighbours;
@@ -58,16 +62,18 @@ pub struct Needs {
     pub velocity: bool,
     pub pressure: bool,
     pub volume: bool,
+    pub density: bool,
 }
 
 impl Needs {
-    pub const NONE: Self = Self { velocity: false, pressure: false, volume: false };
+    pub const NONE: Self = Self { velocity: false, pressure: false, volume: false, density: false };
 
     pub const fn and(self, other: Self) -> Self {
         Self {
             velocity: self.velocity || other.velocity,
             pressure: self.pressure || other.pressure,
             volume: self.volume || other.volume,
+            density: self.density || other.density,
         }
     }
 }

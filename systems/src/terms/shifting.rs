@@ -1,0 +1,100 @@
+//! Particle shifting, delta-plus-SPH (Sun et al. 2017, CMAME 315:25, Eq. 22): each step moves
+//! particle i by delta r_i = -C CFL Ma (2h)^2 sum_j [1 + R (W_ij / W(Δs))^n] grad_i W_ij V_j
+//! with R = 0.2, n = 4 and CFL Ma = U_max dt / h, which spreads clustered particles apart
+//! (the tensile term R keeps pairs from closing in). At the free surface only the component
+//! along it is kept: the shift is split along the normal n_i = grad c_i / |grad c_i| (Eq. 28)
+//! and its normal part tapered by (div r_i - 1.5)/(2 - 1.5), zero at and outside the surface
+//! threshold and whole inside (the taper of DualSPHysics' JSphShifting on div r), so the
+//! surface does not move outward and the droplet's area stays.
+
+use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
+use super::{Needs, PairTerm, Scalar, Vector, add_to_lane, vector_total};
+use crate::components::{Position, ShiftDirection, Velocity, single_table};
+use crate::integrate::SimClock;
+use crate::lanes::total;
+use crate::params::Discretisation;
+use bevy_ecs::prelude::*;
+use glam::DVec2;
+use rayon::prelude::*;
+
+/// Sun et al.'s R and n.
+const TENSILE_R: f64 = 0.2;
+/// div r below which a particle is isolated and does not shift (a full support gives 2).
+const ISOLATED_DIV_R: f64 = 0.5;
+/// div r from which the shift is whole (2D).
+const BULK_DIV_R: f64 = 2.0;
+/// No step moves a particle by more than this fraction of Δs.
+pub const MAX_SHIFT: f64 = 0.05;
+
+/// Sums sum_j [1 + R (W_ij/W(Δs))^4] grad_i W_ij V_j and the free surface's div r and grad c,
+/// and stores (2h)^2 times the sum, projected, as [`ShiftDirection`].
+pub struct Shifting {
+    pub kernel: crate::kernel::Wendland2D,
+    /// 1 / W(Δs) (m^2).
+    pub inv_w_dx: f64,
+    /// The surface threshold on div r (Eq. 27).
+    pub surface_threshold: f64,
+}
+
+impl PairTerm<Fluid> for Shifting {
+    const NEEDS: Needs = Needs { volume: true, ..Needs::NONE };
+    /// The shifting sum, div r_i and grad c_i.
+    type Sums = (Vector, Scalar, Vector);
+    type Out = &'static mut ShiftDirection;
+
+    #[inline(always)]
+    fn add(&self, (shift, div_r, grad_c): &mut Self::Sums, k: usize, pair: &FluidPair) {
+        let w = self.kernel.w(pair.r) * self.inv_w_dx;
+        let w2 = w * w;
+        add_to_lane(shift, k, ((1.0 + TENSILE_R * w2 * w2) * pair.vol_j) * pair.grad_w);
+        div_r[k] -= pair.vol_j * pair.f_ij * pair.r2;
+        add_to_lane(grad_c, k, pair.vol_j * pair.grad_w);
+    }
+
+    #[inline(always)]
+    fn write(
+        &self,
+        _: &FluidInput,
+        _: usize,
+        (shift, div_r, grad_c): &Self::Sums,
+        out: &mut ShiftDirection,
+        _: &mut FluidRates,
+    ) {
+        let (div_r, h) = (total(div_r), self.kernel.h());
+        let direction = -4.0 * h * h * vector_total(shift);
+        out.0 = if div_r < ISOLATED_DIV_R {
+            DVec2::ZERO
+        } else {
+            let n = vector_total(grad_c).normalize_or_zero();
+            let normal = direction.dot(n) * n;
+            let taper =
+                ((div_r - self.surface_threshold) / (BULK_DIV_R - self.surface_threshold)).clamp(0.0, 1.0);
+            direction - (1.0 - taper) * normal
+        };
+    }
+
+    fn names(&self, names: &mut Vec<&'static str>) {
+        names.push("shifting");
+    }
+}
+
+/// Stage `Integrate`, after the update: x_i += C (U_max dt / h) ShiftDirection_i, capped at
+/// [`MAX_SHIFT`] Δs.
+pub fn shift(
+    mut query: Query<(&mut Position, &Velocity, &ShiftDirection)>,
+    disc: Res<Discretisation>,
+    clock: Res<SimClock>,
+) {
+    let Some((x, v, direction)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
+        return;
+    };
+    let u_max = v.par_iter().map(|v| v.0.length()).reduce(|| 0.0, f64::max);
+    let scale = disc.numerics.shifting * u_max * clock.dt / disc.h();
+    let cap = MAX_SHIFT * disc.spacing;
+    ContiguousMut::bypass_change_detection_split(x).0.par_iter_mut().zip(direction.par_iter()).for_each(
+        |(x, d)| {
+            let dr = scale * d.0;
+            x.0 += dr.clamp_length_max(cap);
+        },
+    );
+}

@@ -1,0 +1,45 @@
+//! Tensile-instability control (Sun et al. 2018, CPC 224:63, Eq. 14): where particle i has a
+//! negative pressure away from the free surface, the pressure gradient of Eq. 15 takes
+//! p_j/rho_j^2 - p_i/rho_i^2 in place of the sum, so that a pair under tension does not
+//! attract and clump. The difference of the two forms is 2 m (p_i/rho_i^2) sum_j grad_i W_ij,
+//! which this term adds; in the free-surface region (div r below [`SURFACE_REGION_DIV_R`]) the
+//! sum is kept, since the difference form loses the surface's missing neighbours.
+
+use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
+use super::{Needs, PairTerm, Scalar, Vector, add_to_lane, vector_total};
+use crate::lanes::total;
+
+/// div r below which a particle is in the free-surface region: half-way from the surface
+/// threshold (1.5) to a full support (2).
+pub const SURFACE_REGION_DIV_R: f64 = 1.75;
+
+/// Sun et al. (2018)'s switch of the pressure gradient.
+pub struct TensileControl {
+    /// Particle mass m (kg per metre of depth).
+    pub mass: f64,
+}
+
+impl PairTerm<Fluid> for TensileControl {
+    const NEEDS: Needs = Needs { pressure: true, volume: true, ..Needs::NONE };
+    /// sum_j grad_i W_ij and div r_i.
+    type Sums = (Vector, Scalar);
+    type Out = ();
+
+    #[inline(always)]
+    fn add(&self, (grad, div_r): &mut Self::Sums, k: usize, pair: &FluidPair) {
+        add_to_lane(grad, k, pair.grad_w);
+        div_r[k] -= pair.vol_j * pair.f_ij * pair.r2;
+    }
+
+    #[inline(always)]
+    fn write(&self, inp: &FluidInput, i: usize, (grad, div_r): &Self::Sums, _: (), rates: &mut FluidRates) {
+        let p_i = inp.p[i].0;
+        if p_i < 0.0 && total(div_r) >= SURFACE_REGION_DIV_R {
+            rates.acceleration += 2.0 * self.mass * p_i * vector_total(grad);
+        }
+    }
+
+    fn names(&self, names: &mut Vec<&'static str>) {
+        names.push("tensile_control");
+    }
+}

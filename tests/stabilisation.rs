@@ -1,0 +1,68 @@
+//! One short run per stabilisation technique of `numerics` (SPEC.md section 9), on the default
+//! scene: each runs, stays bounded and is listed in summary.json's terms. How far each one
+//! carries an inviscid drop, and at what cost in damping, is measured in README (Liquids).
+
+use droplet::scene::{DEFAULT_SCENE, Scene};
+
+/// Runs the default scene for `end_time` with `overrides`; returns the summary.
+fn run(end_time: f64, overrides: &[&str]) -> droplet::run::Summary {
+    let mut all: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    all.push(format!("run={{end_time: {end_time}}}"));
+    let scene = Scene::parse(DEFAULT_SCENE, &all).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    droplet::run::run(&scene, out.path()).unwrap().summary
+}
+
+fn assert_bounded(overrides: &[&str], term: &str) {
+    // 5 ms: a sixth of the mode-2 period, ~1000 steps, through three searches of the grid.
+    let summary = run(0.005, overrides);
+    assert!(summary.completed(), "{overrides:?}: {:?}", summary.ending);
+    // The first period's deviation of the paper's drop is 0.3-0.6% (README).
+    assert!(summary.max_density_deviation < 0.01, "{overrides:?}: {}", summary.max_density_deviation);
+    assert!(summary.terms.contains(&term), "{overrides:?}: {:?}", summary.terms);
+}
+
+#[test]
+fn monaghan_cleary_viscosity_runs() {
+    assert_bounded(&["numerics.viscous_operator=monaghan_cleary"], "monaghan_cleary_viscosity");
+}
+
+#[test]
+fn density_diffusion_runs() {
+    assert_bounded(&["numerics.density_diffusion=0.1"], "density_diffusion");
+}
+
+#[test]
+fn particle_shifting_runs() {
+    assert_bounded(&["numerics.shifting=1"], "shifting");
+}
+
+#[test]
+fn tensile_control_runs() {
+    assert_bounded(&["numerics.tensile_control=true"], "tensile_control");
+}
+
+/// Monaghan-Cleary's stiffness in the viscous limit of the time step: at 100 times water's
+/// viscosity Morris's limit (nu dt M / h^2 = 1.5) failed the density limit at 0.25 ms.
+#[test]
+fn monaghan_cleary_at_100_times_water_viscosity_runs_with_the_default_time_step() {
+    let summary = run(0.01, &["numerics.viscous_operator=monaghan_cleary", "fluid.viscosity=0.1"]);
+    assert!(summary.completed(), "{:?}", summary.ending);
+    assert!(summary.max_density_deviation < 0.01, "{}", summary.max_density_deviation);
+}
+
+/// The consistent viscous operator damps a very viscous drop (Oh = 0.26) as the exact theory
+/// says, where Morris's gives -37% (README, Liquids); 60 ms, about 40 s.
+#[test]
+#[ignore = "a 60 ms run at 0.75 us steps: run with --ignored"]
+fn monaghan_cleary_damps_a_very_viscous_drop_as_the_exact_theory() {
+    let summary = run(0.06, &["numerics.viscous_operator=monaghan_cleary", "fluid.viscosity=0.1"]);
+    assert!(summary.completed(), "{:?}", summary.ending);
+    let mode2 = summary.oscillation.as_ref().and_then(|o| o.mode2.as_ref()).expect("a mode-2 oscillation");
+    // Measured +7% at N = 1261; the bound for Oh >= 5e-3 is 10% (at N = 4921).
+    let (damping, period) =
+        (mode2.damping_error_vs_exact_req.unwrap(), mode2.period_error_vs_exact_req.unwrap());
+    assert!(damping.abs() < 0.10, "damping {damping:+.3} against the exact theory");
+    // Measured -0.9%: the Morris run is -6.3%.
+    assert!(period.abs() < 0.02, "period {period:+.4} against the exact theory");
+}
