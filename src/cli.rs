@@ -7,6 +7,7 @@
 use crate::output::{claim_directory, is_broken_pipe};
 use crate::run::{self, Outcome, Summary};
 use crate::scene::{DEFAULT_SCENE, RerunSink, Scene};
+use crate::sweep::slurm;
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use std::io::{self, Write};
@@ -72,11 +73,34 @@ enum Command {
         /// The sweep file (YAML).
         sweep: PathBuf,
         /// Points run at once, each on max(1, cores/K) threads.
-        #[arg(long, default_value_t = 1)]
+        #[arg(long, default_value_t = 1, conflicts_with_all = ["slurm", "point", "collect"])]
         jobs: usize,
         /// Output directory (default: the sweep's output, else out/sweeps/<sweep name>).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Write DIR/<sweep name>.sbatch, a Slurm job array with one task per point, instead
+        /// of running the sweep.
+        #[arg(long, value_name = "DIR", conflicts_with_all = ["point", "collect"])]
+        slurm: Option<PathBuf>,
+        /// The script's Slurm partition.
+        #[arg(long, requires = "slurm")]
+        partition: Option<String>,
+        /// The script's time limit per task, e.g. 30:00 or 1-00:00:00.
+        #[arg(long, requires = "slurm")]
+        time: Option<String>,
+        /// CPUs (and threads) of each task.
+        #[arg(long, requires = "slurm", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+        cpus_per_task: u32,
+        /// Submit the script with sbatch and print the job id.
+        #[arg(long, requires = "slurm")]
+        submit: bool,
+        /// Run only point K (0 to points-1, in grid order) and write its row to
+        /// points/<id>/row.csv: a task of the job array.
+        #[arg(long, value_name = "K", conflicts_with = "collect")]
+        point: Option<usize>,
+        /// Append the points' row files to sweep.csv and draw the charts, running nothing.
+        #[arg(long)]
+        collect: bool,
     },
     /// Run the paper's cases for both models and write report.md with figures.
     Report {
@@ -137,9 +161,57 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
             crate::bench::bench(quick, &out)?;
             Ok(ExitCode::SUCCESS)
         }
-        Some(Command::Sweep { sweep, jobs, out }) => {
-            let r = crate::sweep::sweep(&sweep, jobs, out.as_deref())?;
-            println!("{} points: {} run, {} already done; {}", r.points, r.ran, r.skipped, r.csv.display());
+        Some(Command::Sweep {
+            sweep,
+            jobs,
+            out,
+            slurm,
+            partition,
+            time,
+            cpus_per_task,
+            submit,
+            point,
+            collect,
+        }) => {
+            let out = out.as_deref();
+            if let Some(dir) = slurm {
+                let options = slurm::Options { partition, time, cpus_per_task };
+                let script = slurm::write_script(&sweep, out, &dir, &options)?;
+                println!("{} tasks: {}", script.tasks, script.path.display());
+                if submit {
+                    println!("submitted job {}", slurm::submit(&script.path)?);
+                }
+            } else if let Some(k) = point {
+                let r = crate::sweep::point(&sweep, out, k)?;
+                let did = if r.ran { "ran" } else { "already done" };
+                println!("point {k} ({}, {}): {did}; row in {}", r.label, r.id, r.row.display());
+            } else {
+                let r = if collect {
+                    crate::sweep::collect(&sweep, out)?
+                } else {
+                    crate::sweep::sweep(&sweep, jobs, out)?
+                };
+                let merged = if r.merged > 0 {
+                    format!(" ({} from points/*/row.csv)", r.merged)
+                } else {
+                    String::new()
+                };
+                println!(
+                    "{} points: {} run, {} already done{merged}; {}",
+                    r.points,
+                    r.ran,
+                    r.skipped,
+                    r.csv.display()
+                );
+                if !r.missing.is_empty() {
+                    let list = slurm::array_list(&r.missing);
+                    println!(
+                        "{} points have no row yet: {list}; rerun them with `sbatch --array={list} SCRIPT.sbatch` or `droplet sweep {} --point K`",
+                        r.missing.len(),
+                        sweep.display()
+                    );
+                }
+            }
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Report { quick, jobs, out, force }) => {

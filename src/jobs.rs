@@ -73,9 +73,12 @@ impl Runner {
     }
 }
 
-/// The cores this process may use.
+/// The cores this process may use: those it sees, or fewer when it is a Slurm task given
+/// fewer (Slurm's task/none plugin does not bind a task to its CPUs, so it sees the whole node).
 pub fn cores() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
+    let seen = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let allocated = std::env::var("SLURM_CPUS_PER_TASK").ok().and_then(|c| c.parse::<usize>().ok());
+    allocated.filter(|&c| c > 0).map_or(seen, |c| c.min(seen))
 }
 
 #[cfg(test)]

@@ -24,11 +24,11 @@ pub fn line_of(row: &impl Serialize) -> Result<Vec<u8>> {
     w.into_inner().map_err(|e| e.into_error()).context("cannot write a CSV row")
 }
 
-/// The header line of `columns`.
-pub fn header_line(columns: &[String]) -> Result<Vec<u8>> {
+/// One CSV line (with its newline) of `cells` as they are: a header, or a row read back.
+pub fn record_line<I: IntoIterator<Item = T>, T: AsRef<[u8]>>(cells: I) -> Result<Vec<u8>> {
     let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(columns).context("cannot write a CSV header")?;
-    w.into_inner().map_err(|e| e.into_error()).context("cannot write a CSV header")
+    w.write_record(cells).context("cannot write a CSV line")?;
+    w.into_inner().map_err(|e| e.into_error()).context("cannot write a CSV line")
 }
 
 /// A CSV file in memory: its header and rows.
@@ -92,7 +92,7 @@ mod tests {
             [Row { name: "b,c".into(), value: Some(1.5e-7) }, Row { name: "say \"hi\"".into(), value: None }];
         assert_eq!(header_of(&rows[0]).unwrap(), ["name", "value"]);
         let columns: Vec<String> = ["id", "name", "value"].map(String::from).to_vec();
-        let mut bytes = header_line(&columns).unwrap();
+        let mut bytes = record_line(&columns).unwrap();
         for (k, row) in rows.iter().enumerate() {
             let line = line_of(&(k, row)).unwrap();
             assert!(line.ends_with(b"\n") && line.iter().filter(|&&b| b == b'\n').count() == 1);

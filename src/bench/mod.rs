@@ -10,7 +10,7 @@ use crate::charts::{LineChart, Series, SeriesStyle};
 use crate::output::write_atomic;
 use crate::run::build;
 use crate::scene::{DEFAULT_SCENE, Scene};
-use crate::tables::{header_line, header_of, line_of};
+use crate::tables::{header_of, line_of, record_line};
 use anyhow::{Context, Result};
 use droplet_systems::SphSystems;
 use droplet_systems::components::Position;
@@ -247,7 +247,7 @@ fn write_csv(rows: &[Row], path: &Path) -> Result<()> {
     let Some(first) = rows.first() else { return write_atomic(path, b"") };
     let mut columns = header_of(&CsvRow::from(first))?;
     columns.extend(SphSystems::ALL.iter().map(|s| format!("{}_ms_per_step", s.name())));
-    let mut bytes = header_line(&columns)?;
+    let mut bytes = record_line(&columns)?;
     for r in rows {
         let stages: Vec<f64> = SphSystems::ALL
             .into_iter()

@@ -9,10 +9,15 @@
 //! check gets a row with status `invalid` and the message instead of stopping the sweep. The
 //! file and its grid are [`file`], the rows [`results`], the charts [`charts`]; points run
 //! through the one job runner of [`crate::jobs`].
+//!
+//! On a cluster ([`slurm`]) every point is a task of a job array that runs [`point`]: it
+//! writes its row to `points/<id>/row.csv` (no file shared between tasks), and [`collect`],
+//! or any later run of the sweep, appends those rows to sweep.csv before it runs anything.
 
 mod charts;
 mod file;
 mod results;
+pub mod slurm;
 
 pub use results::{PointStatus, RunColumns};
 
@@ -23,7 +28,7 @@ use crate::tables::Table;
 use anyhow::{Context, Result, ensure};
 use file::{AxisLevels, SweepFile, flow, fnv1a, grid, levels};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
-use results::{METRICS, Results, Row, columns, metric_values};
+use results::{METRICS, Results, Row, columns, finished, metric_values, read_point_row, write_point_row};
 use std::collections::HashSet;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -51,16 +56,34 @@ pub struct Sweep {
     pub out: PathBuf,
 }
 
+/// The file in a point's directory that holds its row when the point ran alone (`--point`).
+pub const POINT_ROW: &str = "row.csv";
+
 /// What a sweep did.
 #[derive(Debug)]
 pub struct SweepReport {
     pub points: usize,
-    /// Points run now; the others were in the CSV already.
+    /// Points run now; the others were in the CSV already, or in their row files.
     pub ran: usize,
     pub skipped: usize,
+    /// Rows appended to the CSV from the points' row files.
+    pub merged: usize,
+    /// Indices of the points that have no row yet (only `--collect` leaves any).
+    pub missing: Vec<usize>,
     pub csv: PathBuf,
     /// Stems of the charts written (each as .png and .svg).
     pub charts: Vec<PathBuf>,
+}
+
+/// What `--point` did.
+#[derive(Debug)]
+pub struct PointReport {
+    pub id: String,
+    pub label: String,
+    /// False when the point had a row already and did not run again.
+    pub ran: bool,
+    /// Where its row is: its row file, or sweep.csv.
+    pub row: PathBuf,
 }
 
 impl Sweep {
@@ -153,12 +176,50 @@ impl Sweep {
         match self.scene(point) {
             Err(e) => Ok((RunColumns::invalid(&format!("{e:#}")), metric_values(None))),
             Ok(scene) => {
-                let dir = self.out.join("points").join(&point.id);
+                let dir = self.point_dir(point);
                 let record = run::run_until(&scene, &dir, &AtomicBool::new(false), progress)
                     .with_context(|| format!("point {} ({})", point.id, point.label))?;
                 Ok((RunColumns::ran(&record.summary), metric_values(Some(&record.summary))))
             }
         }
+    }
+
+    fn point_dir(&self, point: &Point) -> PathBuf {
+        self.out.join("points").join(&point.id)
+    }
+
+    /// Appends to sweep.csv the rows of point tasks (their row files) for the points not
+    /// `done`, in grid order, adding them to `done`; returns how many.
+    fn merge_point_rows(&self, results: &mut Results, done: &mut HashSet<String>) -> Result<usize> {
+        let mut merged = 0;
+        for point in &self.points {
+            if done.contains(&point.id) {
+                continue;
+            }
+            let path = self.point_dir(point).join(POINT_ROW);
+            if let Some(record) = read_point_row(&path, &self.columns, &point.id)? {
+                results.append_record(&record)?;
+                done.insert(point.id.clone());
+                merged += 1;
+            }
+        }
+        Ok(merged)
+    }
+
+    /// Opens sweep.csv (creating the output directory) and merges the point tasks' rows into
+    /// it: the CSV, the ids it holds, and how many were merged.
+    fn open_results(&self) -> Result<(Results, HashSet<String>, usize)> {
+        fs::create_dir_all(&self.out).with_context(|| format!("cannot create {}", self.out.display()))?;
+        let (mut results, mut done) = Results::open(&self.out.join("sweep.csv"), &self.columns)?;
+        let merged = self.merge_point_rows(&mut results, &mut done)?;
+        Ok((results, done, merged))
+    }
+
+    /// Draws the charts of sweep.csv as it stands: its path and the charts' stems.
+    fn draw_csv(&self) -> Result<(PathBuf, Vec<PathBuf>)> {
+        let csv = self.out.join("sweep.csv");
+        let charts = self.draw(&Table::read(&csv)?)?;
+        Ok((csv, charts))
     }
 
     /// The values a point's row gives its swept keys, as written in the sweep file.
@@ -174,20 +235,70 @@ impl Sweep {
 /// Runs the sweep in `path` with up to `jobs` points at a time; see the module doc.
 pub fn sweep(path: &Path, jobs: usize, out: Option<&Path>) -> Result<SweepReport> {
     let sweep = Sweep::load(path, out)?;
-    fs::create_dir_all(&sweep.out).with_context(|| format!("cannot create {}", sweep.out.display()))?;
-    let csv = sweep.out.join("sweep.csv");
-    let (results, done) = Results::open(&csv, &sweep.columns)?;
+    let (results, done, merged) = sweep.open_results()?;
     let pending: Vec<&Point> = sweep.points.iter().filter(|p| !done.contains(&p.id)).collect();
     let skipped = sweep.points.len() - pending.len();
-    run_points(&sweep, &pending, jobs, &Mutex::new(results))?;
-    let table = Table::read(&csv)?;
-    let charts = sweep.draw(&table)?;
-    Ok(SweepReport { points: sweep.points.len(), ran: pending.len(), skipped, csv, charts })
+    let results = Mutex::new(results);
+    run_points(&sweep, &pending, jobs, |row| {
+        results.lock().unwrap_or_else(PoisonError::into_inner).append(row)
+    })?;
+    let (csv, charts) = sweep.draw_csv()?;
+    Ok(SweepReport {
+        points: sweep.points.len(),
+        ran: pending.len(),
+        skipped,
+        merged,
+        missing: Vec::new(),
+        csv,
+        charts,
+    })
 }
 
-/// Runs `pending` through the job runner, appending each row as its point finishes. The
-/// first error stops the sweep.
-fn run_points(sweep: &Sweep, pending: &[&Point], jobs: usize, results: &Mutex<Results>) -> Result<()> {
+/// Appends the point tasks' rows to sweep.csv and draws the charts, running nothing; the
+/// report names the points that still have no row.
+pub fn collect(path: &Path, out: Option<&Path>) -> Result<SweepReport> {
+    let sweep = Sweep::load(path, out)?;
+    let (_, done, merged) = sweep.open_results()?;
+    let missing: Vec<usize> =
+        (0..sweep.points.len()).filter(|&k| !done.contains(&sweep.points[k].id)).collect();
+    let (csv, charts) = sweep.draw_csv()?;
+    let skipped = sweep.points.len() - missing.len();
+    Ok(SweepReport { points: sweep.points.len(), ran: 0, skipped, merged, missing, csv, charts })
+}
+
+/// Runs point `index` (counted from 0 in grid order) alone and writes its row to its row
+/// file, unless sweep.csv or its row file holds its row already. It writes nothing outside
+/// the point's directory, so that the tasks of a job array never share a file.
+pub fn point(path: &Path, out: Option<&Path>, index: usize) -> Result<PointReport> {
+    let sweep = Sweep::load(path, out)?;
+    let n = sweep.points.len();
+    let point = sweep
+        .points
+        .get(index)
+        .with_context(|| format!("--point {index}: the sweep has {n} points, numbered 0 to {}", n - 1))?;
+    let report = |ran, row| PointReport { id: point.id.clone(), label: point.label.clone(), ran, row };
+    let csv = sweep.out.join("sweep.csv");
+    if finished(&csv, &sweep.columns)?.contains(&point.id) {
+        return Ok(report(false, csv));
+    }
+    let row_file = sweep.point_dir(point).join(POINT_ROW);
+    if read_point_row(&row_file, &sweep.columns, &point.id)?.is_some() {
+        return Ok(report(false, row_file));
+    }
+    let dir = sweep.point_dir(point);
+    fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    run_points(&sweep, &[point], 1, |row| write_point_row(&row_file, &sweep.columns, row))?;
+    Ok(report(true, row_file))
+}
+
+/// Runs `pending` through the job runner, handing each row to `record` as its point
+/// finishes. The first error stops the sweep.
+fn run_points(
+    sweep: &Sweep,
+    pending: &[&Point],
+    jobs: usize,
+    record: impl Fn(&Row) -> Result<()> + Sync,
+) -> Result<()> {
     let runner = Runner::new(jobs, pending.len());
     let multi = MultiProgress::new();
     let total = multi.add(ProgressBar::new(pending.len() as u64)).with_style(
@@ -218,7 +329,7 @@ fn run_points(sweep: &Sweep, pending: &[&Point], jobs: usize, results: &Mutex<Re
             let wall = run.wall_seconds.map_or(String::new(), |w| format!(" in {w:.1} s"));
             let line = format!("{} ({}): {} {}{wall}", point.label, point.id, run.status, run.reason);
             let row: Row = (&point.id, &point.label, sweep.swept_values(point), run, metrics);
-            results.lock().unwrap_or_else(PoisonError::into_inner).append(&row)?;
+            record(&row)?;
             total.inc(1);
             say(format!("  {}/{} {line}", total.position(), pending.len()));
             Ok(())

@@ -1,10 +1,14 @@
 //! sweep.csv: one row per point (its id and label, the swept values, outcome and cost, and
 //! every measured number of its summary), each appended whole and flushed as its point
-//! finishes, and read back to resume a sweep and to draw its charts.
+//! finishes, and read back to resume a sweep and to draw its charts. A point run alone (a
+//! Slurm task, `--point`) writes its row to a file of its own instead, which a later
+//! `--collect` or rerun appends to sweep.csv.
 
+use crate::output::write_atomic;
 use crate::run::{FailureClass, ModeTwo, Outcome, Summary};
-use crate::tables::{header_line, header_of, line_of};
-use anyhow::{Context, Result, bail};
+use crate::tables::{Table, header_of, line_of, record_line};
+use anyhow::{Context, Result, bail, ensure};
+use csv::StringRecord;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 use std::fs::{File, OpenOptions};
@@ -324,6 +328,72 @@ pub(super) fn columns(axis_keys: impl Iterator<Item = String>) -> Result<Vec<Str
 /// One row: id, label, the swept values, the run's columns, the metrics.
 pub(super) type Row<'a> = (&'a str, &'a str, Vec<&'a str>, RunColumns, Vec<Option<f64>>);
 
+/// The ids of the rows in the CSV `bytes` (cut at its last newline), or none when it is empty;
+/// an error when its header is not `columns`.
+fn ids_in(bytes: &[u8], columns: &[String], path: &Path) -> Result<Option<HashSet<String>>> {
+    let mut reader = csv::ReaderBuilder::new().has_headers(false).from_reader(bytes);
+    let mut records = reader.records();
+    match records.next().transpose().with_context(|| format!("cannot read {}", path.display()))? {
+        None => return Ok(None),
+        Some(first) if first.iter().eq(columns.iter()) => {}
+        Some(_) => {
+            bail!("{} holds another sweep's columns; remove it or choose another --out", path.display())
+        }
+    }
+    let mut done = HashSet::new();
+    for record in records {
+        let record = record.with_context(|| format!("cannot read {}", path.display()))?;
+        done.extend(record.get(0).map(str::to_owned));
+    }
+    Ok(Some(done))
+}
+
+/// The file's bytes up to its last newline (a last line without one was cut short by a kill);
+/// nothing when it does not exist.
+fn whole_lines(path: &Path) -> Result<Vec<u8>> {
+    let mut bytes = match std::fs::read(path) {
+        Ok(b) => b,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Vec::new(),
+        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+    };
+    bytes.truncate(bytes.iter().rposition(|&b| b == b'\n').map_or(0, |k| k + 1));
+    Ok(bytes)
+}
+
+/// The ids of the rows in sweep.csv at `path`, read only: a point task reads it while another
+/// process may be appending.
+pub(super) fn finished(path: &Path, columns: &[String]) -> Result<HashSet<String>> {
+    Ok(ids_in(&whole_lines(path)?, columns, path)?.unwrap_or_default())
+}
+
+/// Writes a point task's row file: the header and its one row, atomically, so that a reader
+/// finds the whole row or none.
+pub(super) fn write_point_row(path: &Path, columns: &[String], row: &Row) -> Result<()> {
+    let mut bytes = record_line(columns)?;
+    bytes.extend(line_of(row)?);
+    write_atomic(path, &bytes)
+}
+
+/// The row of point `id` in its row file, none when the file does not exist.
+pub(super) fn read_point_row(path: &Path, columns: &[String], id: &str) -> Result<Option<StringRecord>> {
+    if !path.exists() {
+        return Ok(None);
+    }
+    let table = Table::read(path)?;
+    ensure!(
+        table.header().iter().eq(columns.iter()),
+        "{} holds another sweep's columns; remove it or choose another --out",
+        path.display()
+    );
+    match table.rows() {
+        [row] if row.get(0) == Some(id) => Ok(Some(row.clone())),
+        _ => bail!(
+            "{} does not hold the one row of point {id}; remove it to run the point again",
+            path.display()
+        ),
+    }
+}
+
 /// sweep.csv, open for appending whole rows.
 pub(super) struct Results {
     file: File,
@@ -334,45 +404,28 @@ impl Results {
     /// Opens (or starts) `path` with `columns`, and returns the ids of the rows already in it.
     /// A last line without its newline (the sweep was killed while writing it) is dropped.
     pub(super) fn open(path: &Path, columns: &[String]) -> Result<(Self, HashSet<String>)> {
-        let bytes = match std::fs::read(path) {
-            Ok(b) => b,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Vec::new(),
-            Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
-        };
-        let whole = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |k| k + 1);
-        let mut reader = csv::ReaderBuilder::new().has_headers(false).from_reader(&bytes[..whole]);
-        let mut records = reader.records();
-        let fresh = match records
-            .next()
-            .transpose()
-            .with_context(|| format!("cannot read {}", path.display()))?
-        {
-            None => true,
-            Some(first) if first.iter().eq(columns.iter()) => false,
-            Some(_) => {
-                bail!("{} holds another sweep's columns; remove it or choose another --out", path.display())
-            }
-        };
-        let mut done = HashSet::new();
-        for record in records {
-            let record = record.with_context(|| format!("cannot read {}", path.display()))?;
-            done.extend(record.get(0).map(str::to_owned));
-        }
+        let bytes = whole_lines(path)?;
+        let done = ids_in(&bytes, columns, path)?;
         let file = OpenOptions::new()
             .create(true)
             .append(true)
             .open(path)
             .with_context(|| format!("cannot open {}", path.display()))?;
-        file.set_len(whole as u64).with_context(|| format!("cannot truncate {}", path.display()))?;
+        file.set_len(bytes.len() as u64).with_context(|| format!("cannot truncate {}", path.display()))?;
         let mut results = Self { file, path: path.to_owned() };
-        if fresh {
-            results.write(&header_line(columns)?)?;
+        if done.is_none() {
+            results.write(&record_line(columns)?)?;
         }
-        Ok((results, done))
+        Ok((results, done.unwrap_or_default()))
     }
 
     pub(super) fn append(&mut self, row: &Row) -> Result<()> {
         self.write(&line_of(row)?)
+    }
+
+    /// Appends a row read back from a point's row file, cell for cell.
+    pub(super) fn append_record(&mut self, record: &StringRecord) -> Result<()> {
+        self.write(&record_line(record)?)
     }
 
     /// One write of one whole line, flushed to disk: a kill leaves whole rows, or one cut
