@@ -206,11 +206,13 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
                 if !r.missing.is_empty() {
                     let list = slurm::array_list(&r.missing);
                     let stem = sweep.file_stem().unwrap_or_default().to_string_lossy();
+                    let out = r.csv.parent().unwrap_or(Path::new("."));
                     println!(
-                        "no row yet for {} of {} points: {list}; rerun them with `sbatch --array={list} DIR/{stem}.sbatch` or `droplet sweep {} --point K`",
+                        "no row yet for {} of {} points: {list}; rerun them with `sbatch --array={list} DIR/{stem}.sbatch` or `droplet sweep {} --out {} --point K`",
                         r.missing.len(),
                         r.points,
-                        sweep.display()
+                        sweep.display(),
+                        out.display()
                     );
                 }
             }

@@ -57,7 +57,7 @@ pub struct Sweep {
 }
 
 /// The file in a point's directory that holds its row when the point ran alone (`--point`).
-pub const POINT_ROW: &str = "row.csv";
+const POINT_ROW: &str = "row.csv";
 
 /// What a sweep did.
 #[derive(Debug)]
@@ -281,11 +281,12 @@ pub fn point(path: &Path, out: Option<&Path>, index: usize) -> Result<PointRepor
     if finished(&csv, &sweep.columns)?.contains(&point.id) {
         return Ok(report(false, csv));
     }
-    let row_file = sweep.point_dir(point).join(POINT_ROW);
+    let dir = sweep.point_dir(point);
+    let row_file = dir.join(POINT_ROW);
     if read_point_row(&row_file, &sweep.columns, &point.id)?.is_some() {
         return Ok(report(false, row_file));
     }
-    let dir = sweep.point_dir(point);
+    // An invalid point runs nothing but still needs the directory of its row.
     fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     run_points(&sweep, &[point], 1, |row| write_point_row(&row_file, &sweep.columns, row))?;
     Ok(report(true, row_file))
