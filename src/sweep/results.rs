@@ -435,3 +435,35 @@ impl Results {
         self.file.sync_data().with_context(|| format!("cannot write {}", self.path.display()))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_point_row_reads_back_only_for_its_point_and_columns() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("row.csv");
+        let cols = columns(["fluid.sound_speed".to_owned()].into_iter()).unwrap();
+        assert!(read_point_row(&path, &cols, "abc").unwrap().is_none(), "no file, no row");
+        let row: Row = ("abc", "CSF, 5", vec!["5"], RunColumns::invalid("bad"), metric_values(None));
+        write_point_row(&path, &cols, &row).unwrap();
+        let record = read_point_row(&path, &cols, "abc").unwrap().unwrap();
+        assert_eq!(record_line(&record).unwrap(), line_of(&row).unwrap(), "the same line as sweep.csv's");
+        assert!(read_point_row(&path, &cols, "abd").is_err(), "another point's row");
+        let other = columns(["fluid.viscosity".to_owned()].into_iter()).unwrap();
+        assert!(format!("{:#}", read_point_row(&path, &other, "abc").unwrap_err()).contains("another sweep"));
+    }
+
+    #[test]
+    fn finished_reads_whole_rows_and_changes_nothing() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("sweep.csv");
+        let cols: Vec<String> = ["id", "point"].map(String::from).to_vec();
+        assert!(finished(&path, &cols).unwrap().is_empty());
+        let text = "id,point\na,x\nb,y\nc,";
+        std::fs::write(&path, text).unwrap();
+        assert_eq!(finished(&path, &cols).unwrap(), HashSet::from(["a".to_owned(), "b".to_owned()]));
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), text, "a reader does not truncate");
+    }
+}
