@@ -4,9 +4,12 @@
 use droplet::scene::Scene;
 use std::process::Command;
 
+/// The paper's scenes in scenarios/ and the liquids matrix in scenarios/liquids/.
 fn scenario_files() -> Vec<std::path::PathBuf> {
-    let mut files: Vec<_> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
-        .unwrap()
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
+    let mut files: Vec<_> = [dir.to_string(), format!("{dir}/liquids")]
+        .iter()
+        .flat_map(|d| std::fs::read_dir(d).unwrap())
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
         .collect();
@@ -17,7 +20,7 @@ fn scenario_files() -> Vec<std::path::PathBuf> {
 #[test]
 fn every_scenario_runs_a_few_steps() {
     let files = scenario_files();
-    assert!(files.len() >= 13, "scenarios: {files:?}");
+    assert!(files.len() >= 19, "scenarios: {files:?}");
     for path in files {
         // Shortened, as TrixiParticles re-runs its examples: the full runs are the report's.
         let (scene, text) = Scene::load(&path, &["run={steps: 20}".into()]).unwrap();
@@ -39,7 +42,8 @@ fn every_scenario_runs_a_few_steps() {
         let model = &scene.surface_tension;
         let csf = matches!(model, droplet_systems::params::SurfaceTension::Csf(_));
         assert_eq!(terms.contains(&"curvature"), csf, "{}: {terms:?}", path.display());
-        assert_eq!(terms.contains(&"morris_viscosity"), scene.fluid.viscosity > 0.0, "{}", path.display());
+        let viscous = terms.iter().any(|t| t.ends_with("_viscosity"));
+        assert_eq!(viscous, scene.fluid.viscosity > 0.0, "{}: {terms:?}", path.display());
     }
 }
 
