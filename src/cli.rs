@@ -47,6 +47,10 @@ enum Command {
         /// Replace the results an earlier run left in the output directory.
         #[arg(long)]
         force: bool,
+        /// Also write each snapshot as a VTK file for ParaView, listed in snapshots.pvd
+        /// (needs output.snapshot_times).
+        #[arg(long)]
+        vtk: bool,
         /// Save a Rerun recording of every sample to FILE.rrd (needs the `rerun` feature).
         #[arg(long, value_name = "FILE.rrd", conflicts_with = "rerun_connect")]
         rerun: Option<PathBuf>,
@@ -116,8 +120,11 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
             let out = scene.output.directory.clone().unwrap_or_else(|| PathBuf::from(DEFAULT_OUT));
             run_scene(&scene, &out, true)
         }
-        Some(Command::Run { scene, out, overrides, force, rerun, rerun_connect }) => {
+        Some(Command::Run { scene, out, overrides, force, vtk, rerun, rerun_connect }) => {
             let (mut parsed, _) = Scene::load(&scene, &overrides)?;
+            if vtk {
+                parsed.output.enable_vtk()?;
+            }
             // The flags replace the scene's own output.rerun.
             if let Some(sink) = rerun
                 .map(|path| RerunSink::Save { path })

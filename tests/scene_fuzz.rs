@@ -21,7 +21,7 @@ const TOKENS: [&str; 32] = [
 ];
 
 /// Every field of the schema, and some that are not.
-const FIELDS: [&str; 30] = [
+const FIELDS: [&str; 31] = [
     "geometry",
     "geometry.radius",
     "geometry.spacing",
@@ -51,6 +51,7 @@ const FIELDS: [&str; 30] = [
     "output.sample_interval",
     "output.snapshot_times",
     "output.directory",
+    "output.vtk",
     "nonsense.key",
 ];
 

@@ -1,5 +1,6 @@
-//! The files of a run: timeseries.csv (streamed, committed whatever ends the run), the
-//! snapshots, and the removal of an earlier run's files from a reused directory.
+//! The files of a run: timeseries.csv (streamed, committed whatever ends the run), the CSV
+//! snapshots (the VTK ones are in `vtk`), and the removal of an earlier run's files from a
+//! reused directory.
 
 use super::sampling::{ParticleState, Snapshot};
 use crate::analysis::Sample;
@@ -9,15 +10,15 @@ use serde::Serialize;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-/// Files a run writes, besides `snapshot_t*.csv`.
-const RUN_FILES: [&str; 2] = ["timeseries.csv", "summary.json"];
+/// Files a run writes, besides `snapshot_t*.csv` and `snapshot_t*.vtp`.
+const RUN_FILES: [&str; 3] = ["timeseries.csv", "summary.json", super::vtk::COLLECTION];
 
 /// Removes the files an earlier run left in `out`, and nothing else.
 pub(super) fn remove_earlier_run(out: &Path) -> Result<()> {
     for entry in fs::read_dir(out).with_context(|| format!("cannot read {}", out.display()))? {
         let path = entry.with_context(|| format!("cannot read {}", out.display()))?.path();
         let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-        let snapshot = name.starts_with("snapshot_t") && name.ends_with(".csv");
+        let snapshot = name.starts_with("snapshot_t") && (name.ends_with(".csv") || name.ends_with(".vtp"));
         if (snapshot || RUN_FILES.contains(&name.as_str())) && path.is_file() {
             fs::remove_file(&path).with_context(|| format!("cannot remove {}", path.display()))?;
         }

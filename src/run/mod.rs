@@ -6,6 +6,7 @@
 mod files;
 mod sampling;
 mod summary;
+mod vtk;
 
 pub use sampling::{ParticleState, Snapshot};
 pub use summary::{Ending, FailureClass, ModeTwo, Oscillation, Outcome, Summary, TroughPeriod};
@@ -69,6 +70,7 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
     snapshots.sort_by(f64::total_cmp);
     let mut snapshots = snapshots.into_iter().peekable();
     let mut taken = Vec::new();
+    let mut vtk = scene.output.vtk.then(|| vtk::Collection::new(out));
     let mut samples = Vec::new();
     let interval = scene.output.sample_interval;
     let fraction = |clock: SimClock| match (scene.run.end_time, scene.run.steps) {
@@ -107,6 +109,9 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
             let t = snapshots.next().expect("peeked");
             let snapshot = take_snapshot(&mut sim);
             write_snapshot(&snapshot, &out.join(format!("snapshot_t{t:.6}.csv")))?;
+            if let Some(vtk) = &mut vtk {
+                vtk.add(&snapshot, scene.geometry.radius, &format!("snapshot_t{t:.6}.vtp"))?;
+            }
             taken.push(snapshot);
         }
         if finished {

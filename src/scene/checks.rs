@@ -114,6 +114,9 @@ impl Scene {
         for (k, &t) in self.output.snapshot_times.iter().enumerate() {
             c.number(&format!("output.snapshot_times[{k}]"), t, Allowed::non_negative("s"))?;
         }
+        if let Some(problem) = self.output.vtk_problem() {
+            return Err(c.message("output.vtk", problem));
+        }
         if let Some(path) = self.output.rerun.as_ref().and_then(RerunSink::bad_path) {
             return Err(c.value("output.rerun.path", path.display(), "a file name ending in .rrd"));
         }

@@ -115,6 +115,9 @@ pub struct Output {
     pub sample_interval: f64,
     /// Times (s) at which to write particle snapshots.
     pub snapshot_times: Vec<f64>,
+    /// Also write each snapshot as a VTK file for ParaView, listed in `snapshots.pvd`;
+    /// `--vtk` sets it from the command line.
+    pub vtk: bool,
     /// Log every sample to Rerun (needs the `rerun` feature); `--rerun` and
     /// `--rerun-connect` set it from the command line.
     pub rerun: Option<RerunSink>,
@@ -122,7 +125,7 @@ pub struct Output {
 
 impl Default for Output {
     fn default() -> Self {
-        Self { directory: None, sample_interval: 1.0e-4, snapshot_times: Vec::new(), rerun: None }
+        Self { directory: None, sample_interval: 1.0e-4, snapshot_times: Vec::new(), vtk: false, rerun: None }
     }
 }
 
@@ -139,6 +142,24 @@ pub enum RerunSink {
         #[serde(default)]
         url: Option<String>,
     },
+}
+
+impl Output {
+    /// Why VTK output cannot be written: it needs snapshot times, when the VTK files are taken.
+    fn vtk_problem(&self) -> Option<&'static str> {
+        (self.vtk && self.snapshot_times.is_empty()).then_some(
+            "needs output.snapshot_times, the times at which the VTK files are written (e.g. --set 'output.snapshot_times=[0.0, 0.01]')",
+        )
+    }
+
+    /// Turns VTK output on from the command line (`--vtk`), with the scene check's rule.
+    pub fn enable_vtk(&mut self) -> Result<()> {
+        self.vtk = true;
+        if let Some(problem) = self.vtk_problem() {
+            anyhow::bail!("--vtk {problem}");
+        }
+        Ok(())
+    }
 }
 
 impl RerunSink {
