@@ -2,7 +2,8 @@
 //! and non-physical values, each with the field, where its value came from (line and column
 //! of the text, or the `--set` that gave it), the value and what is allowed.
 
-use droplet::scene::{DEFAULT_SCENE, Origin, Problem, Scene, SceneError};
+use droplet::scene::{DEFAULT_SCENE, MAX_BYTES, Origin, Problem, Scene, SceneError, check_text};
+use droplet_systems::params::SurfaceTension;
 
 /// The default scene (oscillating, CSF): it has every section, numerics included.
 const SCENE: &str = DEFAULT_SCENE;
@@ -173,7 +174,7 @@ fn unknown_keys_wrong_types_and_missing_fields_name_field_and_position() {
 
     let text = edit(SCENE, "  sound_speed: 5.0", "");
     let e = rejection(&text, &[]);
-    assert_eq!(e.field, "fluid");
+    assert_eq!(e.field, "fluid.sound_speed");
     assert!(matches!(e.origin, Origin::Text { .. }), "{e}");
     assert!(e.to_string().contains("missing field `sound_speed`"), "{e}");
 
@@ -203,10 +204,9 @@ fn set_overrides_go_through_the_same_checks_and_say_where_they_came_from() {
         ("geometry.spacing=3e-4", "geometry.spacing"),
         ("numerics.h_over_dx=.nan", "numerics.h_over_dx"),
         ("surface_tension={model: iif, strength: abc}", "surface_tension"),
-        ("surface_tension={model: iif}", "surface_tension"),
+        ("surface_tension={model: iif}", "surface_tension.strength"),
         ("surface_tension={model: vof}", "surface_tension.model"),
         ("run={steps: 0}", "run.steps"),
-        ("run.steps=10", "run"),
         ("output.snapshot_times=[-1]", "output.snapshot_times[0]"),
     ] {
         let e = rejection(SCENE, &[set]);
@@ -232,4 +232,138 @@ fn every_shipped_scene_passes_the_checks() {
             Scene::load(&path, &[]).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
         }
     }
+}
+
+#[test]
+fn set_steps_replaces_end_time_and_end_time_replaces_steps() {
+    // The run section is one choice: the default scene gives end_time, --set gives steps.
+    let scene = Scene::parse(SCENE, &["run.steps=10".into()]).unwrap();
+    assert_eq!((scene.run.steps, scene.run.end_time), (Some(10), None));
+    let steps = edit(SCENE, "end_time: 0.095", "steps: 10");
+    let scene = Scene::parse(&steps, &["run.end_time=0.01".into()]).unwrap();
+    assert_eq!((scene.run.steps, scene.run.end_time), (None, Some(0.01)));
+    // The last of two wins, as for any field set twice.
+    let scene = Scene::parse(SCENE, &["run.steps=10".into(), "run.end_time=0.02".into()]).unwrap();
+    assert_eq!((scene.run.steps, scene.run.end_time), (None, Some(0.02)));
+    // The value is still checked, and the text may still not give both.
+    let e = rejection(SCENE, &["run.steps=0"]);
+    assert_eq!((e.field.as_str(), e.origin.clone()), ("run.steps", Origin::Set("run.steps=0".into())), "{e}");
+    let e = rejection(&edit(SCENE, "end_time: 0.095", "end_time: 0.095\n  steps: 10"), &[]);
+    assert!(e.to_string().contains("not both"), "{e}");
+}
+
+#[test]
+fn switching_the_model_by_set_names_the_field_the_new_model_lacks() {
+    // The default scene is CSF with delta: switching to IIF drops delta and asks for strength.
+    let set = "surface_tension.model=iif";
+    let e = rejection(SCENE, &[set]);
+    assert_eq!(e.field, "surface_tension.strength", "{e}");
+    assert_eq!(e.origin, Origin::Set(set.into()), "{e}");
+    assert_eq!(
+        e.to_string(),
+        "surface_tension.strength from --set surface_tension.model=iif: missing field `strength`"
+    );
+    let scene = Scene::parse(SCENE, &[set.into(), "surface_tension.strength=0.02".into()]).unwrap();
+    assert!(matches!(scene.surface_tension, SurfaceTension::Iif(p) if p.strength == 0.02));
+    // IIF to CSF asks for delta; to none asks for nothing.
+    let set = "surface_tension.model=csf";
+    let e = rejection(IIF, &[set]);
+    assert_eq!(
+        (e.field.as_str(), e.origin.clone()),
+        ("surface_tension.delta", Origin::Set(set.into())),
+        "{e}"
+    );
+    let scene = Scene::parse(IIF, &[set.into(), "surface_tension.delta=literal".into()]).unwrap();
+    assert!(matches!(scene.surface_tension, SurfaceTension::Csf(_)));
+    let scene = Scene::parse(IIF, &["surface_tension.model=none".into()]).unwrap();
+    assert_eq!(scene.surface_tension, SurfaceTension::None);
+    // In the text, a model without its field is named the same way, at the section.
+    let text = edit(IIF, "  strength: 0.0274", "");
+    let e = rejection(&text, &[]);
+    assert_eq!(e.field, "surface_tension.strength", "{e}");
+    assert!(matches!(e.origin, Origin::Text { .. }), "{e}");
+    // A field of another model, when the model stays, is still an unknown field.
+    let e = rejection(SCENE, &["surface_tension.strength=0.02"]);
+    assert!(e.to_string().contains("unknown field `strength`"), "{e}");
+}
+
+/// Rejects `text` and returns the message and how long the rejection took.
+fn timed_rejection(text: &str, overrides: &[&str]) -> (String, std::time::Duration) {
+    let started = std::time::Instant::now();
+    let e = rejection(text, overrides);
+    (e.to_string(), started.elapsed())
+}
+
+#[test]
+fn huge_or_deeply_nested_scenes_are_rejected_at_once_naming_the_limit() {
+    // 100 kB of brackets took the YAML parser 25 s; the scan refuses it before the parser.
+    let bound = std::time::Duration::from_millis(100);
+    for (text, limit) in [
+        (format!("geometry: {}", "[".repeat(100_000)), "depth limit of 32"),
+        (format!("{SCENE}output:\n  directory: {}\n", "[{".repeat(50_000)), "depth limit of 32"),
+        ("- ".repeat(50_000), "depth limit of 32"),
+        ((0..40).map(|k| format!("{}k{k}:\n", " ".repeat(k))).collect(), "depth limit of 32"),
+        (format!("{SCENE}# {}\n", "x".repeat(MAX_BYTES as usize)), "size limit of 1048576 bytes (1 MiB)"),
+    ] {
+        let (message, took) = timed_rejection(&text, &[]);
+        assert!(message.contains(limit), "{message}");
+        assert!(took < bound, "{limit}: {took:?}");
+    }
+    let (message, took) = timed_rejection(SCENE, &[&format!("geometry={}", "[".repeat(100_000))]);
+    assert!(message.contains("from --set geometry=[[[") && message.contains("depth limit"), "{message}");
+    assert!(took < bound, "{took:?}");
+    let (message, _) = timed_rejection(SCENE, &[&format!("{}=1", vec!["a"; 40].join("."))]);
+    assert!(message.contains("depth limit"), "{message}");
+    // The position of the first level too deep.
+    let e = rejection(&format!("geometry: {}", "[".repeat(100)), &[]);
+    assert_eq!(e.origin, Origin::Text { line: 1, column: 11 + 31 }, "{e}");
+    // A file above the size limit is refused before it is read.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("big.yaml");
+    std::fs::write(&path, format!("{SCENE}# {}\n", "x".repeat(MAX_BYTES as usize))).unwrap();
+    let started = std::time::Instant::now();
+    let message = format!("{:#}", Scene::load(&path, &[]).unwrap_err());
+    assert!(message.contains("size limit") && message.contains("big.yaml"), "{message}");
+    assert!(started.elapsed() < bound);
+}
+
+#[test]
+fn every_shipped_scene_and_sweep_is_well_within_the_text_limits() {
+    // Each file nested under 24 more levels still passes: none is deeper than 8.
+    let nested = |text: &str| {
+        let keys: String = (0..24).map(|k| format!("{}k{k}:\n", "  ".repeat(k))).collect();
+        let body: String = text.lines().map(|l| format!("{}{l}\n", "  ".repeat(24))).collect();
+        keys + &body
+    };
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
+    let sweeps = std::fs::read_dir(format!("{root}/sweeps")).unwrap();
+    let mut files = 0;
+    for entry in std::fs::read_dir(root).unwrap().chain(sweeps) {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "yaml") {
+            let text = std::fs::read_to_string(&path).unwrap();
+            assert!(text.len() < 4096, "{}", path.display());
+            check_text(&nested(&text)).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            files += 1;
+        }
+    }
+    assert!(files >= 16, "{files}");
+}
+
+#[test]
+fn vtk_output_needs_snapshot_times_and_a_boolean() {
+    let text = edit(SCENE, "  sample_interval: 1.0e-4", "  sample_interval: 1.0e-4\n  vtk: true");
+    let e = rejection(&text, &[]);
+    assert_eq!(e.field, "output.vtk", "{e}");
+    assert_eq!(e.origin, position(&text, "vtk: true", "true"), "{e}");
+    assert!(e.to_string().contains("needs output.snapshot_times"), "{e}");
+    let e = rejection(&text, &["output.vtk=yes"]);
+    assert_eq!(
+        (e.field.as_str(), e.origin.clone()),
+        ("output.vtk", Origin::Set("output.vtk=yes".into())),
+        "{e}"
+    );
+    assert!(e.to_string().contains("expected a boolean"), "{e}");
+    let scene = Scene::parse(&text, &["output.snapshot_times=[0.01]".into()]).unwrap();
+    assert!(scene.output.vtk);
 }

@@ -7,10 +7,12 @@
 //! that gave it), the value and what is allowed.
 
 mod checks;
+mod limits;
 mod overrides;
 mod positions;
 
 pub use checks::{MAX_PARTICLES, Origin, Problem, SceneError};
+pub use limits::{MAX_BYTES, MAX_DEPTH, check_text};
 
 use anyhow::{Context, Result};
 use checks::Checker;
@@ -188,6 +190,7 @@ impl Scene {
     }
 
     fn parse_checked(text: &str, overrides: &[String]) -> Result<Self, SceneError> {
+        check_text(text)?;
         let sources = Sources { text, overrides };
         let scene: Scene = if overrides.is_empty() {
             // Straight from the text, so that errors carry their position.
@@ -205,8 +208,11 @@ impl Scene {
         Ok(scene)
     }
 
-    /// Reads and parses a scene file.
+    /// Reads and parses a scene file; one above [`MAX_BYTES`] is refused unread.
     pub fn load(path: &Path, overrides: &[String]) -> Result<(Self, String)> {
+        let bytes =
+            std::fs::metadata(path).with_context(|| format!("cannot read scene {}", path.display()))?.len();
+        limits::check_size(bytes).with_context(|| format!("invalid scene {}", path.display()))?;
         let text =
             std::fs::read_to_string(path).with_context(|| format!("cannot read scene {}", path.display()))?;
         let scene =

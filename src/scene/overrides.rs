@@ -1,30 +1,90 @@
 //! `--set a.b.c=value` overrides, applied to the YAML tree of a scene before it is read.
 
 use super::checks::{Origin, Problem, SceneError};
+use super::limits::{MAX_DEPTH, depth_message, too_deep};
+use serde_yaml::Value;
+
+/// Fields of which a section holds exactly one: setting one drops the others.
+const ONE_OF: [&[&str]; 1] = [&["run.end_time", "run.steps"]];
+
+/// The fields of each surface-tension model besides `model`, as the engine's
+/// `SurfaceTension` reads them (a unit test holds the two together).
+const MODEL_FIELDS: [(&str, &[&str]); 3] = [("none", &[]), ("csf", &["delta"]), ("iif", &["strength"])];
 
 /// Sets `a.b.c=value` in a YAML tree; the value is parsed as YAML (a number, a word, a list).
-pub(super) fn apply_override(root: &mut serde_yaml::Value, assignment: &str) -> Result<(), SceneError> {
+/// Setting one of a choice replaces the others: `run.steps` drops `run.end_time` and the
+/// reverse, and `surface_tension.model` drops the fields that the new model does not have.
+pub(super) fn apply_override(root: &mut Value, assignment: &str) -> Result<(), SceneError> {
     let error = |field: &str, message: String| SceneError {
         field: field.to_owned(),
         origin: Origin::Set(assignment.to_owned()),
         problem: Problem::Message(message),
     };
     let (path, raw) = assignment.split_once('=').ok_or_else(|| error("", "expected KEY=VALUE".into()))?;
-    let value: serde_yaml::Value =
+    if path.split('.').count() > MAX_DEPTH || too_deep(raw).is_some() {
+        return Err(error(path, depth_message()));
+    }
+    let value: Value =
         serde_yaml::from_str(raw).map_err(|e| error(path, format!("the value is not YAML: {e}")))?;
-    let mut node = root;
+    let model = value.as_str().map(str::to_owned);
+    let mut node = &mut *root;
     for key in path.split('.') {
         if key.is_empty() {
             return Err(error(path, "empty key in the path".into()));
         }
         if node.is_null() {
             // An absent section (its defaults) becomes an explicit one.
-            *node = serde_yaml::Value::Mapping(serde_yaml::Mapping::new());
+            *node = Value::Mapping(serde_yaml::Mapping::new());
         }
         let map =
             node.as_mapping_mut().ok_or_else(|| error(path, format!("`{key}` is not inside a section")))?;
-        node = map.entry(serde_yaml::Value::String(key.to_owned())).or_insert(serde_yaml::Value::Null);
+        node = map.entry(Value::String(key.to_owned())).or_insert(Value::Null);
     }
     *node = value;
+    for group in ONE_OF.iter().filter(|g| g.contains(&path)) {
+        for other in group.iter().filter(|&&o| o != path) {
+            let (section, field) = other.rsplit_once('.').expect("a dotted path");
+            if let Some(map) = root.get_mut(section).and_then(Value::as_mapping_mut) {
+                map.remove(field);
+            }
+        }
+    }
+    let kept = MODEL_FIELDS.iter().find(|(m, _)| Some(*m) == model.as_deref()).map(|(_, fields)| *fields);
+    if path == "surface_tension.model"
+        && let Some(kept) = kept
+        && let Some(map) = root.get_mut("surface_tension").and_then(Value::as_mapping_mut)
+    {
+        map.retain(|k, _| k.as_str().is_some_and(|k| k == "model" || kept.contains(&k)));
+    }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use droplet_systems::params::SurfaceTension;
+
+    #[test]
+    fn model_fields_are_the_engines() {
+        // Every model of the engine is in the table: serde lists them for an unknown one.
+        let err = serde_yaml::from_str::<SurfaceTension>("{model: x}").unwrap_err().to_string();
+        let listed = MODEL_FIELDS.map(|(m, _)| format!("`{m}`")).join(", ");
+        assert!(err.contains(&format!("expected one of {listed}")), "{err}");
+        // Each reads its own fields and refuses the others' (serde lets a unit variant, none,
+        // ignore them).
+        let values = [("delta", "literal"), ("strength", "0.01")];
+        for (model, fields) in MODEL_FIELDS {
+            let own: String = values
+                .iter()
+                .filter(|(f, _)| fields.contains(f))
+                .map(|(f, v)| format!(", {f}: {v}"))
+                .collect();
+            let yaml = format!("{{model: {model}{own}}}");
+            serde_yaml::from_str::<SurfaceTension>(&yaml).unwrap_or_else(|e| panic!("{yaml}: {e}"));
+            for (f, v) in values.iter().filter(|(f, _)| !fields.contains(f) && model != "none") {
+                let extra = format!("{{model: {model}{own}, {f}: {v}}}");
+                assert!(serde_yaml::from_str::<SurfaceTension>(&extra).is_err(), "{extra} must be refused");
+            }
+        }
+    }
 }

@@ -65,6 +65,12 @@ impl Sources<'_> {
             (Origin::Default, None) => Origin::Unplaced,
             (origin, _) => origin,
         };
+        // A missing field is named by its own path, at the place of the section that lacks it.
+        let field = match message.strip_prefix("missing field `").and_then(|m| m.strip_suffix('`')) {
+            Some(missing) if field.is_empty() => missing.to_owned(),
+            Some(missing) => format!("{field}.{missing}"),
+            None => field,
+        };
         SceneError { field, origin, problem: Problem::Message(message) }
     }
 }

@@ -68,6 +68,7 @@ impl Sweep {
     pub fn load(path: &Path, out: Option<&Path>) -> Result<Self> {
         let text =
             fs::read_to_string(path).with_context(|| format!("cannot read sweep {}", path.display()))?;
+        crate::scene::check_text(&text).with_context(|| format!("invalid sweep {}", path.display()))?;
         let file: SweepFile = serde_yaml::from_str(&text)
             .map_err(|e| anyhow::anyhow!("invalid sweep {}: {e}", path.display()))?;
         let stem = path.file_stem().map_or_else(|| "sweep".into(), |s| s.to_string_lossy().into_owned());
