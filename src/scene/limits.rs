@@ -4,11 +4,11 @@
 
 use super::checks::{Origin, Problem, SceneError};
 
-/// The largest scene file (bytes): the shipped scenes and sweeps are under 3 kB.
+/// The largest scene file (bytes): the shipped scenes and sweeps are under 4 kB.
 pub const MAX_BYTES: u64 = 1 << 20;
 
 /// The deepest nesting (block indentation levels, sequence entries and flow brackets
-/// together): the shipped scenes and sweeps reach 6.
+/// together): the shipped scenes and sweeps reach at most 8 (tests/scene_checks.rs).
 pub const MAX_DEPTH: usize = 32;
 
 /// Rejects a text larger than [`MAX_BYTES`] or nested deeper than [`MAX_DEPTH`].
