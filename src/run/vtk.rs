@@ -7,9 +7,10 @@
 //! (0.7.0-rc2) whose default features build liblzma from C, and what a point cloud needs
 //! (points, point arrays, vertices, a collection) is the hundred lines below.
 
-use super::sampling::Snapshot;
+use super::sampling::{ParticleState, Snapshot};
 use crate::output::{AtomicFile, write_atomic};
 use anyhow::{Context, Result};
+use glam::DVec2;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -63,27 +64,32 @@ fn collection(entries: &[(f64, String)]) -> String {
 fn poly_data(snapshot: &Snapshot, radius: f64) -> String {
     let p = &snapshot.particles;
     let n = p.len();
-    let vector = |f: &dyn Fn(usize) -> glam::DVec2| float64((0..n).flat_map(|i| [f(i).x, f(i).y, 0.0]));
-    let scalar = |f: &dyn Fn(usize) -> f64| float64((0..n).map(f));
+    let vector = |f: fn(&ParticleState) -> DVec2| float64(p.iter().map(f).flat_map(|v| [v.x, v.y, 0.0]));
+    let scalar = |f: fn(&ParticleState) -> f64| float64(p.iter().map(f));
     let mut xml = format!(
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <PolyData>\n    <Piece NumberOfPoints=\"{n}\" NumberOfVerts=\"{n}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n      <PointData Scalars=\"density\" Vectors=\"velocity\">\n"
     );
     let arrays: [(&str, &str, usize, Vec<u8>); 8] = [
-        ("velocity", "Float64", 3, vector(&|i| p[i].v)),
-        ("density", "Float64", 1, scalar(&|i| p[i].density)),
-        ("pressure", "Float64", 1, scalar(&|i| p[i].pressure)),
-        ("div_r", "Float64", 1, scalar(&|i| p[i].div_r)),
-        ("surface", "UInt8", 1, (0..n).map(|i| u8::from(p[i].surface)).collect()),
-        ("normal", "Float64", 3, vector(&|i| p[i].normal)),
-        ("curvature", "Float64", 1, scalar(&|i| p[i].curvature)),
+        ("velocity", "Float64", 3, vector(|q| q.v)),
+        ("density", "Float64", 1, scalar(|q| q.density)),
+        ("pressure", "Float64", 1, scalar(|q| q.pressure)),
+        ("div_r", "Float64", 1, scalar(|q| q.div_r)),
+        ("surface", "UInt8", 1, p.iter().map(|q| u8::from(q.surface)).collect()),
+        ("normal", "Float64", 3, vector(|q| q.normal)),
+        ("curvature", "Float64", 1, scalar(|q| q.curvature)),
         // 0 off the surface, where the curvature (Eq. 29) is not defined and the CSV holds 0.
-        ("kappa_R", "Float64", 1, scalar(&|i| if p[i].surface { p[i].curvature * radius } else { 0.0 })),
+        (
+            "kappa_R",
+            "Float64",
+            1,
+            float64(p.iter().map(|q| if q.surface { q.curvature * radius } else { 0.0 })),
+        ),
     ];
     for (name, kind, components, bytes) in &arrays {
         data_array(&mut xml, kind, Some(name), *components, bytes);
     }
     xml.push_str("      </PointData>\n      <Points>\n");
-    data_array(&mut xml, "Float64", None, 3, &vector(&|i| p[i].x));
+    data_array(&mut xml, "Float64", None, 3, &vector(|q| q.x));
     xml.push_str("      </Points>\n      <Verts>\n");
     data_array(&mut xml, "Int64", Some("connectivity"), 1, &int64(0..n as i64));
     data_array(&mut xml, "Int64", Some("offsets"), 1, &int64(1..=n as i64));
@@ -155,14 +161,14 @@ mod tests {
     #[test]
     fn collection_lists_each_file_once_with_its_simulated_time() {
         let dir = tempfile::tempdir().unwrap();
-        let particle = super::super::ParticleState {
-            x: glam::DVec2::new(1e-3, 0.0),
-            v: glam::DVec2::ZERO,
+        let particle = ParticleState {
+            x: DVec2::new(1e-3, 0.0),
+            v: DVec2::ZERO,
             density: 1000.0,
             pressure: 0.0,
             div_r: 1.0,
             surface: true,
-            normal: glam::DVec2::NEG_X,
+            normal: DVec2::NEG_X,
             curvature: 1e3,
         };
         let mut files = Collection::new(dir.path());
