@@ -26,7 +26,11 @@ pub(super) fn apply_override(root: &mut Value, assignment: &str) -> Result<(), S
     }
     let value: Value =
         serde_yaml::from_str(raw).map_err(|e| error(path, format!("the value is not YAML: {e}")))?;
-    let model = value.as_str().map(str::to_owned);
+    // The fields a model switched here keeps, looked up before the value moves into the tree.
+    let kept = MODEL_FIELDS
+        .iter()
+        .find(|(m, _)| path == "surface_tension.model" && value.as_str() == Some(*m))
+        .map(|(_, fields)| *fields);
     let mut node = &mut *root;
     for key in path.split('.') {
         if key.is_empty() {
@@ -49,9 +53,7 @@ pub(super) fn apply_override(root: &mut Value, assignment: &str) -> Result<(), S
             }
         }
     }
-    let kept = MODEL_FIELDS.iter().find(|(m, _)| Some(*m) == model.as_deref()).map(|(_, fields)| *fields);
-    if path == "surface_tension.model"
-        && let Some(kept) = kept
+    if let Some(kept) = kept
         && let Some(map) = root.get_mut("surface_tension").and_then(Value::as_mapping_mut)
     {
         map.retain(|k, _| k.as_str().is_some_and(|k| k == "model" || kept.contains(&k)));
