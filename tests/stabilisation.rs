@@ -66,3 +66,25 @@ fn monaghan_cleary_damps_a_very_viscous_drop_as_the_exact_theory() {
     // Measured -0.9%: the Morris run is -6.3%.
     assert!(period.abs() < 0.02, "period {period:+.4} against the exact theory");
 }
+
+/// The tangent form of the surface force with the consistent viscous operator damps
+/// glycerol-water (Oh = 0.027) as the exact theory says: Morris with the surface-spacing
+/// delta gives -33% (README, Liquids); 0.4 s, about 40 s.
+#[test]
+#[ignore = "a 0.4 s run: run with --ignored"]
+fn tangent_force_and_monaghan_cleary_damp_glycerol_water_as_the_exact_theory() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/liquids/glycerol_water_60.yaml");
+    let overrides =
+        ["numerics.viscous_operator=monaghan_cleary".into(), "surface_tension.delta=tangents".into()];
+    let (scene, _) = Scene::load(std::path::Path::new(scene), &overrides).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
+    assert!(summary.completed(), "{:?}", summary.ending);
+    let mode2 = summary.oscillation.as_ref().and_then(|o| o.mode2.as_ref()).expect("a mode-2 oscillation");
+    let (damping, period) =
+        (mode2.damping_error_vs_exact_req.unwrap(), mode2.period_error_vs_exact_req.unwrap());
+    // Measured +5% at N = 1261; the bound for Oh >= 5e-3 is 10% (at N = 4921).
+    assert!(damping.abs() < 0.10, "damping {damping:+.3} against the exact theory");
+    // Measured -0.6%.
+    assert!(period.abs() < 0.01, "period {period:+.4} against the exact theory");
+}

@@ -27,6 +27,10 @@ pub enum CsfDelta {
     /// l_i = half the distance between the nearest surface neighbour on each side of i along
     /// its tangent (SPEC.md section 7).
     SurfaceSpacing,
+    /// Eq. 25 integrated over the arc that particle i carries: sigma (t_ahead + t_behind), the
+    /// unit vectors from i to its nearest surface neighbour on each side, which is minus the
+    /// gradient of sigma times the length of the surface polygon.
+    Tangents,
 }
 
 /// Parameters of the CSF model.
@@ -61,6 +65,11 @@ impl Model for CsfParams {
                 let support2 = disc.kernel.support() * disc.kernel.support();
                 surface::Compile
                     .then((CurvatureTerm, CsfForce { sigma_over_m, line: SurfaceSpacing { support2 } }))
+            }
+            CsfDelta::Tangents => {
+                let support2 = disc.kernel.support() * disc.kernel.support();
+                surface::Compile
+                    .then((CurvatureTerm, TangentForce { sigma_over_m, sides: SurfaceSpacing { support2 } }))
             }
         };
         Some(Compiled { system: pass.system.in_set(CsfSystems), terms: pass.terms })
@@ -170,5 +179,46 @@ impl<L: LineElement> PairTerm<Surface> for CsfForce<L> {
 
     fn names(&self, names: &mut Vec<&'static str>) {
         names.push(L::NAME);
+    }
+}
+
+/// The tangent form of Eq. 25 (see [`CsfDelta::Tangents`]): adds
+/// (sigma / m) (t_ahead + t_behind) to the acceleration of every surface particle.
+pub struct TangentForce {
+    sigma_over_m: f64,
+    sides: SurfaceSpacing,
+}
+
+impl PairTerm<Surface> for TangentForce {
+    const NEEDS: Needs = Needs::NONE;
+    type Sums = (Side, Side);
+    type Out = &'static mut Acceleration;
+
+    fn start(&self, _: &SurfaceInput, _: usize) -> Self::Sums {
+        self.sides.start()
+    }
+
+    #[inline(always)]
+    fn add(&self, sums: &mut Self::Sums, _: usize, pair: &SurfacePair) {
+        self.sides.add(sums, pair);
+    }
+
+    fn write(
+        &self,
+        input: &SurfaceInput,
+        i: usize,
+        (ahead, behind): &Self::Sums,
+        acc: &mut Acceleration,
+        _: &mut SurfaceResults,
+    ) {
+        if input.flag[i].0 {
+            // x_j - x_i = -r_ij; a side with no neighbour adds nothing.
+            let unit = |(r2, r_ij): &Side| if r2.is_finite() { -*r_ij / r2.sqrt() } else { DVec2::ZERO };
+            acc.0 += self.sigma_over_m * (unit(ahead) + unit(behind));
+        }
+    }
+
+    fn names(&self, names: &mut Vec<&'static str>) {
+        names.push("csf_force_tangents");
     }
 }

@@ -46,6 +46,10 @@ fn csf_runs_free_surface_curvature_and_its_force() {
         with(&["morris_viscosity", "free_surface", "curvature", "csf_force_surface_spacing"])
     );
     assert_eq!(terms(csf(CsfDelta::Literal), 0.0), with(&["free_surface", "curvature", "csf_force_literal"]));
+    assert_eq!(
+        terms(csf(CsfDelta::Tangents), 0.0),
+        with(&["free_surface", "curvature", "csf_force_tangents"])
+    );
 }
 
 #[test]
