@@ -16,6 +16,7 @@ fluid:
   surface_tension: 0.0728   # N/m
   sound_speed: 5.0          # m/s
 numerics:
+  viscous_operator: morris  # the paper's Eq. 15 (the engine's default is monaghan_cleary)
   h_over_dx: 1.0
 surface_tension:
   model: csf

@@ -13,6 +13,8 @@ fluid:
   viscosity: 1.0e-2         # Pa s (ten times water, as the paper writes)
   surface_tension: 0.0728   # N/m
   sound_speed: 5.0          # m/s
+numerics:
+  viscous_operator: morris  # the paper's Eq. 15 (the engine's default is monaghan_cleary)
 surface_tension:
   model: csf
   delta: surface_spacing

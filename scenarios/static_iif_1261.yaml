@@ -12,6 +12,8 @@ fluid:
   viscosity: 1.0e-2         # Pa s (ten times water, as the paper writes)
   surface_tension: 0.0728   # N/m
   sound_speed: 20.0         # m/s: the pair force's bulk virial (~2 kPa) needs a stiff fluid
+numerics:
+  viscous_operator: morris  # the paper's Eq. 15 (the engine's default is monaghan_cleary)
 surface_tension:
   model: iif
   strength: 0.0165             # N/m, s_ij calibrated for sigma = 0.0728 N/m (droplet report, two-radius Laplace)

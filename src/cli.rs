@@ -111,8 +111,8 @@ enum Command {
         /// The reduced version: coarsest cases, shorter runs (under a minute).
         #[arg(long)]
         quick: bool,
-        /// Cases run at once, each on max(1, cores/K) threads (default: one per two cores,
-        /// which measured fastest on 2 cores).
+        /// Cases run at once, longest first, each on max(1, cores/K) threads (default: one
+        /// per core).
         #[arg(long)]
         jobs: Option<usize>,
         /// Output directory.

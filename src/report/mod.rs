@@ -31,12 +31,11 @@ pub struct Report {
     pub results: Results,
 }
 
-/// Jobs the report runs at once by default: one per two cores. Its critical path is one
-/// chain (the 2 mm calibration, then the IIF oscillation), which runs about 1.5 times slower
-/// on one thread than on two; on 2 idle cores `--quick` took 24.6 and 26.6 s with 1 job,
-/// 25.9 and 27.7 s with 2.
+/// Jobs the report runs at once by default: one per core. The cases start longest first
+/// (see [`run_cases`]), and most of them are too small to gain from a second thread: on 2
+/// idle cores the whole report took 405 s with 2 jobs; `--quick` 14.5-15.0 s with 1 job or 2.
 pub fn default_jobs() -> usize {
-    (crate::jobs::cores() / 2).max(1)
+    crate::jobs::cores()
 }
 
 /// A case that ran: its typed result, and its record for the figures.
@@ -45,11 +44,15 @@ pub struct CaseRun {
     pub record: RunRecord,
 }
 
-/// Runs `cases` `jobs` at a time into `cases_dir/<name>`, noting each on stderr as it
-/// finishes; the runs come back in the cases' order.
+/// Runs `cases` `jobs` at a time into `cases_dir/<name>`, the longest first (so that no long
+/// case starts last while the other workers idle), noting each on stderr as it finishes; the
+/// runs come back in the cases' order.
 pub fn run_cases(cases: &[Case], jobs: usize, cases_dir: &Path) -> Result<(Runner, Vec<CaseRun>)> {
     let runner = Runner::new(jobs, cases.len());
-    let runs = runner.map(cases, |case| {
+    let mut order: Vec<usize> = (0..cases.len()).collect();
+    order.sort_by(|&a, &b| cost(&cases[b]).total_cmp(&cost(&cases[a])));
+    let runs: Vec<(usize, CaseRun)> = runner.map(&order, |&k| {
+        let case = &cases[k];
         let started = Instant::now();
         let record = run::run(&case.scene, &cases_dir.join(&case.name))
             .with_context(|| format!("case {}", case.name))?;
@@ -60,9 +63,22 @@ pub fn run_cases(cases: &[Case], jobs: usize, cases_dir: &Path) -> Result<(Runne
             record.summary.steps,
             started.elapsed().as_secs_f64()
         ));
-        Ok(CaseRun { result: CaseResult::new(case, &record), record })
+        Ok((k, CaseRun { result: CaseResult::new(case, &record), record }))
     })?;
-    Ok((runner, runs))
+    let mut runs = runs;
+    runs.sort_by_key(|(k, _)| *k);
+    Ok((runner, runs.into_iter().map(|(_, run)| run).collect()))
+}
+
+/// A case's cost estimate: particles times steps at its stability limit at rest.
+fn cost(case: &Case) -> f64 {
+    let scene = &case.scene;
+    let steps = match (scene.run.steps, scene.run.end_time) {
+        (Some(steps), _) => steps as f64,
+        (None, Some(end)) => end / scene.stability_limit(),
+        (None, None) => 0.0,
+    };
+    scene.geometry.particles() as f64 * steps
 }
 
 /// Runs everything `jobs` cases at a time and writes the report into `out`.

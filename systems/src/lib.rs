@@ -76,7 +76,8 @@ stages! {
     /// Acceleration (Eq. 25).
     SurfaceTension => "surface_tension",
     /// Reads Acceleration, DensityRate; writes Position, Velocity, Density and their
-    /// previous values, Volume, and the [`SimClock`] (Eqs. 16-24).
+    /// previous values, Volume, and the [`SimClock`] (Eqs. 16-24); with shifting, then moves
+    /// Position by ShiftDirection ([`terms::shifting`]).
     Integrate => "integrate",
     /// Reads Position, Velocity, Density, NearestNeighbour; writes [`Diagnostics`].
     Diagnostics => "diagnostics",

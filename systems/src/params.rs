@@ -88,9 +88,11 @@ pub struct Numerics {
 #[serde(rename_all = "snake_case")]
 pub enum ViscousOperator {
     /// Morris et al. (1997), the paper's Eq. 15.
-    #[default]
     Morris,
-    /// Monaghan & Cleary (2005) / Español & Revenga (2003), K = 8.
+    /// Monaghan & Cleary (2005) / Español & Revenga (2003), K = 8: the default, since its
+    /// dissipation is the exact one at a free surface (Colagrossi et al. 2011), where
+    /// Morris's is half that of an irrotational oscillation (SPEC.md section 8).
+    #[default]
     MonaghanCleary,
 }
 

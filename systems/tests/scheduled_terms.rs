@@ -35,7 +35,7 @@ fn with(extra: &[&'static str]) -> Vec<&'static str> {
 #[test]
 fn no_surface_tension_runs_the_fluid_terms_only() {
     assert_eq!(terms(SurfaceTension::None, 0.0), with(&[]));
-    assert_eq!(terms(SurfaceTension::None, 1e-3), with(&["morris_viscosity"]));
+    assert_eq!(terms(SurfaceTension::None, 1e-3), with(&["monaghan_cleary_viscosity"]));
 }
 
 #[test]
@@ -43,7 +43,7 @@ fn csf_runs_free_surface_curvature_and_its_force() {
     let csf = |delta| SurfaceTension::Csf(CsfParams { delta });
     assert_eq!(
         terms(csf(CsfDelta::SurfaceSpacing), 1e-3),
-        with(&["morris_viscosity", "free_surface", "curvature", "csf_force_surface_spacing"])
+        with(&["monaghan_cleary_viscosity", "free_surface", "curvature", "csf_force_surface_spacing"])
     );
     assert_eq!(terms(csf(CsfDelta::Literal), 0.0), with(&["free_surface", "curvature", "csf_force_literal"]));
     assert_eq!(
@@ -56,7 +56,7 @@ fn csf_runs_free_surface_curvature_and_its_force() {
 fn iif_runs_its_pair_force_and_no_free_surface() {
     let iif = SurfaceTension::Iif(IifParams { strength: 1e-3 });
     assert_eq!(terms(iif.clone(), 0.0), with(&["iif_force"]));
-    assert_eq!(terms(iif, 1e-3), with(&["morris_viscosity", "iif_force"]));
+    assert_eq!(terms(iif, 1e-3), with(&["monaghan_cleary_viscosity", "iif_force"]));
 }
 
 #[test]
@@ -67,9 +67,9 @@ fn each_stabilisation_term_runs_only_when_asked() {
         n
     };
     let iif = SurfaceTension::Iif(IifParams { strength: 1e-3 });
-    let mc = numerics(|n| n.viscous_operator = ViscousOperator::MonaghanCleary);
-    assert_eq!(terms_with(iif.clone(), 1e-3, mc.clone()), with(&["monaghan_cleary_viscosity", "iif_force"]));
-    assert_eq!(terms_with(iif.clone(), 0.0, mc), with(&["iif_force"]), "no viscosity without viscosity");
+    let morris = numerics(|n| n.viscous_operator = ViscousOperator::Morris);
+    assert_eq!(terms_with(iif.clone(), 1e-3, morris.clone()), with(&["morris_viscosity", "iif_force"]));
+    assert_eq!(terms_with(iif.clone(), 0.0, morris), with(&["iif_force"]), "no viscosity without viscosity");
     let all = numerics(|n| {
         n.density_diffusion = 0.1;
         n.shifting = 1.0;
