@@ -276,7 +276,7 @@ fn switching_the_model_by_set_names_the_field_the_new_model_lacks() {
     let scene = Scene::parse(IIF, &[set.into(), "surface_tension.delta=literal".into()]).unwrap();
     assert!(matches!(scene.surface_tension, SurfaceTension::Csf(_)));
     let scene = Scene::parse(IIF, &["surface_tension.model=none".into()]).unwrap();
-    assert_eq!(scene.surface_tension, SurfaceTension::None);
+    assert_eq!(scene.surface_tension, SurfaceTension::None {});
     // In the text, a model without its field is named the same way, at the section.
     let text = edit(IIF, "  strength: 0.0274", "");
     let e = rejection(&text, &[]);

@@ -104,7 +104,7 @@ impl Scene {
                 // `model: none` is the way to no surface force; a negative s_ij pushes apart.
                 c.number("surface_tension.strength", p.strength, Allowed::positive("N/m"))?
             }
-            SurfaceTension::None | SurfaceTension::Csf(_) => {}
+            SurfaceTension::None {} | SurfaceTension::Csf(_) => {}
         }
         match (self.run.end_time, self.run.steps) {
             (Some(t), None) => c.number("run.end_time", t, Allowed::positive("s"))?,

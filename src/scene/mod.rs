@@ -88,7 +88,7 @@ pub fn ring_particles(rings: usize) -> usize {
 /// The name of a surface tension model in tables, charts and CSV rows.
 pub fn model_label(model: &SurfaceTension) -> &'static str {
     match model {
-        SurfaceTension::None => "none",
+        SurfaceTension::None {} => "none",
         SurfaceTension::Csf(p) if p.delta == CsfDelta::Literal => "CSF literal",
         SurfaceTension::Csf(_) => "CSF",
         SurfaceTension::Iif(_) => "IIF",

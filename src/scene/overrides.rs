@@ -72,8 +72,7 @@ mod tests {
         let err = serde_yaml::from_str::<SurfaceTension>("{model: x}").unwrap_err().to_string();
         let listed = MODEL_FIELDS.map(|(m, _)| format!("`{m}`")).join(", ");
         assert!(err.contains(&format!("expected one of {listed}")), "{err}");
-        // Each reads its own fields and refuses the others' (serde lets a unit variant, none,
-        // ignore them).
+        // Each reads its own fields and refuses the others'.
         let values = [("delta", "literal"), ("strength", "0.01")];
         for (model, fields) in MODEL_FIELDS {
             let own: String = values
@@ -83,7 +82,7 @@ mod tests {
                 .collect();
             let yaml = format!("{{model: {model}{own}}}");
             serde_yaml::from_str::<SurfaceTension>(&yaml).unwrap_or_else(|e| panic!("{yaml}: {e}"));
-            for (f, v) in values.iter().filter(|(f, _)| !fields.contains(f) && model != "none") {
+            for (f, v) in values.iter().filter(|(f, _)| !fields.contains(f)) {
                 let extra = format!("{{model: {model}{own}, {f}: {v}}}");
                 assert!(serde_yaml::from_str::<SurfaceTension>(&extra).is_err(), "{extra} must be refused");
             }

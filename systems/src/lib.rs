@@ -167,7 +167,7 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
 /// The step schedule for the scene's model and the terms it runs.
 pub fn build_schedule(model: &SurfaceTension, disc: &Discretisation) -> (Schedule, Vec<&'static str>) {
     match model {
-        SurfaceTension::None => step_schedule(&NoSurfaceTension, disc),
+        SurfaceTension::None {} => step_schedule(&NoSurfaceTension, disc),
         SurfaceTension::Csf(params) => step_schedule(params, disc),
         SurfaceTension::Iif(params) => step_schedule(params, disc),
     }
@@ -293,7 +293,7 @@ mod tests {
     /// The sample schedule runs after the probe, on the probed state, and only when asked.
     #[test]
     fn sample_systems_see_the_probed_surface() {
-        let mut sim = small_droplet(&SurfaceTension::None);
+        let mut sim = small_droplet(&SurfaceTension::None {});
         sim.world.insert_resource(Seen::default());
         sim.add_sample_systems(|q: Query<&Curvature>, clock: Res<SimClock>, mut seen: ResMut<Seen>| {
             seen.0.push((clock.step, q.iter().filter(|k| k.0 > 0.0).count()));

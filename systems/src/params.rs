@@ -134,8 +134,9 @@ impl Default for Numerics {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "model", rename_all = "snake_case", deny_unknown_fields)]
 pub enum SurfaceTension {
-    /// No surface tension force.
-    None,
+    /// No surface tension force. A struct variant with no field, so that a field of
+    /// another model given with it is an unknown field, not silently dropped.
+    None {},
     /// The paper's modified continuum surface force (Eqs. 25-29).
     Csf(crate::csf::CsfParams),
     /// Tartakovsky & Meakin's inter-particle interaction force (Eq. 35).

@@ -31,7 +31,7 @@ struct Droplet {
 
 fn droplet() -> impl Strategy<Value = Droplet> {
     let model = prop_oneof![
-        Just(SurfaceTension::None),
+        Just(SurfaceTension::None {}),
         (0.0005f64..0.003).prop_map(|strength| SurfaceTension::Iif(IifParams { strength })),
         Just(SurfaceTension::Csf(CsfParams { delta: CsfDelta::SurfaceSpacing })),
     ];

@@ -46,7 +46,7 @@ fn a_term_from_outside_the_engine_counts_the_neighbours() {
     let layout = Layout { spacing, area_per_particle, radius, initial_pressure: 0.0 };
     let disc = Discretisation::new(fluid, Numerics::default(), layout);
     let support = disc.kernel.support();
-    let mut sim = Simulation::new(&x, disc, &SurfaceTension::None);
+    let mut sim = Simulation::new(&x, disc, &SurfaceTension::None {});
     let entities: Vec<Entity> =
         sim.world.query_filtered::<Entity, With<Position>>().iter(&sim.world).collect();
     for e in entities {

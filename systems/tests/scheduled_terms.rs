@@ -34,8 +34,8 @@ fn with(extra: &[&'static str]) -> Vec<&'static str> {
 
 #[test]
 fn no_surface_tension_runs_the_fluid_terms_only() {
-    assert_eq!(terms(SurfaceTension::None, 0.0), with(&[]));
-    assert_eq!(terms(SurfaceTension::None, 1e-3), with(&["monaghan_cleary_viscosity"]));
+    assert_eq!(terms(SurfaceTension::None {}, 0.0), with(&[]));
+    assert_eq!(terms(SurfaceTension::None {}, 1e-3), with(&["monaghan_cleary_viscosity"]));
 }
 
 #[test]
