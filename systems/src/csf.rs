@@ -68,21 +68,23 @@ impl Model for CsfParams {
             }
             CsfDelta::Tangents => {
                 let support2 = disc.kernel.support() * disc.kernel.support();
-                surface::Compile
-                    .then((CurvatureTerm, TangentForce { sigma_over_m, sides: SurfaceSpacing { support2 } }))
+                let line = Tangents(SurfaceSpacing { support2 });
+                surface::Compile.then((CurvatureTerm, CsfForce { sigma_over_m, line }))
             }
         };
         Some(Compiled { system: pass.system.in_set(CsfSystems), terms: pass.terms })
     }
 }
 
-/// How a CSF force finds the length of surface l_i that particle i carries.
+/// How a CSF force discretises the surface element of particle i in Eq. 25.
 pub trait LineElement: Send + Sync + 'static {
     const NAME: &'static str;
     type Sums: Copy + Default;
     fn start(&self) -> Self::Sums;
     fn add(&self, sums: &mut Self::Sums, pair: &SurfacePair);
-    fn length(&self, sums: &Self::Sums, input: &SurfaceInput, i: usize) -> f64;
+    /// The integral of kappa n over the surface that i carries (1/sigma of its force, N/N):
+    /// kappa_i n_i l_i for a length l_i.
+    fn kappa_n_dl(&self, sums: &Self::Sums, input: &SurfaceInput, i: usize, kappa: f64) -> DVec2;
 }
 
 /// l_i = V_i / Δs = m / (rho_i Δs): Eq. 25 as written.
@@ -96,8 +98,8 @@ impl LineElement for Literal {
     type Sums = ();
     fn start(&self) {}
     fn add(&self, _: &mut (), _: &SurfacePair) {}
-    fn length(&self, _: &(), input: &SurfaceInput, i: usize) -> f64 {
-        self.mass / (input.rho[i].0 * self.spacing)
+    fn kappa_n_dl(&self, _: &(), input: &SurfaceInput, i: usize, kappa: f64) -> DVec2 {
+        kappa * self.mass / (input.rho[i].0 * self.spacing) * input.normal[i].0
     }
 }
 
@@ -132,18 +134,43 @@ impl LineElement for SurfaceSpacing {
         }
     }
 
-    fn length(&self, (ahead, behind): &Self::Sums, _: &SurfaceInput, _: usize) -> f64 {
-        match (ahead.0.is_finite(), behind.0.is_finite()) {
+    fn kappa_n_dl(&self, (ahead, behind): &Self::Sums, input: &SurfaceInput, i: usize, kappa: f64) -> DVec2 {
+        let l_i = match (ahead.0.is_finite(), behind.0.is_finite()) {
             (true, true) => 0.5 * (behind.1 - ahead.1).length(),
             (true, false) => ahead.0.sqrt(),
             (false, true) => behind.0.sqrt(),
             (false, false) => 0.0,
-        }
+        };
+        kappa * l_i * input.normal[i].0
     }
 }
 
-/// Eq. 25: adds sigma kappa_i n_i l_i / m to the acceleration of every surface particle, with
-/// kappa_i from the curvature term before it.
+/// The integral of kappa n over i's arc as t_ahead + t_behind, the unit vectors from i to its
+/// nearest surface neighbour on each side (found as [`SurfaceSpacing`] finds them); a side
+/// with no neighbour adds nothing (see [`CsfDelta::Tangents`]).
+pub struct Tangents(SurfaceSpacing);
+
+impl LineElement for Tangents {
+    const NAME: &'static str = "csf_force_tangents";
+    type Sums = (Side, Side);
+
+    fn start(&self) -> Self::Sums {
+        self.0.start()
+    }
+
+    fn add(&self, sums: &mut Self::Sums, pair: &SurfacePair) {
+        self.0.add(sums, pair);
+    }
+
+    fn kappa_n_dl(&self, (ahead, behind): &Self::Sums, _: &SurfaceInput, _: usize, _: f64) -> DVec2 {
+        // x_j - x_i = -r_ij.
+        let unit = |(r2, r_ij): &Side| if r2.is_finite() { -*r_ij / r2.sqrt() } else { DVec2::ZERO };
+        unit(ahead) + unit(behind)
+    }
+}
+
+/// Eq. 25: adds (sigma / m) kappa_i n_i l_i, as the line element `L` discretises it, to the
+/// acceleration of every surface particle, with kappa_i from the curvature term before it.
 pub struct CsfForce<L> {
     sigma_over_m: f64,
     line: L,
@@ -172,53 +199,11 @@ impl<L: LineElement> PairTerm<Surface> for CsfForce<L> {
         results: &mut SurfaceResults,
     ) {
         if input.flag[i].0 {
-            let l_i = self.line.length(sums, input, i);
-            acc.0 += self.sigma_over_m * results.curvature * l_i * input.normal[i].0;
+            acc.0 += self.sigma_over_m * self.line.kappa_n_dl(sums, input, i, results.curvature);
         }
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {
         names.push(L::NAME);
-    }
-}
-
-/// The tangent form of Eq. 25 (see [`CsfDelta::Tangents`]): adds
-/// (sigma / m) (t_ahead + t_behind) to the acceleration of every surface particle.
-pub struct TangentForce {
-    sigma_over_m: f64,
-    sides: SurfaceSpacing,
-}
-
-impl PairTerm<Surface> for TangentForce {
-    const NEEDS: Needs = Needs::NONE;
-    type Sums = (Side, Side);
-    type Out = &'static mut Acceleration;
-
-    fn start(&self, _: &SurfaceInput, _: usize) -> Self::Sums {
-        self.sides.start()
-    }
-
-    #[inline(always)]
-    fn add(&self, sums: &mut Self::Sums, _: usize, pair: &SurfacePair) {
-        self.sides.add(sums, pair);
-    }
-
-    fn write(
-        &self,
-        input: &SurfaceInput,
-        i: usize,
-        (ahead, behind): &Self::Sums,
-        acc: &mut Acceleration,
-        _: &mut SurfaceResults,
-    ) {
-        if input.flag[i].0 {
-            // x_j - x_i = -r_ij; a side with no neighbour adds nothing.
-            let unit = |(r2, r_ij): &Side| if r2.is_finite() { -*r_ij / r2.sqrt() } else { DVec2::ZERO };
-            acc.0 += self.sigma_over_m * (unit(ahead) + unit(behind));
-        }
-    }
-
-    fn names(&self, names: &mut Vec<&'static str>) {
-        names.push("csf_force_tangents");
     }
 }

@@ -8,6 +8,19 @@ use crate::components::{Normal, PositionDivergence, SurfaceFlag};
 use crate::lanes::total;
 use glam::DVec2;
 
+/// Pair i, j's share of div r_i (Eq. 27): -V_j r_ij . grad_i W_ij = -V_j F_ij r_ij^2.
+#[inline(always)]
+pub fn div_r_of(pair: &FluidPair) -> f64 {
+    -pair.vol_j * pair.f_ij * pair.r2
+}
+
+/// Adds pair i, j to lane `k` of div r_i (Eq. 27) and grad c_i = sum_j V_j grad_i W_ij (Eq. 28).
+#[inline(always)]
+pub fn add_pair(div_r: &mut Scalar, grad_c: &mut Vector, k: usize, pair: &FluidPair) {
+    div_r[k] += div_r_of(pair);
+    add_to_lane(grad_c, k, pair.vol_j * pair.grad_w);
+}
+
 /// Eqs. 27 and 28.
 pub struct FreeSurface {
     /// A particle is on the surface when div r <= this.
@@ -22,9 +35,7 @@ impl PairTerm<Fluid> for FreeSurface {
 
     #[inline(always)]
     fn add(&self, (div_r, grad_c): &mut Self::Sums, k: usize, pair: &FluidPair) {
-        // r_ij . grad_i W_ij = F_ij r_ij^2.
-        div_r[k] -= pair.vol_j * pair.f_ij * pair.r2;
-        add_to_lane(grad_c, k, pair.vol_j * pair.grad_w);
+        add_pair(div_r, grad_c, k, pair);
     }
 
     #[inline(always)]

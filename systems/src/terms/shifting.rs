@@ -47,8 +47,7 @@ impl PairTerm<Fluid> for Shifting {
         let w = self.kernel.w(pair.r) * self.inv_w_dx;
         let w2 = w * w;
         add_to_lane(shift, k, ((1.0 + TENSILE_R * w2 * w2) * pair.vol_j) * pair.grad_w);
-        div_r[k] -= pair.vol_j * pair.f_ij * pair.r2;
-        add_to_lane(grad_c, k, pair.vol_j * pair.grad_w);
+        super::free_surface::add_pair(div_r, grad_c, k, pair);
     }
 
     #[inline(always)]

@@ -28,7 +28,7 @@ impl PairTerm<Fluid> for TensileControl {
     #[inline(always)]
     fn add(&self, (grad, div_r): &mut Self::Sums, k: usize, pair: &FluidPair) {
         add_to_lane(grad, k, pair.grad_w);
-        div_r[k] -= pair.vol_j * pair.f_ij * pair.r2;
+        div_r[k] += super::free_surface::div_r_of(pair);
     }
 
     #[inline(always)]
