@@ -7,6 +7,7 @@
 //! pass: the curvature (Eq. 29), then this force, which reads the curvature it leaves.
 
 use crate::components::Acceleration;
+use crate::lanes::LANES;
 use crate::model::Model;
 use crate::params::Discretisation;
 use crate::terms::curvature::CurvatureTerm;
@@ -81,7 +82,8 @@ pub trait LineElement: Send + Sync + 'static {
     const NAME: &'static str;
     type Sums: Copy + Default;
     fn start(&self) -> Self::Sums;
-    fn add(&self, sums: &mut Self::Sums, pair: &SurfacePair);
+    /// Adds the pairs of the lanes.
+    fn add(&self, sums: &mut Self::Sums, pairs: &SurfacePair);
     /// The integral of kappa n over the surface that i carries (1/sigma of its force, N/N):
     /// kappa_i n_i l_i for a length l_i.
     fn kappa_n_dl(&self, sums: &Self::Sums, input: &SurfaceInput, i: usize, kappa: f64) -> DVec2;
@@ -123,14 +125,18 @@ impl LineElement for SurfaceSpacing {
         ((f64::INFINITY, DVec2::ZERO), (f64::INFINITY, DVec2::ZERO))
     }
 
-    fn add(&self, (ahead, behind): &mut Self::Sums, pair: &SurfacePair) {
-        if pair.on_surface == 0.0 || pair.r2 >= self.support2 {
-            return;
-        }
-        // x_j - x_i = -r_ij.
-        let side = if (-pair.r_ij).dot(pair.n_i.perp()) >= 0.0 { ahead } else { behind };
-        if pair.r2 < side.0 {
-            *side = (pair.r2, pair.r_ij);
+    fn add(&self, (ahead, behind): &mut Self::Sums, pairs: &SurfacePair) {
+        let tangent = pairs.n_i.lane(0).perp();
+        for k in 0..LANES {
+            let (r2, r_ij) = (pairs.r2.lane(k), pairs.r_ij.lane(k));
+            if pairs.on_surface.lane(k) == 0.0 || r2 >= self.support2 {
+                continue;
+            }
+            // x_j - x_i = -r_ij.
+            let side = if (-r_ij).dot(tangent) >= 0.0 { &mut *ahead } else { &mut *behind };
+            if r2 < side.0 {
+                *side = (r2, r_ij);
+            }
         }
     }
 
@@ -158,8 +164,8 @@ impl LineElement for Tangents {
         self.0.start()
     }
 
-    fn add(&self, sums: &mut Self::Sums, pair: &SurfacePair) {
-        self.0.add(sums, pair);
+    fn add(&self, sums: &mut Self::Sums, pairs: &SurfacePair) {
+        self.0.add(sums, pairs);
     }
 
     fn kappa_n_dl(&self, (ahead, behind): &Self::Sums, _: &SurfaceInput, _: usize, _: f64) -> DVec2 {
@@ -186,8 +192,8 @@ impl<L: LineElement> PairTerm<Surface> for CsfForce<L> {
     }
 
     #[inline(always)]
-    fn add(&self, sums: &mut L::Sums, _: usize, pair: &SurfacePair) {
-        self.line.add(sums, pair);
+    fn add(&self, sums: &mut L::Sums, pairs: &SurfacePair) {
+        self.line.add(sums, pairs);
     }
 
     fn write(

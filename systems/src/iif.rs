@@ -7,7 +7,7 @@ use crate::lanes;
 use crate::model::Model;
 use crate::params::Discretisation;
 use crate::terms::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
-use crate::terms::{Compiled, Needs, PairTerm, Then, Vector, add_to_lane, vector_total};
+use crate::terms::{Compiled, Needs, PairTerm, Then, Vector};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -53,18 +53,18 @@ impl PairTerm<Fluid> for IifForce {
     type Out = ();
 
     #[inline(always)]
-    fn add(&self, sum: &mut Vector, k: usize, pair: &FluidPair) {
+    fn add(&self, sum: &mut Vector, pair: &FluidPair) {
         let r = pair.r;
-        // The vectorisable cosine of crate::lanes: the library's is a call per pair.
+        // The lane-wise cosine of crate::lanes: the library's is a call per pair.
         let f = self.s_over_m * lanes::cos(self.phase * r) / r;
         // The cosine does not vanish at the support: beyond it a pair adds nothing.
-        let f = if r < self.support { f } else { 0.0 };
-        add_to_lane(sum, k, f * pair.r_ij);
+        let f = r.below_or_zero(self.support, f);
+        *sum += f * pair.r_ij;
     }
 
     #[inline(always)]
     fn write(&self, _: &FluidInput, _: usize, sum: &Vector, _: (), rates: &mut FluidRates) {
-        rates.acceleration += vector_total(sum);
+        rates.acceleration += sum.total();
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {

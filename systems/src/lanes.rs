@@ -1,8 +1,12 @@
-//! Pair loops take a particle's neighbour candidates four at a time, each lane summing into
-//! partial sums of its own: the candidates' data is gathered first, then straight-line
-//! arithmetic over arrays (no bounds check, branch or library call) lets the compiler keep
-//! the lanes side by side in vector registers. The lanes are added in a fixed order, so no
-//! sum depends on the thread count.
+//! Pair loops take a particle's neighbour candidates four at a time: the candidates' data is
+//! gathered into lanes first, then the terms compute on all four pairs at once with
+//! [`Scalar`] and [`Vector`], whose operations act lane by lane in vector instructions
+//! (`wide`'s f64x4: two lanes per SSE2 instruction). Every lane keeps partial sums
+//! of its own, added in a fixed order at the end, so no sum depends on the thread count.
+
+use glam::DVec2;
+use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
+use wide::{f64x4, u64x4};
 
 /// Lanes per group of candidates: measured faster than 2 and 8.
 pub const LANES: usize = 4;
@@ -13,12 +17,217 @@ pub fn total(a: &[f64; LANES]) -> f64 {
     (a[0] + a[1]) + (a[2] + a[3])
 }
 
-/// cos x for 0 <= x <= 2 pi, within 1e-16 of the correctly rounded value, from arithmetic
-/// alone so that a loop over lanes vectorises (the library cosine is a call per lane):
+/// A value per lane: arithmetic on it is two SSE2 instructions (or one AVX), whatever the
+/// compiler's vectoriser would make of the same lines on arrays.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Scalar(pub f64x4);
+
+impl Scalar {
+    pub const ZERO: Self = Self(f64x4::ZERO);
+
+    #[inline(always)]
+    pub fn splat(value: f64) -> Self {
+        Self(f64x4::splat(value))
+    }
+
+    #[inline(always)]
+    pub fn from_array(lanes: [f64; LANES]) -> Self {
+        Self(f64x4::from_array(lanes))
+    }
+
+    /// The value of lane `k`.
+    #[inline(always)]
+    pub fn lane(self, k: usize) -> f64 {
+        self.0.as_array()[k]
+    }
+
+    /// `f` of each lane, one lane at a time: for functions with no lane-wise form.
+    #[inline(always)]
+    pub fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        Self::from_array(self.0.to_array().map(f))
+    }
+
+    #[inline(always)]
+    pub fn sqrt(self) -> Self {
+        Self(self.0.sqrt())
+    }
+
+    /// The lane's own value where it exceeds `other`'s, else `other`'s (x86 `maxpd`).
+    #[inline(always)]
+    pub fn max(self, other: Self) -> Self {
+        Self(self.0.fast_max(other.0))
+    }
+
+    /// The lane's own value where it is below `other`'s, else `other`'s (x86 `minpd`).
+    #[inline(always)]
+    pub fn min(self, other: Self) -> Self {
+        Self(self.0.fast_min(other.0))
+    }
+
+    /// `value` in the lanes where `self` is below `limit`, zero in the others.
+    #[inline(always)]
+    pub fn below_or_zero(self, limit: f64, value: Self) -> Self {
+        Self(self.0.simd_lt(f64x4::splat(limit)).select(value.0, f64x4::ZERO))
+    }
+
+    /// The sum of the lanes, in a fixed order.
+    #[inline(always)]
+    pub fn total(self) -> f64 {
+        total(self.0.as_array())
+    }
+}
+
+/// A 2D vector per lane, a component per [`Scalar`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Vector {
+    pub x: Scalar,
+    pub y: Scalar,
+}
+
+impl Vector {
+    #[inline(always)]
+    pub fn splat(v: DVec2) -> Self {
+        Self { x: Scalar::splat(v.x), y: Scalar::splat(v.y) }
+    }
+
+    #[inline(always)]
+    pub fn from_arrays(x: [f64; LANES], y: [f64; LANES]) -> Self {
+        Self { x: Scalar::from_array(x), y: Scalar::from_array(y) }
+    }
+
+    /// x x' + y y', lane by lane (as `DVec2::dot`).
+    #[inline(always)]
+    pub fn dot(self, other: Self) -> Scalar {
+        self.x * other.x + self.y * other.y
+    }
+
+    /// The vector of lane `k`.
+    #[inline(always)]
+    pub fn lane(self, k: usize) -> DVec2 {
+        DVec2::new(self.x.lane(k), self.y.lane(k))
+    }
+
+    /// The sum of the lanes, in a fixed order.
+    #[inline(always)]
+    pub fn total(self) -> DVec2 {
+        DVec2::new(self.x.total(), self.y.total())
+    }
+}
+
+/// `Scalar op Scalar`, `Scalar op f64` and `f64 op Scalar`, lane by lane.
+macro_rules! scalar_op {
+    ($op:ident, $method:ident) => {
+        impl $op for Scalar {
+            type Output = Scalar;
+            #[inline(always)]
+            fn $method(self, rhs: Scalar) -> Scalar {
+                Scalar(self.0.$method(rhs.0))
+            }
+        }
+        impl $op<f64> for Scalar {
+            type Output = Scalar;
+            #[inline(always)]
+            fn $method(self, rhs: f64) -> Scalar {
+                Scalar(self.0.$method(f64x4::splat(rhs)))
+            }
+        }
+        impl $op<Scalar> for f64 {
+            type Output = Scalar;
+            #[inline(always)]
+            fn $method(self, rhs: Scalar) -> Scalar {
+                Scalar(f64x4::splat(self).$method(rhs.0))
+            }
+        }
+    };
+}
+scalar_op!(Add, add);
+scalar_op!(Sub, sub);
+scalar_op!(Mul, mul);
+scalar_op!(Div, div);
+
+impl Neg for Scalar {
+    type Output = Scalar;
+    #[inline(always)]
+    fn neg(self) -> Scalar {
+        Scalar(-self.0)
+    }
+}
+
+impl Add for Vector {
+    type Output = Vector;
+    #[inline(always)]
+    fn add(self, rhs: Vector) -> Vector {
+        Vector { x: self.x + rhs.x, y: self.y + rhs.y }
+    }
+}
+
+impl Sub for Vector {
+    type Output = Vector;
+    #[inline(always)]
+    fn sub(self, rhs: Vector) -> Vector {
+        Vector { x: self.x - rhs.x, y: self.y - rhs.y }
+    }
+}
+
+impl Neg for Vector {
+    type Output = Vector;
+    #[inline(always)]
+    fn neg(self) -> Vector {
+        Vector { x: -self.x, y: -self.y }
+    }
+}
+
+/// Each lane's vector scaled by that lane's value.
+impl Mul<Vector> for Scalar {
+    type Output = Vector;
+    #[inline(always)]
+    fn mul(self, v: Vector) -> Vector {
+        Vector { x: self * v.x, y: self * v.y }
+    }
+}
+
+impl Mul<Vector> for f64 {
+    type Output = Vector;
+    #[inline(always)]
+    fn mul(self, v: Vector) -> Vector {
+        Vector { x: self * v.x, y: self * v.y }
+    }
+}
+
+impl AddAssign for Scalar {
+    #[inline(always)]
+    fn add_assign(&mut self, rhs: Scalar) {
+        *self = *self + rhs;
+    }
+}
+
+impl SubAssign for Scalar {
+    #[inline(always)]
+    fn sub_assign(&mut self, rhs: Scalar) {
+        *self = *self - rhs;
+    }
+}
+
+impl AddAssign for Vector {
+    #[inline(always)]
+    fn add_assign(&mut self, rhs: Vector) {
+        *self = *self + rhs;
+    }
+}
+
+impl SubAssign for Vector {
+    #[inline(always)]
+    fn sub_assign(&mut self, rhs: Vector) {
+        *self = *self - rhs;
+    }
+}
+
+/// cos x of each lane for 0 <= x <= 2 pi, within 1e-16 of the correctly rounded value, in
+/// vector arithmetic (the library cosine is a call per lane):
 /// x = q pi/2 + y with |y| <= pi/4, then the fdlibm kernels for sin y and cos y (musl
 /// `__sin`, `__cos`).
 #[inline(always)]
-pub fn cos(x: f64) -> f64 {
+pub fn cos(x: Scalar) -> Scalar {
     // Round to nearest by adding and subtracting 1.5 * 2^52 (no rounding instruction in SSE2).
     const ROUND: f64 = 6755399441055744.0;
     // pi/2 as a 33-bit head, exact when multiplied by a small integer, and the tail.
@@ -56,11 +265,11 @@ pub fn cos(x: f64) -> f64 {
         y + z * y * (S[0] + z * r)
     };
     // cos(q pi/2 + y) is cos y, -sin y, -cos y, sin y for q = 0, 1, 2, 3 (and cos y at 4).
-    // The low bits of `shifted` hold q: bit masks select and negate, which vectorise.
-    let q_bits = shifted.to_bits();
-    let odd = 0u64.wrapping_sub(q_bits & 1);
-    let magnitude = (sin_y.to_bits() & odd) | (cos_y.to_bits() & !odd);
-    f64::from_bits(magnitude ^ ((q_bits.wrapping_add(1) & 2) << 62))
+    // The low bits of `shifted` hold q: bit masks select and negate.
+    let (q_bits, one) = (shifted.0.to_bits(), u64x4::splat(1));
+    let odd = u64x4::ZERO - (q_bits & one);
+    let magnitude = (sin_y.0.to_bits() & odd) | (cos_y.0.to_bits() & !odd);
+    Scalar(f64x4::from_bits(magnitude ^ (((q_bits + one) & u64x4::splat(2)) << 62)))
 }
 
 #[cfg(test)]
@@ -71,10 +280,16 @@ mod tests {
     #[test]
     fn cos_matches_the_library_over_zero_to_two_pi() {
         let n = 200_000;
-        let worst = (0..=n)
+        let x: Vec<f64> = (0..n)
             .map(|k| 2.0 * PI * k as f64 / n as f64)
             .chain([0.25 * PI, 0.5 * PI, 0.75 * PI, PI, 1.5 * PI, 2.0 * PI])
-            .map(|x| (cos(x) - x.cos()).abs())
+            .collect();
+        let worst = x
+            .chunks_exact(LANES)
+            .flat_map(|x| {
+                let c = cos(Scalar::from_array(x.try_into().unwrap()));
+                (0..LANES).map(move |k| (c.lane(k) - x[k].cos()).abs())
+            })
             .fold(0.0, f64::max);
         // Both within about an ulp of cos x (at most 1): their difference within two ulps of 1.
         assert!(worst <= 2.0 * f64::EPSILON, "largest difference {worst:e}");

@@ -23,12 +23,12 @@ impl PairTerm<FluidGroup> for CountNeighbours {
     type Sums = Scalar;
     type Out = &'static mut NeighbourCount;
 
-    fn add(&self, count: &mut Scalar, k: usize, pair: &FluidPair) {
-        count[k] += if pair.f_ij != 0.0 { 1.0 } else { 0.0 };
+    fn add(&self, count: &mut Scalar, pairs: &FluidPair) {
+        *count += pairs.f_ij.map(|f| if f != 0.0 { 1.0 } else { 0.0 });
     }
 
     fn write(&self, _: &FluidInput, _: usize, count: &Scalar, out: &mut NeighbourCount, _: &mut FluidRates) {
-        out.0 = count.iter().sum();
+        out.0 = count.total();
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {

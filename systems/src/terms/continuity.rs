@@ -2,7 +2,6 @@
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar};
-use crate::lanes::total;
 
 /// Eq. 14 with one mass m for every particle.
 pub struct Continuity {
@@ -17,13 +16,13 @@ impl PairTerm<Fluid> for Continuity {
     type Out = ();
 
     #[inline(always)]
-    fn add(&self, sums: &mut Scalar, k: usize, pair: &FluidPair) {
-        sums[k] += pair.f_ij * pair.v_ij.dot(pair.r_ij);
+    fn add(&self, sums: &mut Scalar, pair: &FluidPair) {
+        *sums += pair.f_ij * pair.v_ij.dot(pair.r_ij);
     }
 
     #[inline(always)]
     fn write(&self, _: &FluidInput, _: usize, sums: &Scalar, _: (), rates: &mut FluidRates) {
-        rates.density_rate += self.mass * total(sums);
+        rates.density_rate += self.mass * sums.total();
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {

@@ -6,7 +6,6 @@
 use super::surface::{Surface, SurfaceInput, SurfacePair, SurfaceResults};
 use super::{Needs, PairTerm, Scalar};
 use crate::components::Curvature;
-use crate::lanes::total;
 
 /// epsilon * d of Eq. 29 (epsilon = 0.5, d = 2): the reading of SPEC.md section 2, under which
 /// points on a circle with radial normals give kappa = 1/R exactly.
@@ -22,11 +21,11 @@ impl PairTerm<Surface> for CurvatureTerm {
     type Out = &'static mut Curvature;
 
     #[inline(always)]
-    fn add(&self, (num, den): &mut Self::Sums, k: usize, pair: &SurfacePair) {
+    fn add(&self, (num, den): &mut Self::Sums, pair: &SurfacePair) {
         let w = pair.on_surface * pair.vol_j * pair.f_ij;
-        num[k] += w * (pair.n_i - pair.n_j).dot(pair.r_ij);
+        *num += w * (pair.n_i - pair.n_j).dot(pair.r_ij);
         // |r_ij| dW/dr = F_ij r^2.
-        den[k] += w * pair.r2;
+        *den += w * pair.r2;
     }
 
     #[inline(always)]
@@ -38,8 +37,8 @@ impl PairTerm<Surface> for CurvatureTerm {
         out: &mut Curvature,
         results: &mut SurfaceResults,
     ) {
-        let den = total(den);
-        out.0 = if den != 0.0 { -CURVATURE_SCALE * total(num) / den } else { 0.0 };
+        let den = den.total();
+        out.0 = if den != 0.0 { -CURVATURE_SCALE * num.total() / den } else { 0.0 };
         results.curvature = out.0;
     }
 

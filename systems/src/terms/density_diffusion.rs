@@ -6,7 +6,6 @@
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar};
-use crate::lanes::total;
 
 /// The diffusive term of Molteni & Colagrossi.
 pub struct DensityDiffusion {
@@ -21,13 +20,13 @@ impl PairTerm<Fluid> for DensityDiffusion {
     type Out = ();
 
     #[inline(always)]
-    fn add(&self, sums: &mut Scalar, k: usize, pair: &FluidPair) {
-        sums[k] += pair.rho_ji * pair.f_ij * pair.vol_j;
+    fn add(&self, sums: &mut Scalar, pair: &FluidPair) {
+        *sums += pair.rho_ji * pair.f_ij * pair.vol_j;
     }
 
     #[inline(always)]
     fn write(&self, _: &FluidInput, _: usize, sums: &Scalar, _: (), rates: &mut FluidRates) {
-        rates.density_rate += self.coefficient * total(sums);
+        rates.density_rate += self.coefficient * sums.total();
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {

@@ -3,7 +3,7 @@
 //! [`Rates`] closes the step's chain and is the one place that sets [`DensityRate`] and
 //! [`Acceleration`] (the surface-tension group adds to the acceleration after it).
 
-use super::{Compiled, Needs, PairTerm, Then, names, run_pass};
+use super::{Compiled, Needs, PairTerm, Scalar, Then, Vector, names, run_pass};
 use crate::components::{
     Acceleration, Density, DensityRate, Position, PressureTerm, Velocity, Volume, single_table,
 };
@@ -28,38 +28,26 @@ pub struct FluidInput<'a> {
     pub kernel: Wendland2D,
 }
 
-/// Up to [`LANES`] candidates j of i, a vector component per array. A lane left over holds a
-/// pair beyond the support at rest, with p_j = V_j = 0: its kernel factor is zero, and so is
-/// every term (1.2 supports keeps IIF's cosine within its range), and rho_j = rho_i.
-pub struct FluidLanes {
-    p_i: f64,
-    r_ij: [[f64; LANES]; 2],
-    r2: [f64; LANES],
-    r: [f64; LANES],
-    f_ij: [f64; LANES],
-    v_ij: [[f64; LANES]; 2],
-    p_j: [f64; LANES],
-    vol_j: [f64; LANES],
-    rho_j: [f64; LANES],
-}
-
-/// One pair i, j: r_ij = x_i - x_j, v_ij = v_i - v_j, and the kernel.
+/// Up to [`LANES`] candidates j of i, a pair i, j per lane: r_ij = x_i - x_j, v_ij = v_i - v_j,
+/// and the kernel. A lane left over holds a pair beyond the support at rest, with
+/// p_j = V_j = 0: its kernel factor is zero, and so is every term (1.2 supports keeps IIF's
+/// cosine within its range), and rho_j = rho_i.
 pub struct FluidPair {
-    pub r_ij: DVec2,
-    pub r2: f64,
-    pub r: f64,
+    pub r_ij: Vector,
+    pub r2: Scalar,
+    pub r: Scalar,
     /// F_ij = (1/r) dW/dr; zero beyond the support.
-    pub f_ij: f64,
+    pub f_ij: Scalar,
     /// grad_i W_ij = F_ij r_ij.
-    pub grad_w: DVec2,
-    pub v_ij: DVec2,
+    pub grad_w: Vector,
+    pub v_ij: Vector,
     /// p_i / rho_i^2 and p_j / rho_j^2.
     pub p_i: f64,
-    pub p_j: f64,
+    pub p_j: Scalar,
     /// V_j = m / rho_j.
-    pub vol_j: f64,
+    pub vol_j: Scalar,
     /// rho_j - rho_i.
-    pub rho_ji: f64,
+    pub rho_ji: Scalar,
 }
 
 /// D rho_i/Dt and D v_i/Dt as the terms add to them.
@@ -71,25 +59,25 @@ pub struct FluidRates {
 
 impl super::Group for Fluid {
     type Input<'a> = FluidInput<'a>;
-    type Lanes = FluidLanes;
     type Pair = FluidPair;
     type Results = FluidRates;
 
     #[inline(always)]
-    fn gather(inp: &FluidInput, needs: Needs, i: usize, js: &[u32]) -> FluidLanes {
+    fn gather(inp: &FluidInput, needs: Needs, i: usize, js: &[u32]) -> FluidPair {
         let far = 1.2 * inp.kernel.support();
-        let mut r_ij = [[far; LANES], [0.0; LANES]];
-        let (mut v_ij, mut p_j, mut vol_j) = ([[0.0; LANES]; 2], [0.0; LANES], [0.0; LANES]);
+        let (mut rx, mut ry) = ([far; LANES], [0.0; LANES]);
+        let (mut vx, mut vy) = ([0.0; LANES], [0.0; LANES]);
+        let (mut p_j, mut vol_j) = ([0.0; LANES], [0.0; LANES]);
         let rho_i = if needs.density { inp.rho[i].0 } else { 0.0 };
         let mut rho_j = [rho_i; LANES];
         let (x_i, v_i) = (inp.x[i].0, inp.v[i].0);
         for (k, &j) in js.iter().enumerate() {
             let j = j as usize;
             let r = x_i - inp.x[j].0;
-            (r_ij[0][k], r_ij[1][k]) = (r.x, r.y);
+            (rx[k], ry[k]) = (r.x, r.y);
             if needs.velocity {
                 let v = v_i - inp.v[j].0;
-                (v_ij[0][k], v_ij[1][k]) = (v.x, v.y);
+                (vx[k], vy[k]) = (v.x, v.y);
             }
             if needs.pressure {
                 p_j[k] = inp.p[j].0;
@@ -101,28 +89,20 @@ impl super::Group for Fluid {
                 rho_j[k] = inp.rho[j].0;
             }
         }
+        let r_ij = Vector::from_arrays(rx, ry);
         let (r2, r, f_ij) = super::kernel_lanes(&r_ij, inp.kernel);
         let p_i = if needs.pressure { inp.p[i].0 } else { 0.0 };
-        for rho_j in &mut rho_j {
-            *rho_j -= rho_i;
-        }
-        FluidLanes { p_i, r_ij, r2, r, f_ij, v_ij, p_j, vol_j, rho_j }
-    }
-
-    #[inline(always)]
-    fn pair(_: &FluidInput, l: &FluidLanes, k: usize) -> FluidPair {
-        let (r_ij, f_ij) = (DVec2::new(l.r_ij[0][k], l.r_ij[1][k]), l.f_ij[k]);
         FluidPair {
             r_ij,
-            r2: l.r2[k],
-            r: l.r[k],
+            r2,
+            r,
             f_ij,
-            grad_w: DVec2::new(f_ij * r_ij.x, f_ij * r_ij.y),
-            v_ij: DVec2::new(l.v_ij[0][k], l.v_ij[1][k]),
-            p_i: l.p_i,
-            p_j: l.p_j[k],
-            vol_j: l.vol_j[k],
-            rho_ji: l.rho_j[k],
+            grad_w: f_ij * r_ij,
+            v_ij: Vector::from_arrays(vx, vy),
+            p_i,
+            p_j: Scalar::from_array(p_j),
+            vol_j: Scalar::from_array(vol_j),
+            rho_ji: Scalar::from_array(rho_j) - rho_i,
         }
     }
 
@@ -186,7 +166,7 @@ impl PairTerm<Fluid> for Rates {
     type Sums = ();
     type Out = (&'static mut DensityRate, &'static mut Acceleration);
 
-    fn add(&self, _: &mut (), _: usize, _: &FluidPair) {}
+    fn add(&self, _: &mut (), _: &FluidPair) {}
 
     #[inline(always)]
     fn write(

@@ -3,22 +3,21 @@
 //! its inward normal is n_i = grad c_i / |grad c_i| with grad c_i = sum_j V_j grad_i W_ij.
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
-use super::{Needs, PairTerm, Scalar, Vector, add_to_lane, vector_total};
+use super::{Needs, PairTerm, Scalar, Vector};
 use crate::components::{Normal, PositionDivergence, SurfaceFlag};
-use crate::lanes::total;
 use glam::DVec2;
 
-/// Pair i, j's share of div r_i (Eq. 27): -V_j r_ij . grad_i W_ij = -V_j F_ij r_ij^2.
+/// The pairs' shares of div r_i (Eq. 27): -V_j r_ij . grad_i W_ij = -V_j F_ij r_ij^2.
 #[inline(always)]
-pub fn div_r_of(pair: &FluidPair) -> f64 {
+pub fn div_r_of(pair: &FluidPair) -> Scalar {
     -pair.vol_j * pair.f_ij * pair.r2
 }
 
-/// Adds pair i, j to lane `k` of div r_i (Eq. 27) and grad c_i = sum_j V_j grad_i W_ij (Eq. 28).
+/// Adds the pairs to div r_i (Eq. 27) and grad c_i = sum_j V_j grad_i W_ij (Eq. 28).
 #[inline(always)]
-pub fn add_pair(div_r: &mut Scalar, grad_c: &mut Vector, k: usize, pair: &FluidPair) {
-    div_r[k] += div_r_of(pair);
-    add_to_lane(grad_c, k, pair.vol_j * pair.grad_w);
+pub fn add_pair(div_r: &mut Scalar, grad_c: &mut Vector, pair: &FluidPair) {
+    *div_r += div_r_of(pair);
+    *grad_c += pair.vol_j * pair.grad_w;
 }
 
 /// Eqs. 27 and 28.
@@ -34,8 +33,8 @@ impl PairTerm<Fluid> for FreeSurface {
     type Out = (&'static mut PositionDivergence, (&'static mut SurfaceFlag, &'static mut Normal));
 
     #[inline(always)]
-    fn add(&self, (div_r, grad_c): &mut Self::Sums, k: usize, pair: &FluidPair) {
-        add_pair(div_r, grad_c, k, pair);
+    fn add(&self, (div_r, grad_c): &mut Self::Sums, pair: &FluidPair) {
+        add_pair(div_r, grad_c, pair);
     }
 
     #[inline(always)]
@@ -47,9 +46,9 @@ impl PairTerm<Fluid> for FreeSurface {
         (div, (flag, normal)): (&mut PositionDivergence, (&mut SurfaceFlag, &mut Normal)),
         _: &mut FluidRates,
     ) {
-        div.0 = total(div_r);
+        div.0 = div_r.total();
         flag.0 = div.0 <= self.threshold;
-        normal.0 = if flag.0 { vector_total(grad_c).normalize_or_zero() } else { DVec2::ZERO };
+        normal.0 = if flag.0 { grad_c.total().normalize_or_zero() } else { DVec2::ZERO };
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {

@@ -3,19 +3,16 @@
 //! particle's candidates, taken in lanes (see [`crate::lanes`]), sums them all.
 //!
 //! A term is one module named after its physics (with its equation numbers): per-lane partial
-//! sums, an `add` of one pair i, j into its lane, and a `write` per particle that stores its
-//! own components or hands a rate on to the terms after it through the group's results. The
-//! pass gathers [`LANES`] candidates with their kernel (r_ij^2, r_ij and F_ij, two lanes per
-//! vector instruction), then runs one loop over the lanes in which every term adds its pair. A
-//! tuple of terms is a term, so a pass is generic over the tuple and the compiler fuses the
-//! terms into one loop; an optional term is an [`Optional`] in the chain that builds the
+//! sums, an `add` of [`LANES`] pairs i, j at once into them (arithmetic on [`Scalar`] and
+//! [`Vector`], written as for one pair), and a `write` per particle that stores its own
+//! components or hands a rate on to the terms after it through the group's results. The pass
+//! gathers [`LANES`] candidates with their kernel (r_ij^2, r_ij and F_ij), then every term adds
+//! them. A tuple of terms is a term, so a pass is generic over the tuple and the compiler fuses
+//! the terms into one loop; an optional term is an [`Optional`] in the chain that builds the
 //! tuple, not a match arm.
 //!
 //! Groups: [`fluid`] (group 1) reads particle state only; [`surface`] (group 2) reads the
 //! free surface that group 1 found.
-
-// A lane loop indexes several arrays by lane: that is the form the compiler vectorises.
-#![allow(clippy::needless_range_loop)]
 
 pub mod continuity;
 pub mod curvature;
@@ -30,6 +27,8 @@ pub mod shifting;
 pub mod surface;
 pub mod tensile_control;
 
+pub use crate::lanes::{Scalar, Vector};
+
 use crate::lanes::LANES;
 use crate::neighbours::Neighbours;
 use bevy_ecs::prelude::*;
@@ -42,16 +41,13 @@ use rayon::prelude::*;
 pub trait Group: 'static {
     /// The particle data the group's terms read, as slices over all particles.
     type Input<'a>: Sync;
-    /// Up to [`LANES`] candidates j of a particle i, gathered once for all the terms.
-    type Lanes;
-    /// One pair i, j of the lanes, with the kernel and what the terms read of i.
+    /// Up to [`LANES`] candidates j of a particle i, a pair i, j per lane, with the kernel and
+    /// what the terms read of i: gathered once for all the terms.
     type Pair;
     /// What the terms of one particle hand on to the terms after them.
     type Results: Default;
     /// Gathers the candidates `js` of i, reading only what `needs` asks for.
-    fn gather(input: &Self::Input<'_>, needs: Needs, i: usize, js: &[u32]) -> Self::Lanes;
-    /// The pair in lane `k`.
-    fn pair(input: &Self::Input<'_>, lanes: &Self::Lanes, k: usize) -> Self::Pair;
+    fn gather(input: &Self::Input<'_>, needs: Needs, i: usize, js: &[u32]) -> Self::Pair;
     /// Whether particle i has pairs in this group; the terms of the others only write.
     fn active(input: &Self::Input<'_>, i: usize) -> bool;
 }
@@ -130,8 +126,8 @@ pub trait PairTerm<G: Group>: Send + Sync + 'static {
     fn start(&self, _input: &G::Input<'_>, _i: usize) -> Self::Sums {
         Self::Sums::default()
     }
-    /// Adds the pair i, j to lane `k` of `sums`: straight-line code, no branch or library call.
-    fn add(&self, sums: &mut Self::Sums, k: usize, pair: &G::Pair);
+    /// Adds the pairs i, j of the lanes to `sums`: straight-line code, no branch or library call.
+    fn add(&self, sums: &mut Self::Sums, pairs: &G::Pair);
     /// Stores what the sums give for particle i, or adds it to `results` for a later term.
     fn write(
         &self,
@@ -150,7 +146,7 @@ impl<G: Group> PairTerm<G> for () {
     const NEEDS: Needs = Needs::NONE;
     type Sums = ();
     type Out = ();
-    fn add(&self, _: &mut (), _: usize, _: &G::Pair) {}
+    fn add(&self, _: &mut (), _: &G::Pair) {}
     fn write(&self, _: &G::Input<'_>, _: usize, _: &(), _: (), _: &mut G::Results) {}
     fn names(&self, _: &mut Vec<&'static str>) {}
 }
@@ -168,9 +164,9 @@ impl<G: Group, A: PairTerm<G>, B: PairTerm<G>> PairTerm<G> for (A, B) {
     }
 
     #[inline(always)]
-    fn add(&self, sums: &mut Self::Sums, k: usize, pair: &G::Pair) {
-        self.0.add(&mut sums.0, k, pair);
-        self.1.add(&mut sums.1, k, pair);
+    fn add(&self, sums: &mut Self::Sums, pairs: &G::Pair) {
+        self.0.add(&mut sums.0, pairs);
+        self.1.add(&mut sums.1, pairs);
     }
 
     #[inline(always)]
@@ -205,10 +201,7 @@ fn run_pass<G: Group, T: PairTerm<G>>(
         let mut sums = terms.start(input, i);
         if G::active(input, i) {
             for js in neighbours.of(i).chunks(LANES) {
-                let lanes = G::gather(input, T::NEEDS, i, js);
-                for k in 0..LANES {
-                    terms.add(&mut sums, k, &G::pair(input, &lanes, k));
-                }
+                terms.add(&mut sums, &G::gather(input, T::NEEDS, i, js));
             }
         }
         terms.write(input, i, &sums, row, &mut G::Results::default());
@@ -248,56 +241,13 @@ impl<G: Group, P: PairTerm<G>, K: Then<G>> Then<G> for Optional<P, K> {
     }
 }
 
-/// r_ij^2, r_ij and F_ij = (1/r) dW/dr of the lanes `r_ij`, two lanes per SSE2 instruction:
-/// written as plain arithmetic, the compiler left the square root and the kernel scalar, and
-/// the whole pass was 15-30% slower (measured).
-#[cfg(target_arch = "x86_64")]
+/// r_ij^2, r_ij and F_ij = (1/r) dW/dr of the lanes `r_ij`: F = c max(1 - r/(3h), 0)^3, as
+/// [`crate::kernel::Wendland2D::dw_dr_over_r`].
 #[inline(always)]
-pub fn kernel_lanes([rx, ry]: &Vector, kernel: crate::kernel::Wendland2D) -> (Scalar, Scalar, Scalar) {
-    use std::arch::x86_64::*;
-    let (mut r2, mut r, mut f) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+pub fn kernel_lanes(r_ij: &Vector, kernel: crate::kernel::Wendland2D) -> (Scalar, Scalar, Scalar) {
+    let r2 = r_ij.dot(*r_ij);
+    let r = r2.sqrt();
     let (c, inv_support) = kernel.factor_constants();
-    for h in [0, 2] {
-        // SAFETY: SSE2 is part of x86_64; each access is two f64 at h and h + 1 < LANES.
-        unsafe {
-            let (x, y) = (_mm_loadu_pd(rx[h..].as_ptr()), _mm_loadu_pd(ry[h..].as_ptr()));
-            let q = _mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y));
-            let s = _mm_sqrt_pd(q);
-            // F = c max(1 - r/(3h), 0)^3, as Wendland2D::dw_dr_over_r.
-            let one_minus = _mm_sub_pd(_mm_set1_pd(1.0), _mm_mul_pd(s, _mm_set1_pd(inv_support)));
-            let t = _mm_max_pd(one_minus, _mm_setzero_pd());
-            let w = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_set1_pd(c), t), t), t);
-            _mm_storeu_pd(r2[h..].as_mut_ptr(), q);
-            _mm_storeu_pd(r[h..].as_mut_ptr(), s);
-            _mm_storeu_pd(f[h..].as_mut_ptr(), w);
-        }
-    }
-    (r2, r, f)
-}
-
-/// r_ij^2, r_ij and F_ij = (1/r) dW/dr of the lanes `r_ij`.
-#[cfg(not(target_arch = "x86_64"))]
-#[inline(always)]
-pub fn kernel_lanes([rx, ry]: &Vector, kernel: crate::kernel::Wendland2D) -> (Scalar, Scalar, Scalar) {
-    let r2: Scalar = std::array::from_fn(|k| rx[k] * rx[k] + ry[k] * ry[k]);
-    let r = r2.map(f64::sqrt);
-    (r2, r, r.map(|r| kernel.dw_dr_over_r(r)))
-}
-
-/// Sums of a scalar over the lanes, in a fixed order.
-pub type Scalar = [f64; LANES];
-/// Sums of a vector over the lanes, a component per array.
-pub type Vector = [[f64; LANES]; 2];
-
-/// The vector of per-lane sums, added in a fixed order.
-#[inline(always)]
-pub fn vector_total([x, y]: &Vector) -> glam::DVec2 {
-    glam::DVec2::new(crate::lanes::total(x), crate::lanes::total(y))
-}
-
-/// Adds `v` to lane `k` of `sums`.
-#[inline(always)]
-pub fn add_to_lane(sums: &mut Vector, k: usize, v: glam::DVec2) {
-    sums[0][k] += v.x;
-    sums[1][k] += v.y;
+    let t = (1.0 - r * inv_support).max(Scalar::ZERO);
+    (r2, r, c * t * t * t)
 }

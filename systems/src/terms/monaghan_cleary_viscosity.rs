@@ -6,7 +6,7 @@
 //! section 8); Morris's converges to mu |grad u|^2 only in the bulk.
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
-use super::{Needs, PairTerm, Vector, add_to_lane, vector_total};
+use super::{Needs, PairTerm, Vector};
 
 /// K = 2(d + 2) in d = 2 dimensions.
 pub const K: f64 = 8.0;
@@ -26,14 +26,14 @@ impl PairTerm<Fluid> for MonaghanClearyViscosity {
     type Out = ();
 
     #[inline(always)]
-    fn add(&self, sums: &mut Vector, k: usize, pair: &FluidPair) {
+    fn add(&self, sums: &mut Vector, pair: &FluidPair) {
         let pi_ij = pair.vol_j * pair.v_ij.dot(pair.r_ij) / (pair.r2 + self.eta2);
-        add_to_lane(sums, k, pi_ij * pair.grad_w);
+        *sums += pi_ij * pair.grad_w;
     }
 
     #[inline(always)]
     fn write(&self, inp: &FluidInput, i: usize, sums: &Vector, _: (), rates: &mut FluidRates) {
-        rates.acceleration += (self.k_mu / inp.rho[i].0) * vector_total(sums);
+        rates.acceleration += (self.k_mu / inp.rho[i].0) * sums.total();
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {

@@ -4,7 +4,7 @@
 //! 2 mu e:e (SPEC.md section 8).
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
-use super::{Needs, PairTerm, Vector, add_to_lane, vector_total};
+use super::{Needs, PairTerm, Vector};
 
 /// The viscous part of Eq. 15 for one dynamic viscosity.
 pub struct MorrisViscosity {
@@ -19,13 +19,13 @@ impl PairTerm<Fluid> for MorrisViscosity {
     type Out = ();
 
     #[inline(always)]
-    fn add(&self, sums: &mut Vector, k: usize, pair: &FluidPair) {
-        add_to_lane(sums, k, (pair.f_ij * pair.vol_j) * pair.v_ij);
+    fn add(&self, sums: &mut Vector, pair: &FluidPair) {
+        *sums += (pair.f_ij * pair.vol_j) * pair.v_ij;
     }
 
     #[inline(always)]
     fn write(&self, inp: &FluidInput, i: usize, sums: &Vector, _: (), rates: &mut FluidRates) {
-        rates.acceleration += (self.two_mu / inp.rho[i].0) * vector_total(sums);
+        rates.acceleration += (self.two_mu / inp.rho[i].0) * sums.total();
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {

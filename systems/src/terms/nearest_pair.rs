@@ -4,7 +4,6 @@
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar};
 use crate::components::NearestNeighbour;
-use crate::lanes::LANES;
 
 /// Stores [`NearestNeighbour`]: infinite with no neighbour within the support.
 pub struct NearestPair {
@@ -19,12 +18,12 @@ impl PairTerm<Fluid> for NearestPair {
     type Out = &'static mut NearestNeighbour;
 
     fn start(&self, _: &FluidInput, _: usize) -> Scalar {
-        [self.support2; LANES]
+        Scalar::splat(self.support2)
     }
 
     #[inline(always)]
-    fn add(&self, nearest2: &mut Scalar, k: usize, pair: &FluidPair) {
-        nearest2[k] = if pair.r2 < nearest2[k] { pair.r2 } else { nearest2[k] };
+    fn add(&self, nearest2: &mut Scalar, pair: &FluidPair) {
+        *nearest2 = pair.r2.min(*nearest2);
     }
 
     #[inline(always)]
@@ -36,7 +35,7 @@ impl PairTerm<Fluid> for NearestPair {
         out: &mut NearestNeighbour,
         _: &mut FluidRates,
     ) {
-        let nearest2 = nearest2.iter().copied().fold(self.support2, f64::min);
+        let nearest2 = nearest2.0.to_array().into_iter().fold(self.support2, f64::min);
         out.0 = if nearest2 < self.support2 { nearest2.sqrt() } else { f64::INFINITY };
     }
 

@@ -3,7 +3,7 @@
 //! momentum is conserved to round-off.
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
-use super::{Needs, PairTerm, Vector, add_to_lane, vector_total};
+use super::{Needs, PairTerm, Vector};
 
 /// The pressure part of Eq. 15 with one mass m for every particle.
 pub struct PressureGradient {
@@ -18,14 +18,14 @@ impl PairTerm<Fluid> for PressureGradient {
     type Out = ();
 
     #[inline(always)]
-    fn add(&self, sums: &mut Vector, k: usize, pair: &FluidPair) {
+    fn add(&self, sums: &mut Vector, pair: &FluidPair) {
         let f_p = pair.f_ij * (pair.p_i + pair.p_j);
-        add_to_lane(sums, k, -(f_p * pair.r_ij));
+        *sums -= f_p * pair.r_ij;
     }
 
     #[inline(always)]
     fn write(&self, _: &FluidInput, _: usize, sums: &Vector, _: (), rates: &mut FluidRates) {
-        rates.acceleration += self.mass * vector_total(sums);
+        rates.acceleration += self.mass * sums.total();
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {

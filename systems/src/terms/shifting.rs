@@ -8,10 +8,9 @@
 //! surface does not move outward and the droplet's area stays.
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
-use super::{Needs, PairTerm, Scalar, Vector, add_to_lane, vector_total};
+use super::{Needs, PairTerm, Scalar, Vector};
 use crate::components::{Position, ShiftDirection, Velocity, single_table};
 use crate::integrate::SimClock;
-use crate::lanes::total;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
@@ -43,11 +42,11 @@ impl PairTerm<Fluid> for Shifting {
     type Out = &'static mut ShiftDirection;
 
     #[inline(always)]
-    fn add(&self, (shift, div_r, grad_c): &mut Self::Sums, k: usize, pair: &FluidPair) {
-        let w = self.kernel.w(pair.r) * self.inv_w_dx;
+    fn add(&self, (shift, div_r, grad_c): &mut Self::Sums, pair: &FluidPair) {
+        let w = pair.r.map(|r| self.kernel.w(r)) * self.inv_w_dx;
         let w2 = w * w;
-        add_to_lane(shift, k, ((1.0 + TENSILE_R * w2 * w2) * pair.vol_j) * pair.grad_w);
-        super::free_surface::add_pair(div_r, grad_c, k, pair);
+        *shift += ((1.0 + TENSILE_R * w2 * w2) * pair.vol_j) * pair.grad_w;
+        super::free_surface::add_pair(div_r, grad_c, pair);
     }
 
     #[inline(always)]
@@ -59,12 +58,12 @@ impl PairTerm<Fluid> for Shifting {
         out: &mut ShiftDirection,
         _: &mut FluidRates,
     ) {
-        let (div_r, h) = (total(div_r), self.kernel.h());
-        let direction = -4.0 * h * h * vector_total(shift);
+        let (div_r, h) = (div_r.total(), self.kernel.h());
+        let direction = -4.0 * h * h * shift.total();
         out.0 = if div_r < ISOLATED_DIV_R {
             DVec2::ZERO
         } else {
-            let n = vector_total(grad_c).normalize_or_zero();
+            let n = grad_c.total().normalize_or_zero();
             let normal = direction.dot(n) * n;
             let taper =
                 ((div_r - self.surface_threshold) / (BULK_DIV_R - self.surface_threshold)).clamp(0.0, 1.0);

@@ -2,14 +2,13 @@
 //! on the neighbours, and have pairs only on surface particles (their neighbours j are taken
 //! only where j is on the surface too).
 
-use super::{Compiled, Needs, PairTerm, Then, names, run_pass};
+use super::{Compiled, Needs, PairTerm, Scalar, Then, Vector, names, run_pass};
 use crate::components::{Density, Normal, Position, SurfaceFlag, Volume, single_table};
 use crate::kernel::Wendland2D;
 use crate::lanes::LANES;
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
-use glam::DVec2;
 
 /// Group 2 of the pair terms.
 pub struct Surface;
@@ -24,28 +23,19 @@ pub struct SurfaceInput<'a> {
     pub kernel: Wendland2D,
 }
 
-/// Up to [`LANES`] candidates j of a surface particle i. A lane left over, like a neighbour
-/// off the surface, has `on_surface` 0.
-pub struct SurfaceLanes {
-    n_i: DVec2,
-    r_ij: [[f64; LANES]; 2],
-    on_surface: [f64; LANES],
-    n_j: [[f64; LANES]; 2],
-    vol_j: [f64; LANES],
-}
-
-/// One pair i, j of surface candidates.
+/// Up to [`LANES`] candidates j of a surface particle i, a pair i, j per lane. A lane left
+/// over, like a neighbour off the surface, has `on_surface` 0.
 pub struct SurfacePair {
     /// The inward normal of i (Eq. 28).
-    pub n_i: DVec2,
-    pub r_ij: DVec2,
-    pub r2: f64,
+    pub n_i: Vector,
+    pub r_ij: Vector,
+    pub r2: Scalar,
     /// F_ij = (1/r) dW/dr; zero beyond the support.
-    pub f_ij: f64,
+    pub f_ij: Scalar,
     /// 1 where j is on the free surface, else 0.
-    pub on_surface: f64,
-    pub n_j: DVec2,
-    pub vol_j: f64,
+    pub on_surface: Scalar,
+    pub n_j: Vector,
+    pub vol_j: Scalar,
 }
 
 /// The surface quantities of particle i as the terms find them.
@@ -57,43 +47,33 @@ pub struct SurfaceResults {
 
 impl super::Group for Surface {
     type Input<'a> = SurfaceInput<'a>;
-    type Lanes = SurfaceLanes;
     type Pair = SurfacePair;
     type Results = SurfaceResults;
 
     #[inline(always)]
-    fn gather(inp: &SurfaceInput, _: Needs, i: usize, js: &[u32]) -> SurfaceLanes {
-        let mut lanes = SurfaceLanes {
-            n_i: inp.normal[i].0,
-            r_ij: [[1.2 * inp.kernel.support(); LANES], [0.0; LANES]],
-            on_surface: [0.0; LANES],
-            n_j: [[0.0; LANES]; 2],
-            vol_j: [0.0; LANES],
-        };
+    fn gather(inp: &SurfaceInput, _: Needs, i: usize, js: &[u32]) -> SurfacePair {
+        let (mut rx, mut ry) = ([1.2 * inp.kernel.support(); LANES], [0.0; LANES]);
+        let (mut nx, mut ny) = ([0.0; LANES], [0.0; LANES]);
+        let (mut on_surface, mut vol_j) = ([0.0; LANES], [0.0; LANES]);
         let x_i = inp.x[i].0;
         for (k, &j) in js.iter().enumerate() {
             let j = j as usize;
-            let r_ij = x_i - inp.x[j].0;
-            (lanes.r_ij[0][k], lanes.r_ij[1][k]) = (r_ij.x, r_ij.y);
-            lanes.on_surface[k] = if inp.flag[j].0 { 1.0 } else { 0.0 };
-            (lanes.n_j[0][k], lanes.n_j[1][k]) = (inp.normal[j].0.x, inp.normal[j].0.y);
-            lanes.vol_j[k] = inp.vol[j].0;
+            let r = x_i - inp.x[j].0;
+            (rx[k], ry[k]) = (r.x, r.y);
+            on_surface[k] = if inp.flag[j].0 { 1.0 } else { 0.0 };
+            (nx[k], ny[k]) = (inp.normal[j].0.x, inp.normal[j].0.y);
+            vol_j[k] = inp.vol[j].0;
         }
-        lanes
-    }
-
-    #[inline(always)]
-    fn pair(inp: &SurfaceInput, l: &SurfaceLanes, k: usize) -> SurfacePair {
-        let r_ij = DVec2::new(l.r_ij[0][k], l.r_ij[1][k]);
-        let r2 = r_ij.x * r_ij.x + r_ij.y * r_ij.y;
+        let r_ij = Vector::from_arrays(rx, ry);
+        let (r2, _, f_ij) = super::kernel_lanes(&r_ij, inp.kernel);
         SurfacePair {
-            n_i: l.n_i,
+            n_i: Vector::splat(inp.normal[i].0),
             r_ij,
             r2,
-            f_ij: inp.kernel.dw_dr_over_r(r2.sqrt()),
-            on_surface: l.on_surface[k],
-            n_j: DVec2::new(l.n_j[0][k], l.n_j[1][k]),
-            vol_j: l.vol_j[k],
+            f_ij,
+            on_surface: Scalar::from_array(on_surface),
+            n_j: Vector::from_arrays(nx, ny),
+            vol_j: Scalar::from_array(vol_j),
         }
     }
 

@@ -6,8 +6,7 @@
 //! sum is kept, since the difference form loses the surface's missing neighbours.
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
-use super::{Needs, PairTerm, Scalar, Vector, add_to_lane, vector_total};
-use crate::lanes::total;
+use super::{Needs, PairTerm, Scalar, Vector};
 
 /// div r below which a particle is in the free-surface region: half-way from the surface
 /// threshold (1.5) to a full support (2).
@@ -26,16 +25,16 @@ impl PairTerm<Fluid> for TensileControl {
     type Out = ();
 
     #[inline(always)]
-    fn add(&self, (grad, div_r): &mut Self::Sums, k: usize, pair: &FluidPair) {
-        add_to_lane(grad, k, pair.grad_w);
-        div_r[k] += super::free_surface::div_r_of(pair);
+    fn add(&self, (grad, div_r): &mut Self::Sums, pair: &FluidPair) {
+        *grad += pair.grad_w;
+        *div_r += super::free_surface::div_r_of(pair);
     }
 
     #[inline(always)]
     fn write(&self, inp: &FluidInput, i: usize, (grad, div_r): &Self::Sums, _: (), rates: &mut FluidRates) {
         let p_i = inp.p[i].0;
-        if p_i < 0.0 && total(div_r) >= SURFACE_REGION_DIV_R {
-            rates.acceleration += 2.0 * self.mass * p_i * vector_total(grad);
+        if p_i < 0.0 && div_r.total() >= SURFACE_REGION_DIV_R {
+            rates.acceleration += 2.0 * self.mass * p_i * grad.total();
         }
     }
 
