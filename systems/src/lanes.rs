@@ -194,33 +194,21 @@ impl Mul<Vector> for f64 {
     }
 }
 
-impl AddAssign for Scalar {
-    #[inline(always)]
-    fn add_assign(&mut self, rhs: Scalar) {
-        *self = *self + rhs;
-    }
+/// `a op= b` as `a = a op b`.
+macro_rules! assign_op {
+    ($t:ty, $op:ident, $method:ident, $binary:ident) => {
+        impl $op for $t {
+            #[inline(always)]
+            fn $method(&mut self, rhs: $t) {
+                *self = (*self).$binary(rhs);
+            }
+        }
+    };
 }
-
-impl SubAssign for Scalar {
-    #[inline(always)]
-    fn sub_assign(&mut self, rhs: Scalar) {
-        *self = *self - rhs;
-    }
-}
-
-impl AddAssign for Vector {
-    #[inline(always)]
-    fn add_assign(&mut self, rhs: Vector) {
-        *self = *self + rhs;
-    }
-}
-
-impl SubAssign for Vector {
-    #[inline(always)]
-    fn sub_assign(&mut self, rhs: Vector) {
-        *self = *self - rhs;
-    }
-}
+assign_op!(Scalar, AddAssign, add_assign, add);
+assign_op!(Scalar, SubAssign, sub_assign, sub);
+assign_op!(Vector, AddAssign, add_assign, add);
+assign_op!(Vector, SubAssign, sub_assign, sub);
 
 /// cos x of each lane for 0 <= x <= 2 pi, within 1e-16 of the correctly rounded value, in
 /// vector arithmetic (the library cosine is a call per lane):
