@@ -42,3 +42,16 @@ pub const DEFAULT_SCENE_DAMPING_EXCESS: f64 = 0.34;
 /// (none: runs are bit-identical) and less than a change of the viscous or surface operator
 /// moves it (tens of points, SPEC.md section 9).
 pub const DAMPING_EXCESS_TOLERANCE: f64 = 0.05;
+
+/// Issue 13: the mode-2 damping of a liquid within 10% of the exact gamma(R_eq) at N = 4921
+/// where Oh >= 5e-3, and within 25% below, where the numerical damping weighs more against a
+/// weak viscous one.
+pub const LIQUID_DAMPING_ERROR: f64 = 0.1;
+pub const LIQUID_DAMPING_ERROR_LOW_OH: f64 = 0.25;
+pub const LIQUID_LOW_OHNESORGE: f64 = 5e-3;
+/// Issue 13: the mode-2 period of every small-amplitude liquid within 0.3% of the exact
+/// T(R_eq) at N = 4921, tighter than the paper's 0.5%.
+pub const LIQUID_PERIOD_ERROR: f64 = 0.003;
+/// Issue 13: with no viscosity all damping is numerical; at most 0.5% of the amplitude lost
+/// per period at N = 4921 (about 13% over the 20 periods the drop must run).
+pub const INVISCID_LOSS_PER_PERIOD: f64 = 0.005;

@@ -1,7 +1,10 @@
 //! `droplet report --quick`: its numbers meet the targets the report claims as met (static
 //! curvature and Laplace pressure, the mode-2 period against T(R_eq), the density deviation),
-//! it writes every figure it names, and its results do not depend on the number of jobs.
+//! its Liquids section states each liquid against issue 13's targets as the numbers say, it
+//! writes every figure it names, and its results do not depend on the number of jobs.
 
+use droplet::analysis::theory;
+use droplet::report::liquids::{Claimed, LIQUIDS, LiquidKind, Technique};
 use droplet::report::plan::{Plan, Role};
 use droplet::report::{self, Report};
 use droplet::targets;
@@ -71,6 +74,8 @@ fn quick_report_writes_every_figure_it_names() {
         "## Clumping",
         "## IIF calibration",
         "## Convergence",
+        "## Liquids",
+        "### Stability map",
     ] {
         assert!(md.contains(section), "missing {section}");
     }
@@ -84,7 +89,7 @@ fn quick_report_writes_every_figure_it_names() {
         }
         figures += 1;
     }
-    assert!(figures >= 8, "{figures} figures");
+    assert!(figures >= 10, "{figures} figures");
 }
 
 #[test]
@@ -107,4 +112,70 @@ fn quick_report_results_do_not_depend_on_the_jobs() {
         let same = results.statics.iter().chain([&results.paper_iif]).find(|r| r.name == run.result.name);
         assert_eq!(Some(&run.result), same, "{}", run.result.name);
     }
+}
+
+#[test]
+fn quick_report_states_the_liquids_against_the_issue_targets() {
+    let (out, report) = quick();
+    let l = &report.results.liquids;
+    let md = std::fs::read_to_string(out.path().join("report.md")).unwrap();
+    // Every liquid of the matrix ran, against the exact mode 2 the engine's summary states.
+    assert_eq!(l.matrix.len(), LIQUIDS.len() * Plan::new(true).liquids.divisions.len());
+    for r in &l.matrix {
+        let exact =
+            theory::viscous_mode(2, &r.result.scene.fluid, r.result.scene.geometry.equivalent_radius());
+        assert_eq!(r.exact_damping, exact.decay_rate(), "{}", r.case);
+        if let Some(o) = &r.result.oscillation {
+            assert_eq!(Some(r.exact_period), o.exact_req.period, "{}", r.case);
+        }
+    }
+    // Each claim is met exactly when its number is within the named target, and report.md
+    // prints it so; an unmet target is stated, not a failure.
+    for c in &l.claims {
+        let r = l.matrix.iter().find(|r| r.case == c.case && r.result.particles == c.particles).unwrap();
+        let expected = match c.about {
+            Claimed::Stable => Some(r.result.completed()),
+            Claimed::Period => Some(r.period_error().abs() <= targets::LIQUID_PERIOD_ERROR),
+            Claimed::Damping => {
+                let bound = if r.ohnesorge >= targets::LIQUID_LOW_OHNESORGE {
+                    targets::LIQUID_DAMPING_ERROR
+                } else {
+                    targets::LIQUID_DAMPING_ERROR_LOW_OH
+                };
+                Some(r.damping_error().abs() <= bound)
+            }
+            Claimed::Loss => {
+                assert_eq!(r.kind, LiquidKind::Inviscid);
+                Some(r.loss_per_period().abs() <= targets::INVISCID_LOSS_PER_PERIOD)
+            }
+            Claimed::PeriodShift => None,
+        };
+        assert_eq!(c.target.as_ref().map(|t| t.met), expected, "{}: {}", c.quantity, c.ours);
+        let line = md
+            .lines()
+            .find(|line| line.starts_with(&format!("| {} | {} |", c.quantity, c.particles)))
+            .unwrap_or_else(|| panic!("no line for {}", c.quantity));
+        let met = c.target.as_ref().map_or("| — |", |t| if t.met { "| yes |" } else { "| **no** |" });
+        assert!(line.contains(&c.ours) && line.ends_with(met), "{line}");
+    }
+    // What N = 331 establishes: the very viscous drop (Oh = 0.26) keeps the exact period, and
+    // the Monaghan-Cleary default damps glycerol-water closer to the exact theory than Morris.
+    let viscous = l.matrix.iter().find(|r| r.case == "water_100x_viscosity").unwrap();
+    assert!(viscous.result.completed(), "{:?}", viscous.result.ending);
+    assert!(
+        viscous.period_error().abs() <= targets::LIQUID_PERIOD_ERROR,
+        "{:+.3}%",
+        100.0 * viscous.period_error()
+    );
+    let glycerol = |t: Option<Technique>| {
+        l.ablation.iter().find(|r| r.case == "glycerol_water_60" && r.technique == t).unwrap().damping_error()
+    };
+    assert!(
+        glycerol(None).abs() < glycerol(Some(Technique::Morris)).abs(),
+        "default {:+.3}, Morris {:+.3}",
+        glycerol(None),
+        glycerol(Some(Technique::Morris))
+    );
+    // Every cell of the map has its outcome in the table.
+    assert_eq!(l.map.len(), l.map_ohnesorge.len() * l.map_theta.len());
 }

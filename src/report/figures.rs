@@ -2,11 +2,15 @@
 //! as the markdown lines that show it.
 
 use super::CaseRun;
+use super::liquids::{LiquidKind, LiquidRow, LiquidsResults, Technique, configuration};
 use super::plan::PAPER_WORST_DENSITY_TIME;
 use super::results::Results;
 use crate::analysis::rayleigh_period;
-use crate::charts::{LineChart, ParticleMaps, Particles, Series, SeriesStyle};
+use crate::charts::{
+    CategoryCell, CategoryMap, CategoryPanel, LineChart, ParticleMaps, Particles, Series, SeriesStyle,
+};
 use crate::run::Snapshot;
+use crate::sweep::charts::{OUTCOMES, milliseconds, outcome_category};
 use anyhow::Result;
 use std::path::Path;
 
@@ -20,6 +24,9 @@ pub(super) struct Figures {
     pub density: String,
     pub clumping: String,
     pub convergence: String,
+    /// The Liquids section's damping error against Oh, and its stability map.
+    pub liquids_damping: String,
+    pub liquids_map: String,
 }
 
 /// Writes a figure with `draw` and returns its markdown image line.
@@ -48,6 +55,8 @@ pub(super) fn draw(
         density: density(out, oscillating)?,
         clumping: clumping(out, results)?,
         convergence: convergence(out, results)?,
+        liquids_damping: liquids_damping(out, &results.liquids)?,
+        liquids_map: liquids_map(out, &results.liquids)?,
     })
 }
 
@@ -308,6 +317,115 @@ fn convergence(out: &Path, results: &Results) -> Result<String> {
             series: &series,
             log_x: true,
             log_y: true,
+        }
+        .write(stem)
+    })
+}
+
+/// Figure 10: the mode-2 damping error against the exact theory over Oh, a series per
+/// configuration: the defaults at each N (the matrix, and at the map's N its smallest θ),
+/// then each technique of the ablation.
+fn liquids_damping(out: &Path, liquids: &LiquidsResults) -> Result<String> {
+    let point = |r: &LiquidRow| {
+        (r.result.completed() && r.kind == LiquidKind::Linear && r.damping_error().is_finite())
+            .then(|| (r.ohnesorge, 100.0 * r.damping_error()))
+    };
+    let mut by_n: Vec<(usize, Vec<(f64, f64)>)> = Vec::new();
+    let mut add = |n: usize, p: (f64, f64)| match by_n.iter_mut().find(|s| s.0 == n) {
+        Some(s) => s.1.push(p),
+        None => by_n.push((n, vec![p])),
+    };
+    for r in &liquids.matrix {
+        if let Some(p) = point(r) {
+            add(r.result.particles, p);
+        }
+    }
+    let smallest = liquids.map_theta.iter().copied().fold(f64::INFINITY, f64::min);
+    for c in liquids.map.iter().filter(|c| c.theta == smallest && c.result.completed()) {
+        if let Some(e) = c.result.mode2().and_then(|m| m.damping_error_vs_exact_req) {
+            add(c.result.particles, (c.ohnesorge, 100.0 * e));
+        }
+    }
+    let sorted = |mut points: Vec<(f64, f64)>| {
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        points
+    };
+    let mut series: Vec<Series> = by_n
+        .into_iter()
+        .map(|(n, points)| Series {
+            label: format!("{}, N={n}", configuration(None)),
+            points: sorted(points),
+            style: SeriesStyle::LineAndMarkers,
+        })
+        .collect();
+    for t in Technique::ALL {
+        let points: Vec<(f64, f64)> =
+            liquids.ablation.iter().filter(|r| r.technique == Some(t)).filter_map(point).collect();
+        let n = liquids.ablation.iter().find(|r| r.technique == Some(t)).map_or(0, |r| r.result.particles);
+        series.push(Series {
+            label: format!("{}, N={n}", t.set()),
+            points: sorted(points),
+            style: SeriesStyle::LineAndMarkers,
+        });
+    }
+    figure(
+        out,
+        "fig10_liquids_damping",
+        "Figure 10: mode-2 damping error against the exact theory at R_eq, over Oh (completed runs)",
+        |stem| {
+            LineChart {
+                title: "Damping error against Oh",
+                x_label: "Oh at R_eq",
+                y_label: "gamma / exact gamma - 1 (%)",
+                series: &series,
+                log_x: true,
+                log_y: false,
+            }
+            .write(stem)
+        },
+    )
+}
+
+/// Figure 11: the stability map over Oh and θ, each cell its outcome.
+fn liquids_map(out: &Path, liquids: &LiquidsResults) -> Result<String> {
+    let longest = liquids.map.iter().map(|c| c.result.ending.time).fold(0.0, f64::max);
+    let cells = liquids
+        .map
+        .iter()
+        .filter_map(|c| {
+            let column = liquids.map_ohnesorge.iter().position(|&oh| oh == c.ohnesorge)?;
+            let row = liquids.map_theta.iter().position(|&t| t == c.theta)?;
+            let e = &c.result.ending;
+            let failed = !c.result.completed();
+            Some(CategoryCell {
+                column,
+                row,
+                category: outcome_category(&e.outcome),
+                // Earlier failures darker, as in the sweep's map.
+                intensity: if failed { 1.0 - 0.7 * e.time / longest.max(e.time) } else { 1.0 },
+                text: if failed { milliseconds(e.time) } else { String::new() },
+            })
+        })
+        .collect();
+    let panels = [CategoryPanel {
+        title: liquids.map.first().map_or_else(String::new, |c| {
+            format!("water, R = {} mm, N = {}", 1e3 * c.result.scene.geometry.radius, c.result.particles)
+        }),
+        cells,
+    }];
+    let x_ticks: Vec<String> = liquids.map_ohnesorge.iter().map(|oh| format!("{oh:.0e}")).collect();
+    let y_ticks: Vec<String> = liquids.map_theta.iter().map(|t| format!("{t} pi")).collect();
+    figure(out, "fig11_liquids_stability", "Figure 11: stability map over Oh and θ (defaults)", |stem| {
+        CategoryMap {
+            title: "Stability map: outcome over Oh and theta",
+            x_label: "Oh at R_eq",
+            y_label: "theta",
+            x_ticks: &x_ticks,
+            y_ticks: &y_ticks,
+            categories: &OUTCOMES,
+            note: &["text: failure time", "lighter: failed later"],
+            panels: &panels,
+            columns: 1,
         }
         .write(stem)
     })

@@ -4,6 +4,7 @@
 
 use super::Report;
 use super::figures::Figures;
+use super::liquids::{LiquidKind, LiquidRow, configuration};
 use super::plan::{
     CALIBRATION_NU_OVER_CH, CALIBRATION_SOUND_SPEED, IIF_PAPER_STRENGTH, IIF_REFERENCE_STRENGTH,
     IIF_SOUND_SPEED,
@@ -11,6 +12,7 @@ use super::plan::{
 use super::results::{CaseResult, Results, Target};
 use crate::analysis::viscous_damping_rate;
 use crate::run::{Ending, Outcome};
+use crate::sweep::charts::milliseconds;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
@@ -26,6 +28,7 @@ pub(super) fn render(report: &Report, figures: &Figures) -> String {
     calibration_section(&mut md, r);
     convergence_section(&mut md, r, figures);
     budget_section(&mut md, r);
+    liquids_section(&mut md, r, figures);
     md
 }
 
@@ -333,4 +336,131 @@ fn budget_section(md: &mut String, r: &Results) {
         pct(r_def)
     );
     let _ = writeln!(md, "| resolution | see the convergence table | | | | | | |\n");
+}
+
+/// "completed", or the failure class and time in ms: a stability map cell.
+fn cell(e: &Ending) -> String {
+    match &e.outcome {
+        Outcome::Failed { class, .. } => format!("{class} at {}", milliseconds(e.time)),
+        other => other.status().to_owned(),
+    }
+}
+
+/// Five significant digits, as the scenes' headers state the exact theory; a dash for none.
+fn significant(x: f64) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    let decimals = (4.0 - x.abs().log10().floor()).clamp(0.0, 12.0) as usize;
+    num(x, decimals)
+}
+
+/// Oh in three significant digits, 0 for an inviscid liquid.
+fn ohnesorge(oh: f64) -> String {
+    if oh == 0.0 { "0".into() } else { format!("{oh:.2e}") }
+}
+
+/// One row of the matrix table, or with its configuration of the ablation table.
+fn liquid_row(r: &LiquidRow, ablation: bool) -> String {
+    let c = &r.result;
+    let config = if !ablation {
+        String::new()
+    } else if let Some(t) = r.technique {
+        format!(" `{}` |", t.set())
+    } else {
+        format!(" {} |", configuration(None))
+    };
+    format!(
+        "| {} | {} | {} |{config} {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2}% |",
+        r.label,
+        ohnesorge(r.ohnesorge),
+        c.particles,
+        outcome(&c.ending),
+        significant(r.exact_period),
+        significant(r.period()),
+        pct(r.period_error()),
+        significant(r.exact_damping),
+        significant(r.damping()),
+        if r.kind == LiquidKind::Inviscid { "—".into() } else { pct(r.damping_error()) },
+        if r.kind == LiquidKind::Inviscid { pct(r.loss_per_period()) } else { "—".into() },
+        num(r.periods_to_5_percent(), 1),
+        num(c.scene.run.end_time.unwrap_or(f64::NAN), 4),
+        100.0 * c.max_density_deviation
+    )
+}
+
+const LIQUID_COLUMNS: &str = "outcome | exact T (s) | T (s) | T vs exact | exact γ (1/s) | γ (1/s) | γ vs exact | \
+     loss per period | periods to 5% | end (s) | max δρ/ρ0 |";
+
+fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
+    let l = &r.liquids;
+    let _ = writeln!(md, "## Liquids (issue 13)\n");
+    let _ = writeln!(
+        md,
+        "The physics-only scenes of `scenarios/liquids/` (geometry, fluid, model and run; CSF) with the \
+         engine's defaults (Monaghan-Cleary viscosity, surface-spacing delta), at each N. Each runs its \
+         scene's end time, and at least two exact periods so that a_2 gives a period{}. T and γ are the \
+         mode-2 period and decay rate of a_2(t), set against the exact linear viscous mode 2 (SPEC.md \
+         section 8) at R_eq = R + Δs/2 of that N; periods to 5% at the measured rate; the loss per period \
+         1 − exp(−γT). Oh = μ/√(ρσR_eq). The section ran {:.2e} particle-steps (N × steps).\n",
+        l.max_periods.map_or(String::new(), |p| format!(" (`--quick`: at most {p})")),
+        l.particle_steps
+    );
+    let _ = writeln!(md, "| case | Oh | N | {LIQUID_COLUMNS}");
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for m in &l.matrix {
+        let _ = writeln!(md, "{}", liquid_row(m, false));
+    }
+    let _ = writeln!(md, "\n### Against the targets of issue 13\n");
+    let _ = writeln!(
+        md,
+        "The issue states its damping, period and loss targets at N = 4921; they are checked here at the \
+         finest N this report ran.\n"
+    );
+    let _ = writeln!(md, "| quantity | N | ours | target | met |");
+    let _ = writeln!(md, "|---|---|---|---|---|");
+    for c in &l.claims {
+        let (text, met) = target(&c.target);
+        let _ = writeln!(md, "| {} | {} | {} | {text} | {met} |", c.quantity, c.particles, c.ours);
+    }
+    let _ = writeln!(md, "\n### Ablation: each technique switched on in turn\n");
+    let _ = writeln!(md, "Against the defaults (the matrix's run at the same N), one scene override each.\n");
+    let _ = writeln!(md, "| case | Oh | N | configuration | {LIQUID_COLUMNS}");
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for a in &l.ablation {
+        let _ = writeln!(md, "{}", liquid_row(a, true));
+    }
+    md.push('\n');
+    md.push_str(&figures.liquids_damping);
+    let _ = writeln!(md, "### Stability map\n");
+    let base = l.map.first().map_or_else(String::new, |c| {
+        format!("R = {} mm, N = {}, ", 1e3 * c.result.scene.geometry.radius, c.result.particles)
+    });
+    let _ = writeln!(
+        md,
+        "The paper's water drop ({base}defaults) with its viscosity set for each Oh at R_eq, released from \
+         θ; each cell runs 20 exact periods or until a_2 would fall to 5%, 5 periods from θ = 0.75π.\n"
+    );
+    let mut header = String::from("| θ \\ Oh |");
+    let mut rule = String::from("|---|");
+    for oh in &l.map_ohnesorge {
+        let _ = write!(header, " {oh:.0e} |");
+        rule.push_str("---|");
+    }
+    let _ = writeln!(md, "{header}\n{rule}");
+    for theta in l.map_theta.iter().rev() {
+        let cells: Vec<String> = l
+            .map_ohnesorge
+            .iter()
+            .map(|oh| {
+                l.map
+                    .iter()
+                    .find(|c| c.ohnesorge == *oh && c.theta == *theta)
+                    .map_or_else(|| "—".into(), |c| cell(&c.result.ending))
+            })
+            .collect();
+        let _ = writeln!(md, "| {theta}π | {} |", cells.join(" | "));
+    }
+    md.push('\n');
+    md.push_str(&figures.liquids_map);
 }

@@ -1,11 +1,14 @@
-//! `droplet report`: runs the paper's cases for both models and writes `report.md`, with
-//! figures beside it (PNG and SVG), setting every number next to the paper's and theory's.
+//! `droplet report`: runs the paper's cases for both models and the liquids of issue 13, and
+//! writes `report.md`, with figures beside it (PNG and SVG), setting every number next to the
+//! paper's and theory's.
 //!
-//! Computing comes before rendering: [`plan`] says what runs, the cases run through the one
-//! job runner ([`crate::jobs`]), [`results`] turns their records into typed numbers and
-//! claims, and only then [`figures`] and [`markdown`] write them out.
+//! Computing comes before rendering: [`plan`] says what runs ([`liquids`] the Liquids
+//! section's cases), the cases run through the one job runner ([`crate::jobs`]), [`results`]
+//! and [`liquids`] turn their records into typed numbers and claims, and only then
+//! [`figures`] and [`markdown`] write them out.
 
 mod figures;
+pub mod liquids;
 mod markdown;
 pub mod plan;
 pub mod results;
@@ -16,6 +19,7 @@ use crate::jobs::Runner;
 use crate::output::{note, write_atomic};
 use crate::run::{self, RunRecord};
 use anyhow::{Context, Result, ensure};
+use liquids::LiquidsResults;
 use plan::{Case, Plan, Role};
 use std::fs;
 use std::path::Path;
@@ -110,15 +114,18 @@ pub fn report(quick: bool, jobs: usize, out: &Path) -> Result<Report> {
             .expect("at least one calibration")
             .strength
     };
-    note(format_args!("IIF at the calibrated strengths"));
-    let (_, iif) = run_cases(&plan.iif_cases(strength_for)?, jobs, &cases_dir)?;
+    // The liquids fill the cores while the long IIF oscillation runs.
+    note(format_args!("IIF at the calibrated strengths, and the liquids"));
+    let mut cases = plan.iif_cases(strength_for)?;
+    cases.extend(plan.liquids.cases()?);
+    let (_, second) = run_cases(&cases, jobs, &cases_dir)?;
 
     fn take(runs: &[CaseRun], role: Role) -> Vec<&CaseRun> {
         runs.iter().filter(|r| r.result.role == role).collect()
     }
     // By spacing, CSF then IIF, as the tables list them.
     let interleave = |role: Role| -> Vec<&CaseRun> {
-        let (csf, iif) = (take(&first, role.clone()), take(&iif, role));
+        let (csf, iif) = (take(&first, role.clone()), take(&second, role));
         csf.into_iter().zip(iif).flat_map(|(a, b)| [a, b]).collect()
     };
     let statics = interleave(Role::Static);
@@ -133,6 +140,7 @@ pub fn report(quick: bool, jobs: usize, out: &Path) -> Result<Report> {
     let results_of =
         |runs: &[&CaseRun]| -> Vec<CaseResult> { runs.iter().map(|r| r.result.clone()).collect() };
     let claims = Claims::new(&results_of(&statics), &results_of(&oscillating));
+    let liquids = LiquidsResults::new(&plan.liquids, &second.iter().map(|r| &r.result).collect::<Vec<_>>());
     let results = Results {
         calibrations,
         failed_calibrations,
@@ -142,6 +150,7 @@ pub fn report(quick: bool, jobs: usize, out: &Path) -> Result<Report> {
         literal: literal.result.clone(),
         budget,
         claims,
+        liquids,
     };
 
     note(format_args!("figures"));

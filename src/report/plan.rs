@@ -1,8 +1,10 @@
 //! What the report runs: the paper's cases for both models as the shipped scenes with
 //! overrides (so the report and the scenes cannot drift apart), the IIF calibration runs,
-//! and the one-factor-at-a-time error budget of the period. `--quick` runs the same
-//! sections on the coarsest cases and shorter times.
+//! the one-factor-at-a-time error budget of the period; the Liquids section's cases are
+//! [`LiquidsPlan`]'s. `--quick` runs the same sections on the coarsest cases and shorter
+//! times.
 
+use super::liquids::{LiquidsPlan, Technique};
 use crate::analysis::rayleigh_period;
 use crate::scene::Scene;
 use anyhow::{Context, Result};
@@ -49,6 +51,7 @@ pub struct Plan {
     pub calibration_end: f64,
     /// Run the one-factor-at-a-time error budget of the period.
     pub budget: bool,
+    pub liquids: LiquidsPlan,
 }
 
 /// What a case is for.
@@ -67,6 +70,16 @@ pub enum Role {
         factor: &'static str,
         value: &'static str,
     },
+    /// A liquid of the Liquids section: the defaults (no technique) or one technique on.
+    Liquid {
+        case: &'static str,
+        technique: Option<Technique>,
+    },
+    /// A cell of the Liquids section's stability map: Oh at R_eq, theta in pi.
+    StabilityCell {
+        ohnesorge: f64,
+        theta: f64,
+    },
 }
 
 /// A case to run: its directory under `cases/`, what it is for, and its scene.
@@ -77,7 +90,7 @@ pub struct Case {
 }
 
 impl Case {
-    fn new(name: String, role: Role, base: &str, overrides: &[String]) -> Result<Self> {
+    pub(super) fn new(name: String, role: Role, base: &str, overrides: &[String]) -> Result<Self> {
         let scene = Scene::parse(base, overrides).with_context(|| format!("case {name}"))?;
         Ok(Self { name, role, scene })
     }
@@ -101,6 +114,7 @@ impl Plan {
                 oscillating_end: 0.037,
                 calibration_end: 0.03,
                 budget: false,
+                liquids: LiquidsPlan::new(quick),
             }
         } else {
             Self {
@@ -112,6 +126,7 @@ impl Plan {
                 oscillating_end: 0.095,
                 calibration_end: 0.08,
                 budget: true,
+                liquids: LiquidsPlan::new(quick),
             }
         }
     }

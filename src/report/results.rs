@@ -2,6 +2,7 @@
 //! IIF calibration, and the claims against the paper and the [`targets`](crate::targets),
 //! so that tests can assert what report.md states.
 
+use super::liquids::LiquidsResults;
 use super::plan::{Case, IIF_REFERENCE_STRENGTH, Role};
 use crate::analysis::SettledSurface;
 use crate::run::{Ending, ModeTwo, Oscillation, Outcome, RunRecord, TroughPeriod};
@@ -18,7 +19,8 @@ pub struct CaseResult {
     pub scene: Scene,
     pub particles: usize,
     pub ending: Ending,
-    /// max |rho/rho0 - 1| over the first period.
+    /// max |rho/rho0 - 1| over the run, and over the first period.
+    pub max_density_deviation: f64,
     pub max_density_deviation_first_period: f64,
     pub oscillation: Option<Oscillation>,
     pub trough: Option<TroughPeriod>,
@@ -41,6 +43,7 @@ impl CaseResult {
             scene: s.scene.clone(),
             particles: s.particles,
             ending: s.ending.clone(),
+            max_density_deviation: s.max_density_deviation,
             max_density_deviation_first_period: s.max_density_deviation_first_period,
             oscillation: s.oscillation.clone(),
             trough: s.mode2_trough_period.clone(),
@@ -129,6 +132,7 @@ pub struct Results {
     pub literal: CaseResult,
     pub budget: Vec<CaseResult>,
     pub claims: Claims,
+    pub liquids: LiquidsResults,
 }
 
 /// The worst numbers over the resolutions run, CSF unless named: what the report's table
@@ -309,7 +313,12 @@ pub struct Target {
 }
 
 impl Target {
-    fn at_most(bound: f64, value: f64) -> Self {
+    /// A target met or not as `met` says, described by `text`.
+    pub(super) fn stated(text: &str, met: bool) -> Self {
+        Self { text: text.to_owned(), met }
+    }
+
+    pub(super) fn at_most(bound: f64, value: f64) -> Self {
         Self { text: format!("≤ {}%", percent(bound)), met: value.abs() <= bound }
     }
 
@@ -317,7 +326,7 @@ impl Target {
         Self { text: format!("≤ {}% at finest", percent(bound)), met: value.abs() <= bound }
     }
 
-    fn within(bound: f64, value: f64) -> Self {
+    pub(super) fn within(bound: f64, value: f64) -> Self {
         Self { text: format!("within {}%", percent(bound)), met: value.abs() <= bound }
     }
 

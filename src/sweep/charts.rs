@@ -7,15 +7,16 @@ use crate::charts::{
     CategoryCell, CategoryMap, CategoryPanel, FigureGrid, LabelledSeries, LineChart, ParetoChart, Series,
     SeriesStyle,
 };
-use crate::run::FailureClass;
+use crate::run::{FailureClass, Outcome};
 use crate::tables::Table;
 use anyhow::Result;
 use csv::StringRecord;
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 
-/// Outcomes as the stability map colours them, in legend order ([`category`] indexes it).
-const OUTCOMES: [(&str, (u8, u8, u8)); 5] = [
+/// Outcomes as the stability maps (the sweep's and the report's) colour them, in legend order
+/// ([`category`] and [`outcome_category`] index it).
+pub(crate) const OUTCOMES: [(&str, (u8, u8, u8)); 5] = [
     ("completed", (44, 160, 44)),
     ("diverged", (214, 39, 40)),
     ("clumped", (255, 127, 14)),
@@ -314,18 +315,34 @@ fn outcome_text(rows: &Rows, point: &Point) -> String {
 }
 
 /// A time in ms with two significant digits below 1 ms.
-fn milliseconds(t: f64) -> String {
+pub(crate) fn milliseconds(t: f64) -> String {
     let ms = 1e3 * t;
     if ms < 1.0 { format!("{ms:.2} ms") } else { format!("{ms:.1} ms") }
 }
 
 /// The map category of a row: its index in [`OUTCOMES`].
 fn category(run: &RunColumns) -> usize {
-    match (run.status, run.class) {
-        (PointStatus::Completed, _) => 0,
-        (PointStatus::Failed, Some(FailureClass::Diverged) | None) => 1,
-        (PointStatus::Failed, Some(FailureClass::Clumped)) => 2,
-        (PointStatus::Failed, Some(FailureClass::Escaped)) => 3,
-        (PointStatus::Invalid | PointStatus::Interrupted, _) => 4,
+    match run.status {
+        PointStatus::Completed => 0,
+        PointStatus::Failed => failure_category(run.class),
+        PointStatus::Invalid | PointStatus::Interrupted => 4,
+    }
+}
+
+/// The map category of a run's outcome: its index in [`OUTCOMES`].
+pub(crate) fn outcome_category(outcome: &Outcome) -> usize {
+    match outcome {
+        Outcome::Completed => 0,
+        Outcome::Failed { class, .. } => failure_category(Some(*class)),
+        Outcome::Interrupted => 4,
+    }
+}
+
+/// A failure's index in [`OUTCOMES`]; one of unknown class counts as diverged.
+fn failure_category(class: Option<FailureClass>) -> usize {
+    match class {
+        Some(FailureClass::Diverged) | None => 1,
+        Some(FailureClass::Clumped) => 2,
+        Some(FailureClass::Escaped) => 3,
     }
 }

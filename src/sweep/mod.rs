@@ -14,7 +14,7 @@
 //! writes its row to `points/<id>/row.csv` (no file shared between tasks), and [`collect`],
 //! or any later run of the sweep, appends those rows to sweep.csv before it runs anything.
 
-mod charts;
+pub(crate) mod charts;
 mod file;
 mod results;
 pub mod slurm;
