@@ -53,6 +53,11 @@ pub struct CaseRun {
 /// runs come back in the cases' order.
 pub fn run_cases(cases: &[Case], jobs: usize, cases_dir: &Path) -> Result<(Runner, Vec<CaseRun>)> {
     let runner = Runner::new(jobs, cases.len());
+    let planned: f64 = cases.iter().map(cost).sum();
+    note(format_args!(
+        "  {} cases, {planned:.2e} particle-steps at their stability limits at rest",
+        cases.len()
+    ));
     let mut order: Vec<usize> = (0..cases.len()).collect();
     order.sort_by(|&a, &b| cost(&cases[b]).total_cmp(&cost(&cases[a])));
     let runs: Vec<(usize, CaseRun)> = runner.map(&order, |&k| {
