@@ -37,7 +37,8 @@ pub struct Report {
 
 /// Jobs the report runs at once by default: one per core. The cases start longest first
 /// (see [`run_cases`]), and most of them are too small to gain from a second thread: on 2
-/// idle cores the whole report took 405 s with 2 jobs; `--quick` 14.5-15.0 s with 1 job or 2.
+/// idle cores the report before its Liquids section took 405 s with 2 jobs; `--quick`
+/// 14.5-15.0 s with 1 job or 2.
 pub fn default_jobs() -> usize {
     crate::jobs::cores()
 }
