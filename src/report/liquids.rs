@@ -137,7 +137,7 @@ impl LiquidsPlan {
         if quick {
             Self {
                 divisions: vec![10],
-                max_periods: Some(3.0),
+                max_periods: Some(MEASURED_PERIODS),
                 ablation_cases: vec!["glycerol_water_60"],
                 ablation_divisions: 10,
                 map_ohnesorge: vec![3e-3, 0.1],
