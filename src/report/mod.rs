@@ -1,11 +1,14 @@
-//! `droplet report`: runs the paper's cases for both models and writes `report.md`, with
-//! figures beside it (PNG and SVG), setting every number next to the paper's and theory's.
+//! `droplet report`: runs the paper's cases for both models and the liquids of issue 13, and
+//! writes `report.md`, with figures beside it (PNG and SVG), setting every number next to the
+//! paper's and theory's.
 //!
-//! Computing comes before rendering: [`plan`] says what runs, the cases run through the one
-//! job runner ([`crate::jobs`]), [`results`] turns their records into typed numbers and
-//! claims, and only then [`figures`] and [`markdown`] write them out.
+//! Computing comes before rendering: [`plan`] says what runs ([`liquids`] the Liquids
+//! section's cases), the cases run through the one job runner ([`crate::jobs`]), [`results`]
+//! and [`liquids`] turn their records into typed numbers and claims, and only then
+//! [`figures`] and [`markdown`] write them out.
 
 mod figures;
+pub mod liquids;
 mod markdown;
 pub mod plan;
 pub mod results;
@@ -16,6 +19,7 @@ use crate::jobs::Runner;
 use crate::output::{note, write_atomic};
 use crate::run::{self, RunRecord};
 use anyhow::{Context, Result, ensure};
+use liquids::LiquidsResults;
 use plan::{Case, Plan, Role};
 use std::fs;
 use std::path::Path;
@@ -33,7 +37,8 @@ pub struct Report {
 
 /// Jobs the report runs at once by default: one per core. The cases start longest first
 /// (see [`run_cases`]), and most of them are too small to gain from a second thread: on 2
-/// idle cores the whole report took 405 s with 2 jobs; `--quick` 14.5-15.0 s with 1 job or 2.
+/// idle cores the report before its Liquids section took 405 s with 2 jobs; `--quick`
+/// 14.5-15.0 s with 1 job or 2.
 pub fn default_jobs() -> usize {
     crate::jobs::cores()
 }
@@ -49,6 +54,11 @@ pub struct CaseRun {
 /// runs come back in the cases' order.
 pub fn run_cases(cases: &[Case], jobs: usize, cases_dir: &Path) -> Result<(Runner, Vec<CaseRun>)> {
     let runner = Runner::new(jobs, cases.len());
+    let planned: f64 = cases.iter().map(cost).sum();
+    note(format_args!(
+        "  {} cases, {planned:.2e} particle-steps at their stability limits at rest",
+        cases.len()
+    ));
     let mut order: Vec<usize> = (0..cases.len()).collect();
     order.sort_by(|&a, &b| cost(&cases[b]).total_cmp(&cost(&cases[a])));
     let runs: Vec<(usize, CaseRun)> = runner.map(&order, |&k| {
@@ -110,15 +120,18 @@ pub fn report(quick: bool, jobs: usize, out: &Path) -> Result<Report> {
             .expect("at least one calibration")
             .strength
     };
-    note(format_args!("IIF at the calibrated strengths"));
-    let (_, iif) = run_cases(&plan.iif_cases(strength_for)?, jobs, &cases_dir)?;
+    // The liquids fill the cores while the long IIF oscillation runs.
+    note(format_args!("IIF at the calibrated strengths, and the liquids"));
+    let mut cases = plan.iif_cases(strength_for)?;
+    cases.extend(plan.liquids.cases()?);
+    let (_, second) = run_cases(&cases, jobs, &cases_dir)?;
 
     fn take(runs: &[CaseRun], role: Role) -> Vec<&CaseRun> {
         runs.iter().filter(|r| r.result.role == role).collect()
     }
     // By spacing, CSF then IIF, as the tables list them.
     let interleave = |role: Role| -> Vec<&CaseRun> {
-        let (csf, iif) = (take(&first, role.clone()), take(&iif, role));
+        let (csf, iif) = (take(&first, role.clone()), take(&second, role));
         csf.into_iter().zip(iif).flat_map(|(a, b)| [a, b]).collect()
     };
     let statics = interleave(Role::Static);
@@ -133,6 +146,7 @@ pub fn report(quick: bool, jobs: usize, out: &Path) -> Result<Report> {
     let results_of =
         |runs: &[&CaseRun]| -> Vec<CaseResult> { runs.iter().map(|r| r.result.clone()).collect() };
     let claims = Claims::new(&results_of(&statics), &results_of(&oscillating));
+    let liquids = LiquidsResults::new(&plan.liquids, &second.iter().map(|r| &r.result).collect::<Vec<_>>());
     let results = Results {
         calibrations,
         failed_calibrations,
@@ -142,6 +156,7 @@ pub fn report(quick: bool, jobs: usize, out: &Path) -> Result<Report> {
         literal: literal.result.clone(),
         budget,
         claims,
+        liquids,
     };
 
     note(format_args!("figures"));
