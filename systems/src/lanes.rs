@@ -11,12 +11,6 @@ use wide::{f64x4, u64x4};
 /// Lanes per group of candidates: measured faster than 2 and 8.
 pub const LANES: usize = 4;
 
-/// The sum of the lanes, in a fixed order.
-#[inline(always)]
-pub fn total(a: &[f64; LANES]) -> f64 {
-    (a[0] + a[1]) + (a[2] + a[3])
-}
-
 /// A value per lane: arithmetic on it is two SSE2 instructions (or one AVX), whatever the
 /// compiler's vectoriser would make of the same lines on arrays.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -73,7 +67,8 @@ impl Scalar {
     /// The sum of the lanes, in a fixed order.
     #[inline(always)]
     pub fn total(self) -> f64 {
-        total(self.0.as_array())
+        let a = self.0.as_array();
+        (a[0] + a[1]) + (a[2] + a[3])
     }
 }
 
@@ -285,6 +280,6 @@ mod tests {
 
     #[test]
     fn lanes_add_in_a_fixed_order() {
-        assert_eq!(total(&[1.0, 1e-16, -1.0, 1e-16]), (1.0 + 1e-16) + (-1.0 + 1e-16));
+        assert_eq!(Scalar::from_array([1.0, 1e-16, -1.0, 1e-16]).total(), (1.0 + 1e-16) + (-1.0 + 1e-16));
     }
 }
