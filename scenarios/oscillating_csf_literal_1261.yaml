@@ -18,6 +18,7 @@ fluid:
   sound_speed: 5.0          # m/s
 numerics:
   viscous_operator: morris  # the paper's Eq. 15 (the engine's default is monaghan_cleary)
+  integrator: leapfrog      # the paper's Eqs. 16-20 (the engine's default is verlet)
   h_over_dx: 1.0
 surface_tension:
   model: csf

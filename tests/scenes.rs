@@ -38,7 +38,11 @@ fn every_scenario_runs_a_few_steps() {
             serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap()).unwrap();
         let terms: Vec<&str> =
             json["terms"].as_array().unwrap().iter().map(|t| t.as_str().unwrap()).collect();
-        assert_eq!(terms[..2], ["continuity", "pressure_gradient"], "{}", path.display());
+        // Continuity is the leapfrog's density; Verlet sums it from the positions instead.
+        let leapfrog = scene.numerics.integrator == droplet_systems::params::Integrator::Leapfrog;
+        let first =
+            if leapfrog { &["continuity", "pressure_gradient"][..] } else { &["pressure_gradient"][..] };
+        assert_eq!(terms[..first.len()], *first, "{}", path.display());
         let model = &scene.surface_tension;
         let csf = matches!(model, droplet_systems::params::SurfaceTension::Csf(_));
         assert_eq!(terms.contains(&"curvature"), csf, "{}: {terms:?}", path.display());

@@ -9,7 +9,7 @@ use glam::DVec2;
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct Position(pub DVec2);
 
-/// Velocity v (m/s) at step n.
+/// Velocity v (m/s): at step n for the leapfrog, at the half step after it for Verlet.
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct Velocity(pub DVec2);
 
@@ -35,7 +35,14 @@ pub struct PreviousVelocity(pub DVec2);
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct PreviousDensity(pub f64);
 
-/// D rho / Dt (kg/m^3/s), Eq. 14.
+/// c_i of the summed density rho_i = c_i + m sum_j W_ij (kg/m^3): the initial density less
+/// the initial sum, so that the sum is Eq. 14 integrated exactly along the particle paths
+/// (see [`crate::density`]); changed only by rates outside Eq. 14 (density diffusion).
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct DensityOffset(pub f64);
+
+/// D rho / Dt (kg/m^3/s): for the leapfrog Eq. 14 and any density diffusion; for Verlet,
+/// whose density is summed, the diffusion's part alone.
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct DensityRate(pub f64);
 
@@ -79,6 +86,7 @@ pub struct ParticleBundle {
     pub pressure_term: PressureTerm,
     pub previous_velocity: PreviousVelocity,
     pub previous_density: PreviousDensity,
+    pub density_offset: DensityOffset,
     pub density_rate: DensityRate,
     pub acceleration: Acceleration,
     pub divergence: PositionDivergence,

@@ -1,11 +1,13 @@
-//! Time step (Eqs. 21-24 with the capillary and viscous limits) and the leapfrog-style Verlet
-//! update (Eqs. 16-18) with a forward Euler step every M steps (Eqs. 19, 20).
+//! Time step (Eqs. 21-24 with the capillary and viscous limits) and the two updates: the
+//! paper's leapfrog-style Verlet (Eqs. 16-18) with a forward Euler step every M steps
+//! (Eqs. 19, 20), and kick-drift-kick velocity Verlet on the summed density.
 
 use crate::components::single_table;
 use crate::components::{
-    Acceleration, Density, DensityRate, Position, PreviousDensity, PreviousVelocity, Velocity, Volume,
+    Acceleration, Density, DensityOffset, DensityRate, Position, PreviousDensity, PreviousVelocity, Velocity,
+    Volume,
 };
-use crate::params::Discretisation;
+use crate::params::{Discretisation, Integrator};
 use bevy_ecs::prelude::*;
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -52,8 +54,11 @@ pub fn time_step(disc: &Discretisation, max_acceleration: f64) -> f64 {
     }
     if fluid.viscosity > 0.0 {
         let nu = fluid.kinematic_viscosity() * disc.numerics.viscous_operator.stiffness();
-        let m = f64::from(disc.numerics.euler_interval);
-        dt = dt.min(VISCOUS_COEFFICIENT * h * h / nu).min(LEAPFROG_VISCOUS_COEFFICIENT * h * h / (nu * m));
+        dt = dt.min(VISCOUS_COEFFICIENT * h * h / nu);
+        if disc.numerics.integrator == Integrator::Leapfrog {
+            let m = f64::from(disc.numerics.euler_interval);
+            dt = dt.min(LEAPFROG_VISCOUS_COEFFICIENT * h * h / (nu * m));
+        }
     }
     dt
 }
@@ -108,6 +113,46 @@ pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock
             v_prev.0 = v_n;
             rho_prev.0 = rho_n;
             volume.0 = m / rho.0;
+        });
+    clock.dt = dt;
+    clock.time += dt;
+    clock.step += 1;
+}
+
+type VerletQuery<'w, 's> = Query<
+    'w,
+    's,
+    (
+        &'static mut Position,
+        &'static mut Velocity,
+        &'static mut DensityOffset,
+        &'static Acceleration,
+        &'static DensityRate,
+    ),
+>;
+
+/// Stage `Integrate` with [`Integrator::Verlet`]: Velocity holds v at the half step, so the
+/// kick and drift of velocity Verlet merge into v^(n+1/2) = v^(n-1/2) + (dt_(n-1) + dt_n)/2 a^n
+/// (from rest: v^(1/2) = dt_0/2 a^0) and x^(n+1) = x^n + dt_n v^(n+1/2). The density follows
+/// from the new positions ([`crate::density`]); a rate outside Eq. 14 (density diffusion)
+/// moves its offset.
+pub fn verlet(mut query: VerletQuery, disc: Res<Discretisation>, mut clock: ResMut<SimClock>) {
+    let Some((mut x, mut v, mut offset, a, drho)) = single_table(query.contiguous_iter_mut().expect("dense"))
+    else {
+        return;
+    };
+    let max_acceleration = a.par_iter().map(|a| a.0.length()).reduce(|| 0.0, f64::max);
+    let dt = time_step(&disc, max_acceleration);
+    let kick = 0.5 * (clock.dt + dt);
+    x.par_iter_mut()
+        .zip(v.par_iter_mut())
+        .zip(offset.par_iter_mut())
+        .zip(a.par_iter())
+        .zip(drho.par_iter())
+        .for_each(|((((x, v), offset), a), drho)| {
+            v.0 += kick * a.0;
+            x.0 += dt * v.0;
+            offset.0 += dt * drho.0;
         });
     clock.dt = dt;
     clock.time += dt;

@@ -7,6 +7,7 @@
 
 pub mod components;
 pub mod csf;
+pub mod density;
 pub mod diagnostics;
 pub mod iif;
 pub mod integrate;
@@ -27,7 +28,7 @@ use glam::DVec2;
 use integrate::SimClock;
 use model::{Model, ModelTerms, NoSurfaceTension};
 use neighbours::Neighbours;
-use params::{Discretisation, SurfaceTension, ViscousOperator};
+use params::{Discretisation, Integrator, SurfaceTension, ViscousOperator};
 use terms::continuity::Continuity;
 use terms::curvature::CurvatureTerm;
 use terms::density_diffusion::DensityDiffusion;
@@ -66,8 +67,10 @@ macro_rules! stages {
 stages! {
     /// Reads Position; writes the [`Neighbours`] resource (searched again when stale).
     NeighbourGrid => "neighbour_grid",
+    /// Verlet only ([`density`]): reads Position, DensityOffset; writes Density and Volume.
+    Density => "density",
     /// The fluid pass (group 1, [`terms::fluid`]): reads Position, Velocity, Density, Volume;
-    /// writes PressureTerm (Eq. 3), DensityRate (Eq. 14), Acceleration without the surface
+    /// writes PressureTerm (Eq. 3), DensityRate (Eq. 14 for the leapfrog), Acceleration without the surface
     /// force (Eq. 15 and for IIF Eq. 35), NearestNeighbour and, for CSF, PositionDivergence,
     /// SurfaceFlag and Normal (Eqs. 27, 28).
     Interactions => "interactions",
@@ -75,9 +78,10 @@ stages! {
     /// Density, SurfaceFlag, Normal; writes Curvature (Eq. 29) and adds the CSF force to
     /// Acceleration (Eq. 25).
     SurfaceTension => "surface_tension",
-    /// Reads Acceleration, DensityRate; writes Position, Velocity, Density and their
-    /// previous values, Volume, and the [`SimClock`] (Eqs. 16-24); with shifting, then moves
-    /// Position by ShiftDirection ([`terms::shifting`]).
+    /// Reads Acceleration, DensityRate; writes Position, Velocity and the [`SimClock`], and
+    /// for the leapfrog Density, the previous values and Volume (Eqs. 16-24), for Verlet
+    /// DensityOffset; with shifting, then moves Position by ShiftDirection
+    /// ([`terms::shifting`]).
     Integrate => "integrate",
     /// Reads Position, Velocity, Density, NearestNeighbour; writes [`Diagnostics`].
     Diagnostics => "diagnostics",
@@ -104,8 +108,9 @@ fn add_stage<M>(
     schedule.add_systems((systems, lap(stage)).chain().in_set(stage));
 }
 
-/// The fluid pass of a step: continuity, the pressure gradient, the nearest pair, Morris
-/// viscosity for a viscous fluid, the model's terms, and the rates they sum.
+/// The fluid pass of a step: continuity (the leapfrog's; Verlet sums the density instead),
+/// the pressure gradient, the nearest pair, the viscous operator for a viscous fluid, the
+/// stabilisation asked for, the model's terms, and the rates they sum.
 fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
     let mass = disc.mass;
     let support2 = disc.kernel.support() * disc.kernel.support();
@@ -127,13 +132,15 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
     });
     let tensile = numerics.tensile_control.then_some(TensileControl { mass });
     let rates = Optional { term: Some(Rates), next: fluid::Compile };
-    let base = ((Continuity { mass }, PressureGradient { mass }), NearestPair { support2 });
+    let continuity = (numerics.integrator == Integrator::Leapfrog).then_some(Continuity { mass });
+    let base = (PressureGradient { mass }, NearestPair { support2 });
     let model = ModelTerms { model, disc, next: rates };
     let stabilisation = Optional {
         term: diffusion,
         next: Optional { term: shifting, next: Optional { term: tensile, next: model } },
     };
-    Optional { term: morris, next: Optional { term: monaghan_cleary, next: stabilisation } }.then(base)
+    let viscosity = Optional { term: morris, next: Optional { term: monaghan_cleary, next: stabilisation } };
+    Optional { term: continuity, next: Optional { term: Some(base), next: viscosity } }.then(())
 }
 
 /// The schedule of one step for `model`, and the names of the terms it runs: only the
@@ -148,6 +155,10 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
         SphSystems::NeighbourGrid,
         (start_stage_clock, neighbours::build_neighbours).chain(),
     );
+    let verlet = disc.numerics.integrator == Integrator::Verlet;
+    if verlet {
+        add_stage(&mut schedule, SphSystems::Density, density::summation_density);
+    }
     let fluid = fluid_pass(model, disc);
     add_stage(&mut schedule, SphSystems::Interactions, fluid.system);
     let mut terms = fluid.terms;
@@ -155,10 +166,15 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
         add_stage(&mut schedule, SphSystems::SurfaceTension, surface.system);
         terms.extend(surface.terms);
     }
-    if disc.numerics.shifting > 0.0 {
-        add_stage(&mut schedule, SphSystems::Integrate, (integrate::integrate, shifting::shift).chain());
-    } else {
-        add_stage(&mut schedule, SphSystems::Integrate, integrate::integrate);
+    match (verlet, disc.numerics.shifting > 0.0) {
+        (false, false) => add_stage(&mut schedule, SphSystems::Integrate, integrate::integrate),
+        (false, true) => {
+            add_stage(&mut schedule, SphSystems::Integrate, (integrate::integrate, shifting::shift).chain())
+        }
+        (true, false) => add_stage(&mut schedule, SphSystems::Integrate, integrate::verlet),
+        (true, true) => {
+            add_stage(&mut schedule, SphSystems::Integrate, (integrate::verlet, shifting::shift).chain())
+        }
     }
     add_stage(&mut schedule, SphSystems::Diagnostics, diagnostics::diagnose);
     (schedule, terms)
@@ -181,9 +197,23 @@ fn build_probe(disc: &Discretisation) -> Schedule {
         .then((FreeSurface { threshold: disc.numerics.surface_threshold }, NearestPair { support2 }));
     let curvature = surface::Compile.then(CurvatureTerm);
     let mut schedule = new_schedule();
-    schedule.add_systems(
-        (neighbours::build_neighbours, detect.system, curvature.system, diagnostics::diagnose).chain(),
-    );
+    if disc.numerics.integrator == Integrator::Verlet {
+        // The density of the probed positions, as the next step's Density stage sums it.
+        schedule.add_systems(
+            (
+                neighbours::build_neighbours,
+                density::summation_density,
+                detect.system,
+                curvature.system,
+                diagnostics::diagnose,
+            )
+                .chain(),
+        );
+    } else {
+        schedule.add_systems(
+            (neighbours::build_neighbours, detect.system, curvature.system, diagnostics::diagnose).chain(),
+        );
+    }
     schedule
 }
 
@@ -210,11 +240,17 @@ impl Simulation {
         world.spawn_batch(order.into_iter().map(|i| ParticleBundle::at_rest(positions[i], m, rho)));
         let (step, terms) = build_schedule(model, &disc);
         let probe = build_probe(&disc);
+        let verlet = disc.numerics.integrator == Integrator::Verlet;
         world.insert_resource(disc);
         world.insert_resource(Neighbours::default());
         world.insert_resource(SimClock::default());
         world.insert_resource(Diagnostics::default());
         world.insert_resource(StageTimings::default());
+        if verlet {
+            let mut start = new_schedule();
+            start.add_systems((neighbours::build_neighbours, density::initial_offsets).chain());
+            start.run(&mut world);
+        }
         Self { world, step, terms, probe, sample: new_schedule() }
     }
 
@@ -276,7 +312,7 @@ mod tests {
     #[derive(Resource, Default)]
     struct Seen(Vec<(u64, usize)>);
 
-    fn small_droplet(model: &SurfaceTension) -> Simulation {
+    fn small_droplet(model: &SurfaceTension, numerics: Numerics) -> Simulation {
         let fluid = Fluid { density: 1000.0, viscosity: 1e-3, surface_tension: 0.07, sound_speed: 5.0 };
         let spacing = 1e-4;
         let x = packing::ring_packing(5.0 * spacing, 6);
@@ -286,14 +322,14 @@ mod tests {
             radius: 5.0 * spacing,
             initial_pressure: 0.0,
         };
-        let disc = Discretisation::new(fluid, Numerics::default(), layout);
+        let disc = Discretisation::new(fluid, numerics, layout);
         Simulation::new(&x, disc, model)
     }
 
     /// The sample schedule runs after the probe, on the probed state, and only when asked.
     #[test]
     fn sample_systems_see_the_probed_surface() {
-        let mut sim = small_droplet(&SurfaceTension::None {});
+        let mut sim = small_droplet(&SurfaceTension::None {}, Numerics::default());
         sim.world.insert_resource(Seen::default());
         sim.add_sample_systems(|q: Query<&Curvature>, clock: Res<SimClock>, mut seen: ResMut<Seen>| {
             seen.0.push((clock.step, q.iter().filter(|k| k.0 > 0.0).count()));
@@ -307,11 +343,13 @@ mod tests {
         assert_eq!(seen[0], (1, 30));
     }
 
-    /// The probe measures the surface and leaves the rates the step computed alone.
+    /// The probe measures the surface and leaves the rates the step computed alone (the
+    /// leapfrog's, which has a density rate).
     #[test]
     fn the_probe_writes_no_rate() {
         use crate::components::{Acceleration, DensityRate};
-        let mut sim = small_droplet(&SurfaceTension::Iif(crate::iif::IifParams { strength: 1e-3 }));
+        let leapfrog = Numerics { integrator: Integrator::Leapfrog, ..Default::default() };
+        let mut sim = small_droplet(&SurfaceTension::Iif(crate::iif::IifParams { strength: 1e-3 }), leapfrog);
         // From rest the first step has no density rate; the second has.
         sim.step();
         sim.step();

@@ -1,8 +1,8 @@
 //! Property test of conservation over up to 200 steps of random small droplets from an
 //! irregular start: the mass sum_i rho_i V_i stays N m (particles carry their mass, and the
 //! volumes the pair terms read follow the densities), and pressure, viscous and IIF forces act
-//! in equal and opposite pairs (Eqs. 15, 35, with either viscous operator and with or without
-//! density diffusion), so total momentum changes only by round-off.
+//! in equal and opposite pairs (Eqs. 15, 35, with either viscous operator, with or without
+//! density diffusion, with either integrator), so total momentum changes only by round-off.
 //! CSF, a body force on the surface, is checked for mass only. A drop that goes unstable is
 //! checked up to the step where the run would stop.
 
@@ -11,7 +11,9 @@ use droplet_systems::components::{Position, PreviousVelocity, Velocity};
 use droplet_systems::csf::{CsfDelta, CsfParams};
 use droplet_systems::iif::IifParams;
 use droplet_systems::packing::{ring_area_per_particle, ring_packing};
-use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension, ViscousOperator};
+use droplet_systems::params::{
+    Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension, ViscousOperator,
+};
 use glam::DVec2;
 use proptest::prelude::*;
 
@@ -24,6 +26,7 @@ struct Droplet {
     h_over_dx: f64,
     viscous_operator: ViscousOperator,
     density_diffusion: f64,
+    integrator: Integrator,
     model: SurfaceTension,
     /// Per particle: jitter (fraction of Δs, angle) and velocity (m/s, angle).
     kicks: Vec<(f64, f64, f64, f64)>,
@@ -43,7 +46,10 @@ fn droplet() -> impl Strategy<Value = Droplet> {
         5.0f64..20.0,
         prop_oneof![Just(0.0), 1.0e-4f64..1.0e-2],
         (0.9f64..1.3, prop_oneof![Just(ViscousOperator::Morris), Just(ViscousOperator::MonaghanCleary)]),
-        prop_oneof![Just(0.0), 0.05f64..0.2],
+        (
+            prop_oneof![Just(0.0), 0.05f64..0.2],
+            prop_oneof![Just(Integrator::Leapfrog), Just(Integrator::Verlet)],
+        ),
         model,
         prop::collection::vec(kick, 217),
         5usize..200,
@@ -55,7 +61,7 @@ fn droplet() -> impl Strategy<Value = Droplet> {
                 sound_speed,
                 viscosity,
                 (h_over_dx, viscous_operator),
-                density_diffusion,
+                (density_diffusion, integrator),
                 model,
                 kicks,
                 steps,
@@ -68,6 +74,7 @@ fn droplet() -> impl Strategy<Value = Droplet> {
                     h_over_dx,
                     viscous_operator,
                     density_diffusion,
+                    integrator,
                     model,
                     kicks,
                     steps,
@@ -89,6 +96,7 @@ fn simulation(d: &Droplet) -> Simulation {
         h_over_dx: d.h_over_dx,
         viscous_operator: d.viscous_operator,
         density_diffusion: d.density_diffusion,
+        integrator: d.integrator,
         ..Default::default()
     };
     let area_per_particle = ring_area_per_particle(radius, d.spacing, x.len());

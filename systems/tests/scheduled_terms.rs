@@ -1,18 +1,31 @@
 //! A scene schedules only the pair terms its physics needs: no viscosity without viscosity,
 //! no free surface or curvature for IIF or no surface tension, the IIF force only for IIF, and
-//! each stabilisation term only when the scene's numerics ask for it.
+//! each stabilisation term only when the scene's numerics ask for it, and continuity only for
+//! the leapfrog (Verlet sums the density from the positions in a stage of its own).
 
 use droplet_systems::Simulation;
+use droplet_systems::SphSystems;
 use droplet_systems::csf::{CsfDelta, CsfParams};
 use droplet_systems::iif::IifParams;
 use droplet_systems::packing::{ring_area_per_particle, ring_packing};
-use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension, ViscousOperator};
+use droplet_systems::params::{
+    Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension, ViscousOperator,
+};
 
 fn terms(model: SurfaceTension, viscosity: f64) -> Vec<&'static str> {
     terms_with(model, viscosity, Numerics::default())
 }
 
 fn terms_with(model: SurfaceTension, viscosity: f64, numerics: Numerics) -> Vec<&'static str> {
+    schedule_of(model, viscosity, numerics).0
+}
+
+/// The terms a step runs and the stages that took time.
+fn schedule_of(
+    model: SurfaceTension,
+    viscosity: f64,
+    numerics: Numerics,
+) -> (Vec<&'static str>, Vec<SphSystems>) {
     let (radius, rings) = (1e-3, 6);
     let x = ring_packing(radius, rings);
     let spacing = radius / (rings - 1) as f64;
@@ -23,10 +36,10 @@ fn terms_with(model: SurfaceTension, viscosity: f64, numerics: Numerics) -> Vec<
     // The schedule is built and its systems run without an access conflict.
     sim.step();
     assert!(sim.diagnostics().failure.is_none());
-    sim.terms().to_vec()
+    (sim.terms().to_vec(), sim.timings().per_stage().map(|(stage, _)| stage).collect())
 }
 
-const FLUID: [&str; 3] = ["continuity", "pressure_gradient", "nearest_pair"];
+const FLUID: [&str; 2] = ["pressure_gradient", "nearest_pair"];
 
 fn with(extra: &[&'static str]) -> Vec<&'static str> {
     FLUID.iter().chain(extra).copied().collect()
@@ -79,4 +92,15 @@ fn each_stabilisation_term_runs_only_when_asked() {
         terms_with(iif, 0.0, all),
         with(&["density_diffusion", "shifting", "tensile_control", "iif_force"])
     );
+}
+
+#[test]
+fn the_leapfrog_runs_continuity_and_verlet_the_density_stage() {
+    let leapfrog = Numerics { integrator: Integrator::Leapfrog, ..Default::default() };
+    let (terms, stages) = schedule_of(SurfaceTension::None {}, 0.0, leapfrog);
+    assert_eq!(terms, ["continuity", "pressure_gradient", "nearest_pair"]);
+    assert!(!stages.contains(&SphSystems::Density), "{stages:?}");
+    let (terms, stages) = schedule_of(SurfaceTension::None {}, 0.0, Numerics::default());
+    assert_eq!(terms, FLUID);
+    assert!(stages.contains(&SphSystems::Density), "{stages:?}");
 }

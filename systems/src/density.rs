@@ -1,0 +1,104 @@
+//! The density of the Verlet integrator, summed from the positions:
+//! rho_i = c_i + m sum_j W_ij (j = i included). Since d/dt sum_j m W_ij = sum_j m v_ij . grad_i W_ij,
+//! this is the continuity equation (Eq. 14) integrated exactly along the particle paths, with
+//! c_i fixed at the start so that every particle starts at the initial density (a surface
+//! particle's sum lacks the missing half of its support). The density is then a function of
+//! the positions, so the pressure force is conservative and a symplectic step keeps the
+//! energy; the continuity equation integrated in time does not.
+
+use crate::components::Density;
+use crate::components::{DensityOffset, Position, Volume, single_table};
+use crate::lanes::{LANES, Scalar, Vector};
+use crate::neighbours::Neighbours;
+use crate::params::Discretisation;
+use bevy_ecs::prelude::*;
+use rayon::prelude::*;
+
+/// m sum_j W_ij over i itself and its candidates, in lanes.
+#[inline(always)]
+fn kernel_sum(x: &[Position], neighbours: &Neighbours, i: usize, disc: &Discretisation) -> f64 {
+    let kernel = disc.kernel;
+    let inv_support = 1.0 / kernel.support();
+    let x_i = x[i].0;
+    let mut sum = Scalar::ZERO;
+    for js in neighbours.of(i).chunks(LANES) {
+        let (mut rx, mut ry) = ([kernel.support(); LANES], [0.0; LANES]);
+        for (k, &j) in js.iter().enumerate() {
+            let r = x_i - x[j as usize].0;
+            (rx[k], ry[k]) = (r.x, r.y);
+        }
+        let r_ij = Vector::from_arrays(rx, ry);
+        let s = r_ij.dot(r_ij).sqrt() * inv_support;
+        let t = (1.0 - s).max(Scalar::ZERO);
+        let t2 = t * t;
+        // Eq. 13 over its constant factor, W(0) = 1.
+        sum += t2 * t2 * (1.0 + 4.0 * s);
+    }
+    disc.mass * (kernel.w(0.0) * (1.0 + sum.total()))
+}
+
+type DensityQuery<'w, 's> =
+    Query<'w, 's, (&'static Position, &'static DensityOffset, &'static mut Density, &'static mut Volume)>;
+
+/// Stage `Density` (Verlet only): rho_i = c_i + m sum_j W_ij and V_i = m / rho_i.
+pub fn summation_density(mut query: DensityQuery, neighbours: Res<Neighbours>, disc: Res<Discretisation>) {
+    let Some((x, offset, mut rho, mut volume)) = single_table(query.contiguous_iter_mut().expect("dense"))
+    else {
+        return;
+    };
+    let m = disc.mass;
+    rho.par_iter_mut().zip(volume.par_iter_mut()).zip(offset.par_iter()).enumerate().for_each(
+        |(i, ((rho, volume), offset))| {
+            rho.0 = offset.0 + kernel_sum(x, &neighbours, i, &disc);
+            volume.0 = m / rho.0;
+        },
+    );
+}
+
+/// Sets c_i so that the summed density is the density each particle holds now: run once,
+/// on the initial positions.
+pub fn initial_offsets(
+    mut query: Query<(&Position, &Density, &mut DensityOffset)>,
+    neighbours: Res<Neighbours>,
+    disc: Res<Discretisation>,
+) {
+    let Some((x, rho, mut offset)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
+        return;
+    };
+    offset.par_iter_mut().zip(rho.par_iter()).enumerate().for_each(|(i, (offset, rho))| {
+        offset.0 = rho.0 - kernel_sum(x, &neighbours, i, &disc);
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::Wendland2D;
+    use glam::DVec2;
+
+    /// On a square lattice of spacing Δs with h = Δs the lanes give m times the lattice sum of
+    /// Eq. 13 term by term (1.0051423407773563 / Δs^2, summed in Python): the kernel's unit
+    /// integral plus the lattice's quadrature error, which the offset c_i takes out.
+    #[test]
+    fn the_kernel_sum_of_a_full_support_is_the_mass_per_area() {
+        let dx = 1e-4;
+        let x: Vec<Position> = (-6..=6)
+            .flat_map(|a| (-6..=6).map(move |b| Position(DVec2::new(a as f64 * dx, b as f64 * dx))))
+            .collect();
+        let mut neighbours = Neighbours::default();
+        neighbours.rebuild(&x, &Wendland2D::new(dx));
+        let fluid =
+            crate::params::Fluid { density: 1000.0, viscosity: 0.0, surface_tension: 0.0, sound_speed: 5.0 };
+        let layout = crate::params::Layout {
+            spacing: dx,
+            area_per_particle: dx * dx,
+            radius: 6.0 * dx,
+            initial_pressure: 0.0,
+        };
+        let disc = Discretisation::new(fluid, Default::default(), layout);
+        let centre = x.iter().position(|p| p.0 == DVec2::ZERO).unwrap();
+        let rho = kernel_sum(&x, &neighbours, centre, &disc);
+        // Round-off of ~30 terms.
+        assert!((rho / 1000.0 - 1.0051423407773563).abs() < 1e-12, "rho {rho}");
+    }
+}
