@@ -62,10 +62,12 @@ fn liquid(name: &str) -> Option<&'static Liquid> {
     LIQUIDS.iter().find(|l| l.name == name)
 }
 
-/// A stabilisation technique switched on against the defaults of a physics-only scene
-/// (Monaghan-Cleary viscosity, the surface-spacing CSF delta, no other term).
+/// A technique switched against the defaults of a physics-only scene (Verlet, Monaghan-Cleary
+/// viscosity, the surface-spacing CSF delta, no other term): the paper's leapfrog or Morris
+/// in place of the default, or a stabilisation term on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Technique {
+    Leapfrog,
     Morris,
     Tangents,
     Shifting,
@@ -74,13 +76,20 @@ pub enum Technique {
 }
 
 impl Technique {
-    pub const ALL: [Self; 5] =
-        [Self::Morris, Self::Tangents, Self::Shifting, Self::DensityDiffusion, Self::TensileControl];
+    pub const ALL: [Self; 6] = [
+        Self::Leapfrog,
+        Self::Morris,
+        Self::Tangents,
+        Self::Shifting,
+        Self::DensityDiffusion,
+        Self::TensileControl,
+    ];
 
     /// The scene override that switches it on; also its label. Shifting C = 1 and delta = 0.1
     /// are the values README measured (Sun et al. 2017's and Molteni & Colagrossi's).
     pub fn set(self) -> &'static str {
         match self {
+            Self::Leapfrog => "numerics.integrator=leapfrog",
             Self::Morris => "numerics.viscous_operator=morris",
             Self::Tangents => "surface_tension.delta=tangents",
             Self::Shifting => "numerics.shifting=1",
@@ -92,6 +101,7 @@ impl Technique {
     /// A short name for case directories.
     fn slug(self) -> &'static str {
         match self {
+            Self::Leapfrog => "leapfrog",
             Self::Morris => "morris",
             Self::Tangents => "tangents",
             Self::Shifting => "shifting",
@@ -103,7 +113,7 @@ impl Technique {
 
 /// The label of a configuration: the default, or the technique's override.
 pub fn configuration(technique: Option<Technique>) -> &'static str {
-    technique.map_or("default (Monaghan-Cleary, surface spacing)", Technique::set)
+    technique.map_or("default (Verlet, Monaghan-Cleary, surface spacing)", Technique::set)
 }
 
 /// Periods the issue asks a small-amplitude case to stay stable for, and the large deformation.
