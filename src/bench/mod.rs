@@ -29,16 +29,22 @@ const MIN_STEPS: usize = 10;
 const WARMUP_STEPS: usize = 3;
 const SPACING: f64 = 1.0e-4;
 
-/// The models measured: the default scene's CSF, and IIF at a strength that keeps the
+/// The models measured, each a label and its overrides of the default scene: the default
+/// scene's CSF (the paper's leapfrog and Morris viscosity), CSF with the engine's defaults for
+/// a physics-only scene (Verlet, Monaghan-Cleary), and IIF at a strength that keeps the
 /// larger droplets stable (the cost does not depend on the strength; at the calibrated one
 /// they clump within a few thousand steps).
-const MODELS: [&[&str]; 2] = [
-    &[],
-    &[
-        "geometry.laplace_start=false",
-        "fluid.sound_speed=10",
-        "surface_tension={model: iif, strength: 0.001}",
-    ],
+const MODELS: [(&str, &[&str]); 3] = [
+    ("CSF", &[]),
+    ("CSF-V", &["numerics.integrator=verlet", "numerics.viscous_operator=monaghan_cleary"]),
+    (
+        "IIF",
+        &[
+            "geometry.laplace_start=false",
+            "fluid.sound_speed=10",
+            "surface_tension={model: iif, strength: 0.001}",
+        ],
+    ),
 ];
 
 /// One measurement.
@@ -80,9 +86,13 @@ const REPEATS: usize = 5;
 /// Times `model` at about `target` particles on each of `threads`: one simulation per thread
 /// count, stepped in turn for REPEATS repetitions of `work / REPEATS` particle-steps (at
 /// least MIN_STEPS steps); a row per thread count from its fastest repetition.
-fn measure(model: &[&str], target: usize, threads: &[usize], work: usize) -> Result<Vec<Row>> {
-    let scene = scene(model, target)?;
-    let model = scene.model();
+fn measure(
+    (model, overrides): (&'static str, &[&str]),
+    target: usize,
+    threads: &[usize],
+    work: usize,
+) -> Result<Vec<Row>> {
+    let scene = scene(overrides, target)?;
     let pools = threads
         .iter()
         .map(|&t| rayon::ThreadPoolBuilder::new().num_threads(t).build().context("thread pool"))
@@ -264,7 +274,7 @@ mod tests {
     use crate::scene::ring_particles;
 
     #[test]
-    fn a_measurement_times_every_stage_of_both_models() {
+    fn a_measurement_times_every_stage_of_each_model() {
         for model in MODELS {
             let rows = measure(model, 331, &[1, 2], 0).unwrap();
             assert_eq!(rows.iter().map(|r| r.threads).collect::<Vec<_>>(), [1, 2]);
@@ -277,7 +287,9 @@ mod tests {
                 assert!(stages.contains(&stage), "{model}: {stage} not timed in {stages:?}");
             }
             // IIF is a term of the interactions pass; only CSF has a surface pass.
-            assert_eq!(stages.contains(&"surface_tension"), model == "CSF");
+            assert_eq!(stages.contains(&"surface_tension"), model.starts_with("CSF"));
+            // Only Verlet sums the density in a stage of its own.
+            assert_eq!(stages.contains(&"density"), model == "CSF-V");
         }
     }
 
