@@ -6,11 +6,11 @@
 //! the positions, so the pressure force is conservative and a symplectic step keeps the
 //! energy; the continuity equation integrated in time does not.
 
-use crate::components::Density;
-use crate::components::{DensityOffset, Position, Volume, single_table};
+use crate::components::{Density, DensityOffset, Position, Volume, single_table};
 use crate::lanes::{LANES, Scalar, Vector};
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
+use crate::terms::kernel_w_lanes;
 use bevy_ecs::prelude::*;
 use rayon::prelude::*;
 
@@ -18,23 +18,18 @@ use rayon::prelude::*;
 #[inline(always)]
 fn kernel_sum(x: &[Position], neighbours: &Neighbours, i: usize, disc: &Discretisation) -> f64 {
     let kernel = disc.kernel;
-    let inv_support = 1.0 / kernel.support();
     let x_i = x[i].0;
     let mut sum = Scalar::ZERO;
     for js in neighbours.of(i).chunks(LANES) {
+        // A lane left over sits at the support, where W is zero.
         let (mut rx, mut ry) = ([kernel.support(); LANES], [0.0; LANES]);
         for (k, &j) in js.iter().enumerate() {
             let r = x_i - x[j as usize].0;
             (rx[k], ry[k]) = (r.x, r.y);
         }
-        let r_ij = Vector::from_arrays(rx, ry);
-        let s = r_ij.dot(r_ij).sqrt() * inv_support;
-        let t = (1.0 - s).max(Scalar::ZERO);
-        let t2 = t * t;
-        // Eq. 13 over its constant factor, W(0) = 1.
-        sum += t2 * t2 * (1.0 + 4.0 * s);
+        sum += kernel_w_lanes(&Vector::from_arrays(rx, ry), kernel);
     }
-    disc.mass * (kernel.w(0.0) * (1.0 + sum.total()))
+    disc.mass * (kernel.w(0.0) + sum.total())
 }
 
 type DensityQuery<'w, 's> =

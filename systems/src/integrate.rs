@@ -35,6 +35,20 @@ pub struct SimClock {
     pub dt: f64,
 }
 
+impl SimClock {
+    /// Counts a completed step of `dt`.
+    fn advance(&mut self, dt: f64) {
+        self.dt = dt;
+        self.time += dt;
+        self.step += 1;
+    }
+}
+
+/// Δt for the step from the accelerations `a` the step's passes summed.
+fn step_size(disc: &Discretisation, a: &[Acceleration]) -> f64 {
+    time_step(disc, a.par_iter().map(|a| a.0.length()).reduce(|| 0.0, f64::max))
+}
+
 /// Δt for the next step, given max_i |a_i| (m/s^2).
 pub fn time_step(disc: &Discretisation, max_acceleration: f64) -> f64 {
     if let Some(dt) = disc.numerics.fixed_dt {
@@ -85,8 +99,7 @@ pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock
     else {
         return;
     };
-    let max_acceleration = a.par_iter().map(|a| a.0.length()).reduce(|| 0.0, f64::max);
-    let dt = time_step(&disc, max_acceleration);
+    let dt = step_size(&disc, a);
     let m = disc.mass;
     let euler = clock.step.is_multiple_of(u64::from(disc.numerics.euler_interval));
     x.par_iter_mut()
@@ -114,9 +127,7 @@ pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock
             rho_prev.0 = rho_n;
             volume.0 = m / rho.0;
         });
-    clock.dt = dt;
-    clock.time += dt;
-    clock.step += 1;
+    clock.advance(dt);
 }
 
 type VerletQuery<'w, 's> = Query<
@@ -141,8 +152,7 @@ pub fn verlet(mut query: VerletQuery, disc: Res<Discretisation>, mut clock: ResM
     else {
         return;
     };
-    let max_acceleration = a.par_iter().map(|a| a.0.length()).reduce(|| 0.0, f64::max);
-    let dt = time_step(&disc, max_acceleration);
+    let dt = step_size(&disc, a);
     let kick = 0.5 * (clock.dt + dt);
     x.par_iter_mut()
         .zip(v.par_iter_mut())
@@ -154,7 +164,5 @@ pub fn verlet(mut query: VerletQuery, disc: Res<Discretisation>, mut clock: ResM
             x.0 += dt * v.0;
             offset.0 += dt * drho.0;
         });
-    clock.dt = dt;
-    clock.time += dt;
-    clock.step += 1;
+    clock.advance(dt);
 }

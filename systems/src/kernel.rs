@@ -56,6 +56,11 @@ impl Wendland2D {
         self.dw_norm * s * t * t * t
     }
 
+    /// (W(0), 1/(3h)) with W(r) = W(0) max(1 - s, 0)^4 (1 + 4s), s = r/(3h).
+    pub fn w_constants(&self) -> (f64, f64) {
+        (self.w_norm, self.inv_support)
+    }
+
     /// (c, 1/(3h)) with F(r) = c max(1 - r/(3h), 0)^3.
     pub fn factor_constants(&self) -> (f64, f64) {
         (self.dw_norm * self.inv_support, self.inv_support)

@@ -99,6 +99,15 @@ fn new_schedule() -> Schedule {
     schedule
 }
 
+/// A schedule whose stages run in the order of [`SphSystems::ALL`].
+fn staged_schedule() -> Schedule {
+    let mut schedule = new_schedule();
+    for pair in SphSystems::ALL.windows(2) {
+        schedule.configure_sets(pair[0].before(pair[1]));
+    }
+    schedule
+}
+
 /// Adds `systems` (a single system or a chain) to `stage`, followed by the stage's timer.
 fn add_stage<M>(
     schedule: &mut Schedule,
@@ -146,10 +155,7 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
 /// The schedule of one step for `model`, and the names of the terms it runs: only the
 /// systems its physics needs.
 fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'static str>) {
-    let mut schedule = new_schedule();
-    for pair in SphSystems::ALL.windows(2) {
-        schedule.configure_sets(pair[0].before(pair[1]));
-    }
+    let mut schedule = staged_schedule();
     add_stage(
         &mut schedule,
         SphSystems::NeighbourGrid,
@@ -166,15 +172,12 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
         add_stage(&mut schedule, SphSystems::SurfaceTension, surface.system);
         terms.extend(surface.terms);
     }
-    match (verlet, disc.numerics.shifting > 0.0) {
-        (false, false) => add_stage(&mut schedule, SphSystems::Integrate, integrate::integrate),
-        (false, true) => {
-            add_stage(&mut schedule, SphSystems::Integrate, (integrate::integrate, shifting::shift).chain())
-        }
-        (true, false) => add_stage(&mut schedule, SphSystems::Integrate, integrate::verlet),
-        (true, true) => {
-            add_stage(&mut schedule, SphSystems::Integrate, (integrate::verlet, shifting::shift).chain())
-        }
+    let integrate =
+        if verlet { integrate::verlet.into_configs() } else { integrate::integrate.into_configs() };
+    if disc.numerics.shifting > 0.0 {
+        add_stage(&mut schedule, SphSystems::Integrate, (integrate, shifting::shift).chain());
+    } else {
+        add_stage(&mut schedule, SphSystems::Integrate, integrate);
     }
     add_stage(&mut schedule, SphSystems::Diagnostics, diagnostics::diagnose);
     (schedule, terms)
@@ -196,24 +199,15 @@ fn build_probe(disc: &Discretisation) -> Schedule {
     let detect = fluid::Compile
         .then((FreeSurface { threshold: disc.numerics.surface_threshold }, NearestPair { support2 }));
     let curvature = surface::Compile.then(CurvatureTerm);
-    let mut schedule = new_schedule();
+    let mut schedule = staged_schedule();
+    schedule.add_systems(neighbours::build_neighbours.in_set(SphSystems::NeighbourGrid));
     if disc.numerics.integrator == Integrator::Verlet {
         // The density of the probed positions, as the next step's Density stage sums it.
-        schedule.add_systems(
-            (
-                neighbours::build_neighbours,
-                density::summation_density,
-                detect.system,
-                curvature.system,
-                diagnostics::diagnose,
-            )
-                .chain(),
-        );
-    } else {
-        schedule.add_systems(
-            (neighbours::build_neighbours, detect.system, curvature.system, diagnostics::diagnose).chain(),
-        );
+        schedule.add_systems(density::summation_density.in_set(SphSystems::Density));
     }
+    schedule.add_systems(detect.system.in_set(SphSystems::Interactions));
+    schedule.add_systems(curvature.system.in_set(SphSystems::SurfaceTension));
+    schedule.add_systems(diagnostics::diagnose.in_set(SphSystems::Diagnostics));
     schedule
 }
 

@@ -241,6 +241,16 @@ impl<G: Group, P: PairTerm<G>, K: Then<G>> Then<G> for Optional<P, K> {
     }
 }
 
+/// W(r_ij) of the lanes `r_ij`, as [`crate::kernel::Wendland2D::w`] (Eq. 13).
+#[inline(always)]
+pub fn kernel_w_lanes(r_ij: &Vector, kernel: crate::kernel::Wendland2D) -> Scalar {
+    let (w0, inv_support) = kernel.w_constants();
+    let s = r_ij.dot(*r_ij).sqrt() * inv_support;
+    let t = (1.0 - s).max(Scalar::ZERO);
+    let t2 = t * t;
+    w0 * t2 * t2 * (1.0 + 4.0 * s)
+}
+
 /// r_ij^2, r_ij and F_ij = (1/r) dW/dr of the lanes `r_ij`: F = c max(1 - r/(3h), 0)^3, as
 /// [`crate::kernel::Wendland2D::dw_dr_over_r`].
 #[inline(always)]
@@ -250,4 +260,28 @@ pub fn kernel_lanes(r_ij: &Vector, kernel: crate::kernel::Wendland2D) -> (Scalar
     let (c, inv_support) = kernel.factor_constants();
     let t = (1.0 - r * inv_support).max(Scalar::ZERO);
     (r2, r, c * t * t * t)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::Wendland2D;
+
+    /// The lanes give the scalar kernel lane by lane, beyond the support too.
+    #[test]
+    fn the_kernel_in_lanes_is_the_scalar_kernel() {
+        let kernel = Wendland2D::new(1e-4);
+        let (x, y) = ([0.0, 1e-4, -2.2e-4, 3.5e-4], [0.0, 0.5e-4, 0.3e-4, 0.0]);
+        let w = kernel_w_lanes(&Vector::from_arrays(x, y), kernel);
+        let (_, _, f) = kernel_lanes(&Vector::from_arrays(x, y), kernel);
+        for k in 0..LANES {
+            let r = x[k].hypot(y[k]);
+            // Round-off of a few operations.
+            assert!((w.lane(k) - kernel.w(r)).abs() <= 1e-12 * kernel.w(0.0), "lane {k}");
+            assert!(
+                (f.lane(k) - kernel.dw_dr_over_r(r)).abs() <= 1e-12 * kernel.dw_dr_over_r(0.0).abs(),
+                "lane {k}"
+            );
+        }
+    }
 }
