@@ -4,12 +4,14 @@
 //! drifts on a stretched droplet, and the surface-spacing form measures l_i instead.
 //!
 //! The model adds free-surface detection (Eqs. 27, 28) to the fluid pass and runs one surface
-//! pass: the curvature (Eq. 29), then this force, which reads the curvature it leaves.
+//! pass: the curvature (Eq. 29), then this force, which reads the curvature it leaves; the
+//! tangent form needs no curvature and runs its line tension after that pass.
 
 use crate::components::Acceleration;
 use crate::lanes::LANES;
 use crate::model::Model;
 use crate::params::Discretisation;
+use crate::surface_polygon;
 use crate::terms::curvature::CurvatureTerm;
 use crate::terms::fluid::Fluid;
 use crate::terms::free_surface::FreeSurface;
@@ -28,9 +30,10 @@ pub enum CsfDelta {
     /// l_i = half the distance between the nearest surface neighbour on each side of i along
     /// its tangent (SPEC.md section 7).
     SurfaceSpacing,
-    /// Eq. 25 integrated over the arc that particle i carries: sigma (t_ahead + t_behind), the
-    /// unit vectors from i to its nearest surface neighbour on each side, which is minus the
-    /// gradient of sigma times the length of the surface polygon.
+    /// Eq. 25 integrated over the free surface as a line tension: minus the gradient of sigma
+    /// times the length of the boundary of the particles' alpha shape, sigma (t_ahead +
+    /// t_behind) on each vertex from the unit vectors along its edges
+    /// ([`crate::surface_polygon`]): conservative, with forces in equal and opposite pairs.
     Tangents,
 }
 
@@ -68,9 +71,11 @@ impl Model for CsfParams {
                     .then((CurvatureTerm, CsfForce { sigma_over_m, line: SurfaceSpacing { support2 } }))
             }
             CsfDelta::Tangents => {
-                let support2 = disc.kernel.support() * disc.kernel.support();
-                let line = Tangents(SurfaceSpacing { support2 });
-                surface::Compile.then((CurvatureTerm, CsfForce { sigma_over_m, line }))
+                let curvature = surface::Compile.then(CurvatureTerm);
+                let mut terms = curvature.terms;
+                terms.push("line_tension");
+                let system = (curvature.system, surface_polygon::line_tension).chain();
+                return Some(Compiled { system: system.in_set(CsfSystems), terms });
             }
         };
         Some(Compiled { system: pass.system.in_set(CsfSystems), terms: pass.terms })
@@ -148,30 +153,6 @@ impl LineElement for SurfaceSpacing {
             (false, false) => 0.0,
         };
         kappa * l_i * input.normal[i].0
-    }
-}
-
-/// The integral of kappa n over i's arc as t_ahead + t_behind, the unit vectors from i to its
-/// nearest surface neighbour on each side (found as [`SurfaceSpacing`] finds them); a side
-/// with no neighbour adds nothing (see [`CsfDelta::Tangents`]).
-pub struct Tangents(SurfaceSpacing);
-
-impl LineElement for Tangents {
-    const NAME: &'static str = "csf_force_tangents";
-    type Sums = (Side, Side);
-
-    fn start(&self) -> Self::Sums {
-        self.0.start()
-    }
-
-    fn add(&self, sums: &mut Self::Sums, pairs: &SurfacePair) {
-        self.0.add(sums, pairs);
-    }
-
-    fn kappa_n_dl(&self, (ahead, behind): &Self::Sums, _: &SurfaceInput, _: usize, _: f64) -> DVec2 {
-        // x_j - x_i = -r_ij.
-        let unit = |(r2, r_ij): &Side| if r2.is_finite() { -*r_ij / r2.sqrt() } else { DVec2::ZERO };
-        unit(ahead) + unit(behind)
     }
 }
 

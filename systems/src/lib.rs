@@ -17,6 +17,7 @@ pub mod model;
 pub mod neighbours;
 pub mod packing;
 pub mod params;
+pub mod surface_polygon;
 pub mod terms;
 
 use bevy_ecs::prelude::*;

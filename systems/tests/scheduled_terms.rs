@@ -59,10 +59,7 @@ fn csf_runs_free_surface_curvature_and_its_force() {
         with(&["monaghan_cleary_viscosity", "free_surface", "curvature", "csf_force_surface_spacing"])
     );
     assert_eq!(terms(csf(CsfDelta::Literal), 0.0), with(&["free_surface", "curvature", "csf_force_literal"]));
-    assert_eq!(
-        terms(csf(CsfDelta::Tangents), 0.0),
-        with(&["free_surface", "curvature", "csf_force_tangents"])
-    );
+    assert_eq!(terms(csf(CsfDelta::Tangents), 0.0), with(&["free_surface", "curvature", "line_tension"]));
 }
 
 #[test]

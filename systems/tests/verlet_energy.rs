@@ -3,8 +3,10 @@
 //! the only forces are the pressure pairs of Eq. 15. Velocity Verlet on the summed density
 //! conserves it to its time step's bounded error; the leapfrog on continuity does not.
 
+mod common;
+
 use droplet_systems::Simulation;
-use droplet_systems::components::{Acceleration, Density, PreviousVelocity, Velocity};
+use droplet_systems::components::{PreviousVelocity, Velocity};
 use droplet_systems::packing::{ring_area_per_particle, ring_packing};
 use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension};
 
@@ -35,23 +37,8 @@ fn simulation(integrator: Integrator) -> Simulation {
     sim
 }
 
-/// Kinetic plus internal energy (J per metre of depth) at the step the density holds: for
-/// Verlet, Velocity is v at the half step after it, so v_n = v_(n+1/2) - dt/2 a_n.
 fn energy(sim: &mut Simulation, integrator: Integrator) -> f64 {
-    let m = sim.discretisation().mass;
-    let f = fluid();
-    let b = f.stiffness();
-    let w = &mut sim.world;
-    w.query::<(&Velocity, &Acceleration, &Density)>()
-        .iter(w)
-        .map(|(v, a, rho)| {
-            let v_n = if integrator == Integrator::Verlet { v.0 - 0.5 * DT * a.0 } else { v.0 };
-            let x = rho.0 / f.density;
-            // e(rho) = integral of p / rho^2 from rho0 (Eq. 3).
-            let e = b / f.density * ((x.powi(6) - 1.0) / 6.0 + 1.0 / x - 1.0);
-            m * (0.5 * v_n.length_squared() + e)
-        })
-        .sum()
+    common::kinetic_and_internal(sim, integrator, DT)
 }
 
 /// (largest |E - E_0| over the first half, over the second half) of 4000 steps (20 ms), as

@@ -1,0 +1,168 @@
+//! The tangent form of the CSF force (`delta: tangents`): a line tension on the boundary of the
+//! particles' alpha shape. Its boundary on a ring-packed drop is the outer ring; its force is
+//! minus the gradient of sigma times the boundary's length, in equal and opposite pairs; a
+//! particle joins it with a jump in length below the sagitta bound; and an inviscid drop keeps
+//! kinetic + internal + surface energy.
+
+mod common;
+
+use droplet_systems::Simulation;
+use droplet_systems::components::{Acceleration, Position, PositionDivergence, Velocity};
+use droplet_systems::csf::{CsfDelta, CsfParams};
+use droplet_systems::neighbours::Neighbours;
+use droplet_systems::packing::{ring_area_per_particle, ring_packing, stretch};
+use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension};
+use droplet_systems::surface_polygon::{Boundary, boundary};
+use glam::DVec2;
+
+const RINGS: usize = 11;
+const SPACING: f64 = 1e-4;
+const SIGMA: f64 = 0.0728;
+
+fn drop(theta: f64, dt: f64) -> Simulation {
+    let radius = SPACING * (RINGS - 1) as f64;
+    let mut x = ring_packing(radius, RINGS);
+    stretch(&mut x, theta);
+    let fluid = Fluid { density: 1000.0, viscosity: 0.0, surface_tension: SIGMA, sound_speed: 5.0 };
+    let numerics = Numerics { fixed_dt: Some(dt), ..Default::default() };
+    let area_per_particle = ring_area_per_particle(radius, SPACING, x.len());
+    let layout = Layout { spacing: SPACING, area_per_particle, radius, initial_pressure: 0.0 };
+    let model = SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents });
+    Simulation::new(&x, Discretisation::new(fluid, numerics, layout), &model)
+}
+
+/// The boundary of the particles at the step the density holds (for Verlet, Position is
+/// x_(n+1) = x_n + dt v_(n+1/2)), and their positions.
+fn boundary_now(sim: &mut Simulation, dt: f64) -> (Boundary, Vec<Position>, Vec<PositionDivergence>) {
+    let h = sim.discretisation().kernel.h();
+    let w = &mut sim.world;
+    let (x, div_r): (Vec<Position>, Vec<PositionDivergence>) = w
+        .query::<(&Position, &Velocity, &PositionDivergence)>()
+        .iter(w)
+        .map(|(x, v, d)| (Position(x.0 - dt * v.0), *d))
+        .unzip();
+    (boundary(&x, &div_r, w.resource::<Neighbours>(), h), x, div_r)
+}
+
+/// A step so short that nothing moves: the accelerations are those of the start, where the
+/// pressure is zero everywhere, so they are the line tension's alone.
+fn at_rest() -> (Simulation, Vec<DVec2>) {
+    let mut sim = drop(std::f64::consts::FRAC_PI_2, 1e-15);
+    sim.step();
+    let w = &mut sim.world;
+    let acc = w.query::<&Acceleration>().iter(w).map(|a| a.0).collect();
+    (sim, acc)
+}
+
+#[test]
+fn the_boundary_of_a_ring_drop_is_its_outer_ring() {
+    let (mut sim, _) = at_rest();
+    let (b, x, _) = boundary_now(&mut sim, 0.0);
+    let radius = SPACING * (RINGS - 1) as f64;
+    let outer: Vec<DVec2> = x.iter().map(|p| p.0).filter(|p| p.length() > radius - 0.5 * SPACING).collect();
+    let n = outer.len() as f64;
+    assert_eq!(b.vertices, outer.len());
+    let perimeter = 2.0 * n * radius * (std::f64::consts::PI / n).sin();
+    // The ring's regular polygon, to round-off (nothing has moved).
+    assert!((b.length / perimeter - 1.0).abs() < 1e-9, "length {} against {perimeter}", b.length);
+}
+
+#[test]
+fn the_force_is_minus_the_gradient_of_sigma_times_the_length_in_pairs() {
+    let (mut sim, acc) = at_rest();
+    let m = sim.discretisation().mass;
+    let h = sim.discretisation().kernel.h();
+    let (_, x, div_r) = boundary_now(&mut sim, 0.0);
+    let neighbours = sim.world.resource::<Neighbours>();
+    // A vertex, moved both ways along x and y by a millionth of the spacing.
+    let i = x.iter().enumerate().max_by(|a, b| a.1.0.x.total_cmp(&b.1.0.x)).unwrap().0;
+    let eps = 1e-6 * SPACING;
+    let length_at = |d: DVec2| {
+        let mut moved = x.clone();
+        moved[i].0 += d;
+        boundary(&moved, &div_r, neighbours, h).length
+    };
+    let gradient = DVec2::new(
+        (length_at(DVec2::X * eps) - length_at(-DVec2::X * eps)) / (2.0 * eps),
+        (length_at(DVec2::Y * eps) - length_at(-DVec2::Y * eps)) / (2.0 * eps),
+    );
+    let force = m * acc[i];
+    // A central difference's error is O(eps^2 / spacing^2) of the force: round-off dominates.
+    assert!(
+        (force + SIGMA * gradient).length() < 1e-6 * force.length(),
+        "{force} against {}",
+        -SIGMA * gradient
+    );
+    // Equal and opposite pairs: no net force or torque, to round-off of sigma per particle.
+    let net: DVec2 = acc.iter().map(|a| m * *a).sum();
+    let torque: f64 = x.iter().zip(&acc).map(|(x, a)| x.0.perp_dot(m * *a)).sum();
+    assert!(net.length() < 1e-12 * SIGMA, "net force {net}");
+    assert!(torque.abs() < 1e-12 * SIGMA * SPACING, "net torque {torque}");
+}
+
+/// A second-ring particle pushed out through the outer ring: the boundary's length does not
+/// depend on it until it joins, and then grows by at most 2 s^2 / l, the sagitta s of the
+/// alpha disc on the edge of length l it splits (module note of `surface_polygon`).
+#[test]
+fn a_particle_joins_the_boundary_with_a_jump_of_at_most_the_sagitta_bound() {
+    let (mut sim, _) = at_rest();
+    let h = sim.discretisation().kernel.h();
+    let (start, mut x, div_r) = boundary_now(&mut sim, 0.0);
+    // Every particle a candidate vertex: the div r of the start does not hold for moved ones.
+    let div_r = vec![PositionDivergence(0.0); div_r.len()];
+    let neighbours = sim.world.resource::<Neighbours>();
+    let radius = SPACING * (RINGS - 1) as f64;
+    let k = x.iter().position(|p| (p.0.length() - (radius - SPACING)).abs() < 0.25 * SPACING).unwrap();
+    let outward = x[k].0.normalize();
+    let outer: Vec<DVec2> = x.iter().map(|p| p.0).filter(|p| p.length() > radius - 0.5 * SPACING).collect();
+    let l = 2.0 * radius * (std::f64::consts::PI / outer.len() as f64).sin();
+    let alpha = droplet_systems::surface_polygon::ALPHA_OVER_H * h;
+    let sagitta = alpha - (alpha * alpha - 0.25 * l * l).sqrt();
+    let step = 1e-3 * SPACING;
+    let mut before = start;
+    for n in 1..=1500 {
+        x[k].0 += step * outward;
+        let now = boundary(&x, &div_r, neighbours, h);
+        if now.vertices != before.vertices {
+            let jump = now.length - before.length;
+            eprintln!(
+                "joined after {:.4} spacings: jump {:.3e} spacings, bound {:.3e}",
+                n as f64 * 1e-3,
+                jump / SPACING,
+                2.0 * sagitta * sagitta / l / SPACING
+            );
+            assert_eq!(before.length, start.length, "the length moved before the particle joined");
+            assert!(jump > 0.0 && jump <= 2.0 * sagitta * sagitta / l + 2.0 * step, "jump {jump:e} m");
+            return;
+        }
+        before = now;
+    }
+    panic!("the particle never joined the boundary");
+}
+
+/// Measured (N = 331, released from the paper's stretch, 3800 steps of 5 µs, about two
+/// periods, until just before it clumps at 19.4 ms): |E - E_0| at most 8.9e-10 J/m against
+/// 3.4e-6 J/m of kinetic + internal energy.
+#[test]
+fn an_inviscid_drop_keeps_kinetic_internal_and_surface_energy() {
+    let dt = 5e-6;
+    let mut sim = drop(0.55 * std::f64::consts::PI, dt);
+    // (kinetic + internal, surface energy)
+    let energy = |sim: &mut Simulation| {
+        let b = boundary_now(sim, dt).0;
+        (common::kinetic_and_internal(sim, Integrator::Verlet, dt), SIGMA * b.length)
+    };
+    sim.step();
+    let (k0, s0) = energy(&mut sim);
+    let (mut error, mut motion) = (0.0f64, 0.0f64);
+    for _ in 1..3800 {
+        sim.step();
+        assert!(sim.diagnostics().failure.is_none(), "{:?}", sim.diagnostics().failure);
+        let (k, s) = energy(&mut sim);
+        error = error.max((k + s - k0 - s0).abs());
+        motion = motion.max(k - k0);
+    }
+    eprintln!("largest |E - E0| {error:e} J/m, kinetic + internal up to {motion:e} J/m");
+    // Verlet's bounded O(dt^2) error: 1e-3 of the oscillation's energy is 4 times the measured.
+    assert!(error < 1e-3 * motion, "energy error {error:e} J/m against an oscillation of {motion:e}");
+}
