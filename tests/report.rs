@@ -158,24 +158,27 @@ fn quick_report_states_the_liquids_against_the_issue_targets() {
         let met = c.target.as_ref().map_or("| — |", |t| if t.met { "| yes |" } else { "| **no** |" });
         assert!(line.contains(&c.ours) && line.ends_with(met), "{line}");
     }
-    // What N = 331 establishes: the very viscous drop (Oh = 0.26) keeps the exact period, and
-    // the Monaghan-Cleary default damps glycerol-water closer to the exact theory than Morris.
+    // What N = 331 establishes: the very viscous drop (Oh = 0.26) damps within the target of
+    // the exact theory, and the defaults damp glycerol-water closer to it than Morris or the
+    // surface-spacing delta (measured: -3.1%; +0.8% against -42% and +15%).
     let viscous = l.matrix.iter().find(|r| r.case == "water_100x_viscosity").unwrap();
     assert!(viscous.result.completed(), "{:?}", viscous.result.ending);
     assert!(
-        viscous.period_error().abs() <= targets::LIQUID_PERIOD_ERROR,
+        viscous.damping_error().abs() <= targets::LIQUID_DAMPING_ERROR,
         "{:+.3}%",
-        100.0 * viscous.period_error()
+        100.0 * viscous.damping_error()
     );
     let glycerol = |t: Option<Technique>| {
         l.ablation.iter().find(|r| r.case == "glycerol_water_60" && r.technique == t).unwrap().damping_error()
     };
-    assert!(
-        glycerol(None).abs() < glycerol(Some(Technique::Morris)).abs(),
-        "default {:+.3}, Morris {:+.3}",
-        glycerol(None),
-        glycerol(Some(Technique::Morris))
-    );
+    for other in [Technique::Morris, Technique::SurfaceSpacing] {
+        assert!(
+            glycerol(None).abs() < glycerol(Some(other)).abs(),
+            "default {:+.3}, {other:?} {:+.3}",
+            glycerol(None),
+            glycerol(Some(other))
+        );
+    }
     // Every cell of the map has its outcome in the table.
     assert_eq!(l.map.len(), l.map_ohnesorge.len() * l.map_theta.len());
 }

@@ -3,6 +3,7 @@
 //! of the text, or the `--set` that gave it), the value and what is allowed.
 
 use droplet::scene::{DEFAULT_SCENE, MAX_BYTES, Origin, Problem, Scene, SceneError, check_text};
+use droplet_systems::csf::CsfDelta;
 use droplet_systems::params::SurfaceTension;
 
 /// The default scene (oscillating, CSF): it has every section, numerics included.
@@ -265,16 +266,12 @@ fn switching_the_model_by_set_names_the_field_the_new_model_lacks() {
     );
     let scene = Scene::parse(SCENE, &[set.into(), "surface_tension.strength=0.02".into()]).unwrap();
     assert!(matches!(scene.surface_tension, SurfaceTension::Iif(p) if p.strength == 0.02));
-    // IIF to CSF asks for delta; to none asks for nothing.
+    // IIF to CSF takes the default delta, the tangent form; to none asks for nothing.
     let set = "surface_tension.model=csf";
-    let e = rejection(IIF, &[set]);
-    assert_eq!(
-        (e.field.as_str(), e.origin.clone()),
-        ("surface_tension.delta", Origin::Set(set.into())),
-        "{e}"
-    );
+    let scene = Scene::parse(IIF, &[set.into()]).unwrap();
+    assert!(matches!(scene.surface_tension, SurfaceTension::Csf(p) if p.delta == CsfDelta::Tangents));
     let scene = Scene::parse(IIF, &[set.into(), "surface_tension.delta=literal".into()]).unwrap();
-    assert!(matches!(scene.surface_tension, SurfaceTension::Csf(_)));
+    assert!(matches!(scene.surface_tension, SurfaceTension::Csf(p) if p.delta == CsfDelta::Literal));
     let scene = Scene::parse(IIF, &["surface_tension.model=none".into()]).unwrap();
     assert_eq!(scene.surface_tension, SurfaceTension::None {});
     // In the text, a model without its field is named the same way, at the section.

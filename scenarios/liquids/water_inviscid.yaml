@@ -14,6 +14,5 @@ fluid:
   sound_speed: 5.0          # m/s
 surface_tension:
   model: csf
-  delta: surface_spacing
 run:
   end_time: 0.5581         # s

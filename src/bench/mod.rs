@@ -30,13 +30,22 @@ const WARMUP_STEPS: usize = 3;
 const SPACING: f64 = 1.0e-4;
 
 /// The models measured, each a label and its overrides of the default scene: the default
-/// scene's CSF (the paper's leapfrog and Morris viscosity), CSF with the engine's defaults for
-/// a physics-only scene (Verlet, Monaghan-Cleary), and IIF at a strength that keeps the
+/// scene's CSF (the paper's leapfrog, Morris viscosity, surface spacing, no shifting), CSF with
+/// the engine's defaults for a physics-only scene (Verlet, Monaghan-Cleary, tangents,
+/// shifting), and IIF at a strength that keeps the
 /// larger droplets stable (the cost does not depend on the strength; at the calibrated one
 /// they clump within a few thousand steps).
 const MODELS: [(&str, &[&str]); 3] = [
     ("CSF", &[]),
-    ("CSF-V", &["numerics.integrator=verlet", "numerics.viscous_operator=monaghan_cleary"]),
+    (
+        "CSF-V",
+        &[
+            "numerics.integrator=verlet",
+            "numerics.viscous_operator=monaghan_cleary",
+            "surface_tension.delta=tangents",
+            "numerics.shifting=1",
+        ],
+    ),
     (
         "IIF",
         &[

@@ -63,14 +63,14 @@ fn liquid(name: &str) -> Option<&'static Liquid> {
 }
 
 /// A technique switched against the defaults of a physics-only scene (Verlet, Monaghan-Cleary
-/// viscosity, the surface-spacing CSF delta, no other term): the paper's leapfrog or Morris
-/// in place of the default, or a stabilisation term on.
+/// viscosity, the tangent CSF delta, shifting C = 1, no other term): the paper's leapfrog,
+/// Morris or surface spacing in place of the default, shifting off, or another term on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Technique {
     Leapfrog,
     Morris,
-    Tangents,
-    Shifting,
+    SurfaceSpacing,
+    NoShifting,
     DensityDiffusion,
     TensileControl,
 }
@@ -79,20 +79,20 @@ impl Technique {
     pub const ALL: [Self; 6] = [
         Self::Leapfrog,
         Self::Morris,
-        Self::Tangents,
-        Self::Shifting,
+        Self::SurfaceSpacing,
+        Self::NoShifting,
         Self::DensityDiffusion,
         Self::TensileControl,
     ];
 
-    /// The scene override that switches it on; also its label. Shifting C = 1 and delta = 0.1
-    /// are the values README measured (Sun et al. 2017's and Molteni & Colagrossi's).
+    /// The scene override that switches it; also its label. delta = 0.1 is Molteni &
+    /// Colagrossi's.
     pub fn set(self) -> &'static str {
         match self {
             Self::Leapfrog => "numerics.integrator=leapfrog",
             Self::Morris => "numerics.viscous_operator=morris",
-            Self::Tangents => "surface_tension.delta=tangents",
-            Self::Shifting => "numerics.shifting=1",
+            Self::SurfaceSpacing => "surface_tension.delta=surface_spacing",
+            Self::NoShifting => "numerics.shifting=0",
             Self::DensityDiffusion => "numerics.density_diffusion=0.1",
             Self::TensileControl => "numerics.tensile_control=true",
         }
@@ -103,8 +103,8 @@ impl Technique {
         match self {
             Self::Leapfrog => "leapfrog",
             Self::Morris => "morris",
-            Self::Tangents => "tangents",
-            Self::Shifting => "shifting",
+            Self::SurfaceSpacing => "surface_spacing",
+            Self::NoShifting => "no_shifting",
             Self::DensityDiffusion => "diffusion",
             Self::TensileControl => "tensile",
         }
@@ -113,7 +113,7 @@ impl Technique {
 
 /// The label of a configuration: the default, or the technique's override.
 pub fn configuration(technique: Option<Technique>) -> &'static str {
-    technique.map_or("default (Verlet, Monaghan-Cleary, surface spacing)", Technique::set)
+    technique.map_or("default (Verlet, Monaghan-Cleary, tangents, shifting)", Technique::set)
 }
 
 /// Periods the issue asks a small-amplitude case to stay stable for, and the large deformation.

@@ -21,8 +21,9 @@ use bevy_ecs::prelude::*;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-/// How the surface delta function of Eq. 25 is discretised.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// How the surface delta function of Eq. 25 is discretised; the tangent form by default, the
+/// one that conserves energy and momentum (README, Liquids).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CsfDelta {
     /// delta = 1/Δs as the paper writes it: l_i = V_i / Δs.
@@ -34,6 +35,7 @@ pub enum CsfDelta {
     /// times the length of the boundary of the particles' alpha shape, sigma (t_ahead +
     /// t_behind) on each vertex from the unit vectors along its edges
     /// ([`crate::surface_polygon`]): conservative, with forces in equal and opposite pairs.
+    #[default]
     Tangents,
 }
 
@@ -41,6 +43,7 @@ pub enum CsfDelta {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CsfParams {
+    #[serde(default)]
     pub delta: CsfDelta,
 }
 

@@ -79,7 +79,8 @@ pub struct Numerics {
     pub viscous_operator: ViscousOperator,
     /// delta of the delta-SPH density diffusion (Molteni & Colagrossi 2009); 0 for none.
     pub density_diffusion: f64,
-    /// Factor C on Sun et al. (2017)'s particle shifting; 0 for none.
+    /// Factor C on Sun et al. (2017)'s particle shifting; 0 for none. On (C = 1, theirs) by
+    /// default: without it the drop clumps at N = 4921 below Oh = 0.01 (README, Liquids).
     pub shifting: f64,
     /// Sun et al. (2018)'s tensile-instability control of the pressure gradient.
     pub tensile_control: bool,
@@ -142,7 +143,7 @@ impl Default for Numerics {
             escape_radii: 4.0,
             viscous_operator: ViscousOperator::default(),
             density_diffusion: 0.0,
-            shifting: 0.0,
+            shifting: 1.0,
             tensile_control: false,
         }
     }

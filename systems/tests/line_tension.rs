@@ -24,7 +24,8 @@ fn drop(theta: f64, dt: f64) -> Simulation {
     let mut x = ring_packing(radius, RINGS);
     stretch(&mut x, theta);
     let fluid = Fluid { density: 1000.0, viscosity: 0.0, surface_tension: SIGMA, sound_speed: 5.0 };
-    let numerics = Numerics { fixed_dt: Some(dt), ..Default::default() };
+    // No shifting: it moves particles outside the equations of motion, so it is no energy's.
+    let numerics = Numerics { fixed_dt: Some(dt), shifting: 0.0, ..Default::default() };
     let area_per_particle = ring_area_per_particle(radius, SPACING, x.len());
     let layout = Layout { spacing: SPACING, area_per_particle, radius, initial_pressure: 0.0 };
     let model = SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents });

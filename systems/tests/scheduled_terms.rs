@@ -12,8 +12,13 @@ use droplet_systems::params::{
     Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension, ViscousOperator,
 };
 
+/// The model's and the viscosity's terms: the defaults with shifting off.
 fn terms(model: SurfaceTension, viscosity: f64) -> Vec<&'static str> {
-    terms_with(model, viscosity, Numerics::default())
+    terms_with(model, viscosity, unshifted())
+}
+
+fn unshifted() -> Numerics {
+    Numerics { shifting: 0.0, ..Default::default() }
 }
 
 fn terms_with(model: SurfaceTension, viscosity: f64, numerics: Numerics) -> Vec<&'static str> {
@@ -62,6 +67,17 @@ fn csf_runs_free_surface_curvature_and_its_force() {
     assert_eq!(terms(csf(CsfDelta::Tangents), 0.0), with(&["free_surface", "curvature", "line_tension"]));
 }
 
+/// What a scene that names only geometry, fluid, model and run gets: Monaghan-Cleary viscosity,
+/// shifting and the tangent CSF force (README, Liquids: how the defaults are chosen).
+#[test]
+fn a_physics_only_csf_scene_gets_the_defaults() {
+    let csf = SurfaceTension::Csf(CsfParams { delta: CsfDelta::default() });
+    assert_eq!(
+        terms_with(csf, 1e-3, Numerics::default()),
+        with(&["monaghan_cleary_viscosity", "shifting", "free_surface", "curvature", "line_tension"])
+    );
+}
+
 #[test]
 fn iif_runs_its_pair_force_and_no_free_surface() {
     let iif = SurfaceTension::Iif(IifParams { strength: 1e-3 });
@@ -72,7 +88,7 @@ fn iif_runs_its_pair_force_and_no_free_surface() {
 #[test]
 fn each_stabilisation_term_runs_only_when_asked() {
     let numerics = |f: fn(&mut Numerics)| {
-        let mut n = Numerics::default();
+        let mut n = unshifted();
         f(&mut n);
         n
     };
@@ -93,11 +109,11 @@ fn each_stabilisation_term_runs_only_when_asked() {
 
 #[test]
 fn the_leapfrog_runs_continuity_and_verlet_the_density_stage() {
-    let leapfrog = Numerics { integrator: Integrator::Leapfrog, ..Default::default() };
+    let leapfrog = Numerics { integrator: Integrator::Leapfrog, ..unshifted() };
     let (terms, stages) = schedule_of(SurfaceTension::None {}, 0.0, leapfrog);
     assert_eq!(terms, ["continuity", "pressure_gradient", "nearest_pair"]);
     assert!(!stages.contains(&SphSystems::Density), "{stages:?}");
-    let (terms, stages) = schedule_of(SurfaceTension::None {}, 0.0, Numerics::default());
+    let (terms, stages) = schedule_of(SurfaceTension::None {}, 0.0, unshifted());
     assert_eq!(terms, FLUID);
     assert!(stages.contains(&SphSystems::Density), "{stages:?}");
 }
