@@ -244,8 +244,14 @@ impl<G: Group, P: PairTerm<G>, K: Then<G>> Then<G> for Optional<P, K> {
 /// W(r_ij) of the lanes `r_ij`, as [`crate::kernel::Wendland2D::w`] (Eq. 13).
 #[inline(always)]
 pub fn kernel_w_lanes(r_ij: &Vector, kernel: crate::kernel::Wendland2D) -> Scalar {
+    kernel_w_of_distance(r_ij.dot(*r_ij).sqrt(), kernel)
+}
+
+/// W of the lanes' distances r.
+#[inline(always)]
+pub fn kernel_w_of_distance(r: Scalar, kernel: crate::kernel::Wendland2D) -> Scalar {
     let (w0, inv_support) = kernel.w_constants();
-    let s = r_ij.dot(*r_ij).sqrt() * inv_support;
+    let s = r * inv_support;
     let t = (1.0 - s).max(Scalar::ZERO);
     let t2 = t * t;
     w0 * t2 * t2 * (1.0 + 4.0 * s)

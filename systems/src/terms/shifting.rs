@@ -43,7 +43,7 @@ impl PairTerm<Fluid> for Shifting {
 
     #[inline(always)]
     fn add(&self, (shift, div_r, grad_c): &mut Self::Sums, pair: &FluidPair) {
-        let w = pair.r.map(|r| self.kernel.w(r)) * self.inv_w_dx;
+        let w = super::kernel_w_of_distance(pair.r, self.kernel) * self.inv_w_dx;
         let w2 = w * w;
         *shift += ((1.0 + TENSILE_R * w2 * w2) * pair.vol_j) * pair.grad_w;
         super::free_surface::add_pair(div_r, grad_c, pair);
