@@ -77,8 +77,7 @@ impl Model for CsfParams {
                 let curvature = surface::Compile.then(CurvatureTerm);
                 let mut terms = curvature.terms;
                 terms.push("line_tension");
-                let system = (curvature.system, surface_polygon::line_tension).chain();
-                return Some(Compiled { system: system.in_set(CsfSystems), terms });
+                Compiled { system: (curvature.system, surface_polygon::line_tension).chain(), terms }
             }
         };
         Some(Compiled { system: pass.system.in_set(CsfSystems), terms: pass.terms })

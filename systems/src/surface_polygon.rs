@@ -14,7 +14,7 @@
 use crate::components::{Acceleration, Position, PositionDivergence, single_table};
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
-use crate::terms::tensile_control::SURFACE_REGION_DIV_R;
+use crate::terms::free_surface::SURFACE_REGION_DIV_R;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 use rayon::prelude::*;

@@ -7,6 +7,10 @@ use super::{Needs, PairTerm, Scalar, Vector};
 use crate::components::{Normal, PositionDivergence, SurfaceFlag};
 use glam::DVec2;
 
+/// div r below which a particle is in the free-surface region: half-way from the surface
+/// threshold (1.5) to a full support (2).
+pub const SURFACE_REGION_DIV_R: f64 = 1.75;
+
 /// The pairs' shares of div r_i (Eq. 27): -V_j r_ij . grad_i W_ij = -V_j F_ij r_ij^2.
 #[inline(always)]
 pub fn div_r_of(pair: &FluidPair) -> Scalar {

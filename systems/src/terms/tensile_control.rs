@@ -6,11 +6,8 @@
 //! sum is kept, since the difference form loses the surface's missing neighbours.
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
+use super::free_surface::SURFACE_REGION_DIV_R;
 use super::{Needs, PairTerm, Scalar, Vector};
-
-/// div r below which a particle is in the free-surface region: half-way from the surface
-/// threshold (1.5) to a full support (2).
-pub const SURFACE_REGION_DIV_R: f64 = 1.75;
 
 /// Sun et al. (2018)'s switch of the pressure gradient.
 pub struct TensileControl {
