@@ -82,6 +82,10 @@ impl Model for CsfParams {
         };
         Some(Compiled { system: pass.system.in_set(CsfSystems), terms: pass.terms })
     }
+
+    fn finds_free_surface(&self) -> bool {
+        true
+    }
 }
 
 /// How a CSF force discretises the surface element of particle i in Eq. 25.

@@ -120,7 +120,8 @@ fn add_stage<M>(
 
 /// The fluid pass of a step: continuity (the leapfrog's; Verlet sums the density instead),
 /// the pressure gradient, the nearest pair, the viscous operator for a viscous fluid, the
-/// stabilisation asked for, the model's terms, and the rates they sum.
+/// stabilisation asked for, the model's terms, shifting after the free surface it reads (the
+/// model's, or its own), and the rates they sum.
 fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
     let mass = disc.mass;
     let support2 = disc.kernel.support() * disc.kernel.support();
@@ -140,15 +141,15 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
         inv_w_dx: 1.0 / disc.kernel.w(disc.spacing),
         surface_threshold: numerics.surface_threshold,
     });
+    let surface = FreeSurface { threshold: numerics.surface_threshold };
+    let shifting_surface = (shifting.is_some() && !model.finds_free_surface()).then_some(surface);
     let tensile = numerics.tensile_control.then_some(TensileControl { mass });
     let rates = Optional { term: Some(Rates), next: fluid::Compile };
+    let shifted = Optional { term: shifting_surface, next: Optional { term: shifting, next: rates } };
     let continuity = (numerics.integrator == Integrator::Leapfrog).then_some(Continuity { mass });
     let base = (PressureGradient { mass }, NearestPair { support2 });
-    let model = ModelTerms { model, disc, next: rates };
-    let stabilisation = Optional {
-        term: diffusion,
-        next: Optional { term: shifting, next: Optional { term: tensile, next: model } },
-    };
+    let model = ModelTerms { model, disc, next: shifted };
+    let stabilisation = Optional { term: diffusion, next: Optional { term: tensile, next: model } };
     let viscosity = Optional { term: morris, next: Optional { term: monaghan_cleary, next: stabilisation } };
     Optional { term: continuity, next: Optional { term: Some(base), next: viscosity } }.then(())
 }

@@ -17,6 +17,10 @@ pub trait Model {
     ) -> Compiled;
     /// The model's pass over the free surface, if it has one.
     fn surface_pass(&self, disc: &Discretisation) -> Option<Compiled>;
+    /// Whether the model's fluid terms include free_surface (the sums shifting reads).
+    fn finds_free_surface(&self) -> bool {
+        false
+    }
 }
 
 /// No surface tension: no term of its own.

@@ -1,7 +1,8 @@
 //! A scene schedules only the pair terms its physics needs: no viscosity without viscosity,
-//! no free surface or curvature for IIF or no surface tension, the IIF force only for IIF, and
-//! each stabilisation term only when the scene's numerics ask for it, and continuity only for
-//! the leapfrog (Verlet sums the density from the positions in a stage of its own).
+//! no free surface or curvature for IIF or no surface tension (the free surface only where
+//! shifting reads it), the IIF force only for IIF, and each stabilisation term only when the
+//! scene's numerics ask for it, and continuity only for the leapfrog (Verlet sums the density
+//! from the positions in a stage of its own).
 
 use droplet_systems::Simulation;
 use droplet_systems::SphSystems;
@@ -74,7 +75,7 @@ fn a_physics_only_csf_scene_gets_the_defaults() {
     let csf = SurfaceTension::Csf(CsfParams { delta: CsfDelta::default() });
     assert_eq!(
         terms_with(csf, 1e-3, Numerics::default()),
-        with(&["monaghan_cleary_viscosity", "shifting", "free_surface", "curvature", "line_tension"])
+        with(&["monaghan_cleary_viscosity", "free_surface", "shifting", "curvature", "line_tension"])
     );
 }
 
@@ -103,7 +104,7 @@ fn each_stabilisation_term_runs_only_when_asked() {
     });
     assert_eq!(
         terms_with(iif, 0.0, all),
-        with(&["density_diffusion", "shifting", "tensile_control", "iif_force"])
+        with(&["density_diffusion", "tensile_control", "iif_force", "free_surface", "shifting"])
     );
 }
 

@@ -50,11 +50,14 @@ pub struct FluidPair {
     pub rho_ji: Scalar,
 }
 
-/// D rho_i/Dt and D v_i/Dt as the terms add to them.
+/// D rho_i/Dt and D v_i/Dt as the terms add to them, and what one term hands on to another.
 #[derive(Default)]
 pub struct FluidRates {
     pub density_rate: f64,
     pub acceleration: DVec2,
+    /// div r_i and grad c_i (Eqs. 27, 28), set by free_surface for the terms after it.
+    pub div_r: f64,
+    pub grad_c: DVec2,
 }
 
 impl super::Group for Fluid {

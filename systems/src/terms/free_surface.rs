@@ -48,11 +48,12 @@ impl PairTerm<Fluid> for FreeSurface {
         _: usize,
         (div_r, grad_c): &Self::Sums,
         (div, (flag, normal)): (&mut PositionDivergence, (&mut SurfaceFlag, &mut Normal)),
-        _: &mut FluidRates,
+        results: &mut FluidRates,
     ) {
-        div.0 = div_r.total();
+        (results.div_r, results.grad_c) = (div_r.total(), grad_c.total());
+        div.0 = results.div_r;
         flag.0 = div.0 <= self.threshold;
-        normal.0 = if flag.0 { grad_c.total().normalize_or_zero() } else { DVec2::ZERO };
+        normal.0 = if flag.0 { results.grad_c.normalize_or_zero() } else { DVec2::ZERO };
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {

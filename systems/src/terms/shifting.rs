@@ -8,7 +8,7 @@
 //! surface does not move outward and the droplet's area stays.
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
-use super::{Needs, PairTerm, Scalar, Vector};
+use super::{Needs, PairTerm, Vector};
 use crate::components::{Position, ShiftDirection, Velocity, single_table};
 use crate::integrate::SimClock;
 use crate::params::Discretisation;
@@ -25,8 +25,9 @@ const BULK_DIV_R: f64 = 2.0;
 /// No step moves a particle by more than this fraction of Δs.
 pub const MAX_SHIFT: f64 = 0.05;
 
-/// Sums sum_j [1 + R (W_ij/W(Δs))^4] grad_i W_ij V_j and the free surface's div r and grad c,
-/// and stores (2h)^2 times the sum, projected, as [`ShiftDirection`].
+/// Sums R sum_j (W_ij/W(Δs))^4 grad_i W_ij V_j; with grad c_i = sum_j grad_i W_ij V_j and div r_i
+/// from free_surface before it (Eqs. 27, 28), stores (2h)^2 times the sum of Eq. 22, projected,
+/// as [`ShiftDirection`].
 pub struct Shifting {
     pub kernel: crate::kernel::Wendland2D,
     /// 1 / W(Δs) (m^2).
@@ -37,16 +38,15 @@ pub struct Shifting {
 
 impl PairTerm<Fluid> for Shifting {
     const NEEDS: Needs = Needs { volume: true, ..Needs::NONE };
-    /// The shifting sum, div r_i and grad c_i.
-    type Sums = (Vector, Scalar, Vector);
+    /// The tensile part of the shifting sum, without R.
+    type Sums = Vector;
     type Out = &'static mut ShiftDirection;
 
     #[inline(always)]
-    fn add(&self, (shift, div_r, grad_c): &mut Self::Sums, pair: &FluidPair) {
+    fn add(&self, tensile: &mut Vector, pair: &FluidPair) {
         let w = super::kernel_w_of_distance(pair.r, self.kernel) * self.inv_w_dx;
         let w2 = w * w;
-        *shift += ((1.0 + TENSILE_R * w2 * w2) * pair.vol_j) * pair.grad_w;
-        super::free_surface::add_pair(div_r, grad_c, pair);
+        *tensile += (w2 * w2 * pair.vol_j) * pair.grad_w;
     }
 
     #[inline(always)]
@@ -54,16 +54,16 @@ impl PairTerm<Fluid> for Shifting {
         &self,
         _: &FluidInput,
         _: usize,
-        (shift, div_r, grad_c): &Self::Sums,
+        tensile: &Vector,
         out: &mut ShiftDirection,
-        _: &mut FluidRates,
+        results: &mut FluidRates,
     ) {
-        let (div_r, h) = (div_r.total(), self.kernel.h());
-        let direction = -4.0 * h * h * shift.total();
+        let (div_r, grad_c, h) = (results.div_r, results.grad_c, self.kernel.h());
+        let direction = -4.0 * h * h * (grad_c + TENSILE_R * tensile.total());
         out.0 = if div_r < ISOLATED_DIV_R {
             DVec2::ZERO
         } else {
-            let n = grad_c.total().normalize_or_zero();
+            let n = grad_c.normalize_or_zero();
             let normal = direction.dot(n) * n;
             let taper =
                 ((div_r - self.surface_threshold) / (BULK_DIV_R - self.surface_threshold)).clamp(0.0, 1.0);
