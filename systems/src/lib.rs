@@ -72,8 +72,8 @@ stages! {
     Density => "density",
     /// The fluid pass (group 1, [`terms::fluid`]): reads Position, Velocity, Density, Volume;
     /// writes PressureTerm (Eq. 3), DensityRate (Eq. 14 for the leapfrog), Acceleration without the surface
-    /// force (Eq. 15 and for IIF Eq. 35), NearestNeighbour and, for CSF, PositionDivergence,
-    /// SurfaceFlag and Normal (Eqs. 27, 28).
+    /// force (Eq. 15 and for IIF Eq. 35), NearestNeighbour, for CSF or shifting
+    /// PositionDivergence, SurfaceFlag and Normal (Eqs. 27, 28), and with shifting ShiftDirection.
     Interactions => "interactions",
     /// The model's surface pass (group 2, [`terms::surface`]): reads Position, Volume,
     /// Density, SurfaceFlag, Normal; writes Curvature (Eq. 29) and adds the CSF force to
@@ -337,6 +337,24 @@ mod tests {
         assert_eq!(seen.len(), 1);
         // The outer ring of 30 particles is the surface, with positive curvature.
         assert_eq!(seen[0], (1, 30));
+    }
+
+    /// Shifting reads the free surface the CSF model finds, and finds its own for IIF: the
+    /// first step's shift, from the same positions, is the same under both and not zero.
+    #[test]
+    fn shifting_reads_the_same_free_surface_under_every_model() {
+        use crate::components::ShiftDirection;
+        let shifted = Numerics { shifting: 1.0, ..Default::default() };
+        let first_shift = |model: &SurfaceTension| {
+            let mut sim = small_droplet(model, shifted.clone());
+            sim.step();
+            let w = &mut sim.world;
+            w.query::<&ShiftDirection>().iter(w).map(|d| d.0).collect::<Vec<_>>()
+        };
+        let csf = first_shift(&SurfaceTension::Csf(crate::csf::CsfParams { delta: Default::default() }));
+        let iif = first_shift(&SurfaceTension::Iif(crate::iif::IifParams { strength: 1e-3 }));
+        assert!(csf.iter().any(|d| *d != DVec2::ZERO));
+        assert_eq!(csf, iif);
     }
 
     /// The probe measures the surface and leaves the rates the step computed alone (the
