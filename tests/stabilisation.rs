@@ -88,3 +88,20 @@ fn tangent_force_and_monaghan_cleary_damp_glycerol_water_as_the_exact_theory() {
     // Measured -0.6%.
     assert!(period.abs() < 0.01, "period {period:+.4} against the exact theory");
 }
+
+/// Shifting down the density gradient carries the inviscid drop (N = 1261) through the time at
+/// which shifting towards a uniform kernel sum failed it (87 ms, the density limit at its
+/// centre) and through the tip pair's burst after it (0.09-0.14 s, 0.34 m/s): 0.15 s, about
+/// 25 s.
+#[test]
+fn shifting_carries_the_inviscid_drop_past_where_the_kernel_sum_shifting_failed() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/liquids/water_inviscid.yaml");
+    let (scene, _) = Scene::load(std::path::Path::new(scene), &["run.end_time=0.15".into()]).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
+    assert!(summary.completed(), "{:?}", summary.ending);
+    let mode2 = summary.oscillation.as_ref().and_then(|o| o.mode2.as_ref()).expect("a mode-2 oscillation");
+    let period = mode2.period_error_vs_exact_req.unwrap();
+    // The bound at N = 4921 (measured here +0.19%; +0.14% over 20 periods at N = 4921).
+    assert!(period.abs() < 0.003, "period {period:+.4} against the exact theory");
+}

@@ -140,6 +140,7 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
         kernel: disc.kernel,
         inv_w_dx: 1.0 / disc.kernel.w(disc.spacing),
         surface_threshold: numerics.surface_threshold,
+        inv_rho0: 1.0 / disc.fluid.density,
     });
     let surface = FreeSurface { threshold: numerics.surface_threshold };
     let shifting_surface = (shifting.is_some() && !model.finds_free_surface()).then_some(surface);

@@ -79,8 +79,10 @@ pub struct Numerics {
     pub viscous_operator: ViscousOperator,
     /// delta of the delta-SPH density diffusion (Molteni & Colagrossi 2009); 0 for none.
     pub density_diffusion: f64,
-    /// Factor C on Sun et al. (2017)'s particle shifting; 0 for none. On (C = 1, theirs) by
-    /// default: without it the drop clumps at N = 4921 below Oh = 0.01 (README, Liquids).
+    /// Factor C on the particle shifting of [`crate::terms::shifting`] (Sun et al. 2017's, down
+    /// the density gradient); 0 for none. On (C = 1, theirs) by default: without it the drop
+    /// clumps at N = 4921 below Oh = 0.01, with it the inviscid drop runs 20 periods (README,
+    /// Liquids).
     pub shifting: f64,
     /// Sun et al. (2018)'s tensile-instability control of the pressure gradient.
     pub tensile_control: bool,

@@ -1,11 +1,19 @@
-//! Particle shifting, delta-plus-SPH (Sun et al. 2017, CMAME 315:25, Eq. 22): each step moves
-//! particle i by delta r_i = -C CFL Ma (2h)^2 sum_j [1 + R (W_ij / W(Δs))^n] grad_i W_ij V_j
-//! with R = 0.2, n = 4 and CFL Ma = U_max dt / h, which spreads clustered particles apart
-//! (the tensile term R keeps pairs from closing in). At the free surface only the component
-//! along it is kept: the shift is split along the normal n_i = grad c_i / |grad c_i| (Eq. 28)
-//! and its normal part tapered by (div r_i - 1.5)/(2 - 1.5), zero at and outside the surface
-//! threshold and whole inside (the taper of DualSPHysics' JSphShifting on div r), so the
-//! surface does not move outward and the droplet's area stays.
+//! Particle shifting after delta-plus-SPH (Sun et al. 2017, CMAME 315:25, Eq. 22): each step
+//! moves particle i by
+//! delta r_i = -C CFL Ma (2h)^2 [K <grad rho>_i / rho0 + R sum_j (W_ij / W(Δs))^n grad_i W_ij V_j]
+//! with R = 0.2, n = 4 and CFL Ma = U_max dt / h; the tensile term R keeps pairs from closing in.
+//! Sun et al.'s first part is grad c_i = sum_j grad_i W_ij V_j, which moves particles towards a
+//! uniform kernel sum; here it is the density gradient <grad rho>_i = sum_j V_j (rho_j - rho_i)
+//! grad_i W_ij instead. The density (summed with offsets under Verlet, integrated under the
+//! leapfrog) is the kernel sum corrected for the packing and the free surface's missing
+//! support, uniform at rest: grad c moved the ring packing's tight centre apart, whose
+//! particles carried their offsets with them and failed the inviscid drop (README, Liquids);
+//! the density gradient moves nothing at rest and particles down a density peak, so a closing
+//! pair parts and the mass moves with the particles (density diffusion smooths the peak away
+//! and clumps). At the free surface only the component along it is kept: the shift is split
+//! along the normal n_i = grad c_i / |grad c_i| (Eq. 28) and its normal part tapered by
+//! (div r_i - 1.5)/(2 - 1.5), zero at and outside the surface threshold and whole inside (the
+//! taper of DualSPHysics' JSphShifting on div r), so the surface does not move outward.
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Vector};
@@ -18,6 +26,9 @@ use rayon::prelude::*;
 
 /// Sun et al.'s R and n.
 const TENSILE_R: f64 = 0.2;
+/// K, measured: the inviscid drop (N = 1261) runs 20 periods with K = 20, 30 and 50, and fails
+/// at 82.8 ms with 10 and at 73.5 ms with 100 (README, Liquids).
+const DENSITY_GRADIENT_K: f64 = 30.0;
 /// div r below which a particle is isolated and does not shift (a full support gives 2).
 const ISOLATED_DIV_R: f64 = 0.5;
 /// div r from which the shift is whole (2D).
@@ -25,28 +36,31 @@ const BULK_DIV_R: f64 = 2.0;
 /// No step moves a particle by more than this fraction of Δs.
 pub const MAX_SHIFT: f64 = 0.05;
 
-/// Sums R sum_j (W_ij/W(Δs))^4 grad_i W_ij V_j; with grad c_i = sum_j grad_i W_ij V_j and div r_i
-/// from free_surface before it (Eqs. 27, 28), stores (2h)^2 times the sum of Eq. 22, projected,
-/// as [`ShiftDirection`].
+/// Sums R sum_j (W_ij/W(Δs))^4 grad_i W_ij V_j and <grad rho>_i; with the normal (grad c_i) and
+/// div r_i from free_surface before it (Eqs. 27, 28), stores (2h)^2 times the bracket,
+/// projected, as [`ShiftDirection`].
 pub struct Shifting {
     pub kernel: crate::kernel::Wendland2D,
     /// 1 / W(Δs) (m^2).
     pub inv_w_dx: f64,
     /// The surface threshold on div r (Eq. 27).
     pub surface_threshold: f64,
+    /// 1 / rho0 (m^3/kg).
+    pub inv_rho0: f64,
 }
 
 impl PairTerm<Fluid> for Shifting {
-    const NEEDS: Needs = Needs { volume: true, ..Needs::NONE };
-    /// The tensile part of the shifting sum, without R.
-    type Sums = Vector;
+    const NEEDS: Needs = Needs { volume: true, density: true, ..Needs::NONE };
+    /// The tensile part of the shifting sum without R, and <grad rho>_i.
+    type Sums = (Vector, Vector);
     type Out = &'static mut ShiftDirection;
 
     #[inline(always)]
-    fn add(&self, tensile: &mut Vector, pair: &FluidPair) {
+    fn add(&self, (tensile, grad_rho): &mut (Vector, Vector), pair: &FluidPair) {
         let w = super::kernel_w_of_distance(pair.r, self.kernel) * self.inv_w_dx;
         let w2 = w * w;
         *tensile += (w2 * w2 * pair.vol_j) * pair.grad_w;
+        *grad_rho += (pair.vol_j * pair.rho_ji) * pair.grad_w;
     }
 
     #[inline(always)]
@@ -54,12 +68,13 @@ impl PairTerm<Fluid> for Shifting {
         &self,
         _: &FluidInput,
         _: usize,
-        tensile: &Vector,
+        (tensile, grad_rho): &(Vector, Vector),
         out: &mut ShiftDirection,
         results: &mut FluidRates,
     ) {
         let (div_r, grad_c, h) = (results.div_r, results.grad_c, self.kernel.h());
-        let direction = -4.0 * h * h * (grad_c + TENSILE_R * tensile.total());
+        let density = DENSITY_GRADIENT_K * grad_rho.total() * self.inv_rho0;
+        let direction = -4.0 * h * h * (density + TENSILE_R * tensile.total());
         out.0 = if div_r < ISOLATED_DIV_R {
             DVec2::ZERO
         } else {
