@@ -118,7 +118,9 @@ fn bad_sweep_file_exits_with_code_two_naming_the_field() {
 
 #[test]
 fn shipped_sweeps_load_and_every_point_is_a_valid_scene() {
-    for (name, points) in [("speed_vs_accuracy", 16), ("stability", 60), ("deformation", 20)] {
+    for (name, points) in
+        [("speed_vs_accuracy", 16), ("stability", 60), ("deformation", 20), ("period_bias", 16)]
+    {
         let path = format!("{}/scenarios/sweeps/{name}.yaml", env!("CARGO_MANIFEST_DIR"));
         assert!(std::fs::read_to_string(&path).unwrap().starts_with('#'), "{name} must open with a comment");
         let loaded = Sweep::load(Path::new(&path), None).unwrap();

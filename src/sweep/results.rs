@@ -117,6 +117,18 @@ pub(super) const METRICS: &[Metric] = &[
         },
     },
     Metric {
+        name: "mode2_period_error_vs_exact_req",
+        about: "mode-2 period vs the exact viscous theory at R_eq",
+        start: Start::Stretched,
+        get: |s| mode2(s).and_then(|m| m.period_error_vs_exact_req),
+    },
+    Metric {
+        name: "mode2_damping_error_vs_exact_req",
+        about: "decay rate of a_2 vs the exact viscous theory at R_eq",
+        start: Start::Stretched,
+        get: |s| mode2(s).and_then(|m| m.damping_error_vs_exact_req),
+    },
+    Metric {
         name: "trough_period",
         about: "2 x first trough of a_2 (s)",
         start: Start::Stretched,
