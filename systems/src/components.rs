@@ -71,8 +71,9 @@ pub struct Curvature(pub f64);
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct NearestNeighbour(pub f64);
 
-/// (2h)^2 sum_j [1 + R (W_ij/W(Δs))^4] grad_i W_ij V_j, projected at the free surface: the
-/// direction and size of particle shifting before its factor (see `terms::shifting`).
+/// (2h)^2 [K <grad rho>_i / rho0 + R sum_j (W_ij/W(Δs))^4 grad_i W_ij V_j], projected at the
+/// free surface: the direction and size of particle shifting before its factor (see
+/// `terms::shifting`).
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct ShiftDirection(pub DVec2);
 
