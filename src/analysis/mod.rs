@@ -7,7 +7,7 @@ mod peaks;
 mod settled;
 pub mod theory;
 
-pub use peaks::{Peak, damping_rate, first_trough, maxima, period};
+pub use peaks::{Peak, damping_rate, first_trough, maxima, period, trough_damping_rate};
 pub use settled::{SettledSurface, settled_surface};
 
 use serde::Serialize;

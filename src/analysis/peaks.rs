@@ -71,6 +71,13 @@ pub fn first_trough(t: &[f64], y: &[f64]) -> Option<Peak> {
     Some(Peak { time: p.time, value: -p.value })
 }
 
+/// Decay rate gamma (1/s) from the first trough of a signal released from rest at `y0`: the
+/// linear oscillator y0 e^(-gamma t) (cos wt + (gamma/w) sin wt) has its trough at t = pi/w with
+/// the value -y0 e^(-gamma pi/w), so gamma = ln(y0 / -trough) / t_trough.
+pub fn trough_damping_rate(y0: f64, trough: Peak) -> Option<f64> {
+    (y0 > 0.0 && trough.value < 0.0 && trough.time > 0.0).then(|| (y0 / -trough.value).ln() / trough.time)
+}
+
 /// Mean spacing of successive maxima (s).
 pub fn period(peaks: &[Peak]) -> Option<f64> {
     (peaks.len() >= 2).then(|| (peaks[peaks.len() - 1].time - peaks[0].time) / (peaks.len() - 1) as f64)
@@ -127,5 +134,25 @@ mod tests {
         let expected = (PI - (gamma / w).atan()) / w;
         assert!((trough.time / expected - 1.0).abs() < 1e-3, "{} vs {expected}", trough.time);
         assert!(trough.value < 0.0);
+    }
+
+    /// An oscillation released from rest that loses 90% of its amplitude a period (Oh about
+    /// 0.3) has no second maximum above the band of [`maxima`], and its first trough gives
+    /// its period and decay rate.
+    #[test]
+    fn the_first_trough_gives_period_and_damping_of_a_heavily_damped_release() {
+        let period_true = 0.08;
+        let (w, gamma) = (2.0 * PI / period_true, 10f64.ln() / period_true);
+        let t: Vec<f64> = (0..1600).map(|k| k as f64 * 1.0e-4).collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&t| 2.4e-4 * (-gamma * t).exp() * ((w * t).cos() + gamma / w * (w * t).sin()))
+            .collect();
+        assert!(maxima(&t, &y).len() < 2, "the band hides the second maximum");
+        let trough = first_trough(&t, &y).unwrap();
+        // The parabola through samples 1/800 of a period apart: a relative error of order 1e-5.
+        assert!((2.0 * trough.time / period_true - 1.0).abs() < 1e-4, "trough at {}", trough.time);
+        let g = trough_damping_rate(y[0], trough).unwrap();
+        assert!((g / gamma - 1.0).abs() < 1e-4, "gamma {g} vs {gamma}");
     }
 }

@@ -159,13 +159,18 @@ impl ExactMode {
     }
 }
 
-/// A period from the first trough of a_2(t).
+/// A period and decay rate from the first trough of a_2(t)
+/// ([`analysis::trough_damping_rate`]).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TroughPeriod {
     pub trough: Peak,
     /// s
     pub period: f64,
     pub period_error_vs_req: f64,
+    /// 1/s
+    pub damping_rate: Option<f64>,
+    pub period_error_vs_exact_req: Option<f64>,
+    pub damping_error_vs_exact_req: Option<f64>,
 }
 
 /// Everything summary.json holds.
@@ -193,7 +198,8 @@ pub struct Summary {
     pub max_density_deviation_first_period: f64,
     pub oscillation: Option<Oscillation>,
     /// For a stretched start: twice the time of the first trough of a_2(t), the period of an
-    /// oscillation too damped for a second maximum (IIF), against Eq. 34 with R_eq.
+    /// oscillation too damped for a second maximum (IIF, Oh near 0.3), against Eq. 34 and the
+    /// exact theory at R_eq, and the decay rate the trough gives.
     pub mode2_trough_period: Option<TroughPeriod>,
     /// For a droplet started circular: the surface over the second half of the run.
     pub settled: Option<SettledSurface>,
@@ -268,10 +274,18 @@ pub(super) fn summarise(
         }
     });
     let mode2_trough_period =
-        g.stretch_theta.and_then(|_| analysis::first_trough(&times, &a2)).map(|trough| TroughPeriod {
-            trough,
-            period: 2.0 * trough.time,
-            period_error_vs_req: 2.0 * trough.time / t_req - 1.0,
+        g.stretch_theta.and_then(|_| analysis::first_trough(&times, &a2)).map(|trough| {
+            let (period, damping_rate) = (2.0 * trough.time, analysis::trough_damping_rate(a2[0], trough));
+            let (period_error_vs_exact_req, damping_error_vs_exact_req) =
+                exact_req.errors(Some(period), damping_rate);
+            TroughPeriod {
+                trough,
+                period,
+                period_error_vs_req: period / t_req - 1.0,
+                damping_rate,
+                period_error_vs_exact_req,
+                damping_error_vs_exact_req,
+            }
         });
     let first_period = oscillation.as_ref().map_or(t_req, |o| o.period);
     let max_over = |until: f64| {
