@@ -243,9 +243,14 @@ fn set_steps_replaces_end_time_and_end_time_replaces_steps() {
     let steps = edit(SCENE, "end_time: 0.095", "steps: 10");
     let scene = Scene::parse(&steps, &["run.end_time=0.01".into()]).unwrap();
     assert_eq!((scene.run.steps, scene.run.end_time), (None, Some(0.01)));
-    // The last of two wins, as for any field set twice.
-    let scene = Scene::parse(SCENE, &["run.steps=10".into(), "run.end_time=0.02".into()]).unwrap();
-    assert_eq!((scene.run.steps, scene.run.end_time), (None, Some(0.02)));
+    // Both on one command line are refused (the later would silently win); the same field
+    // twice takes the later value.
+    let both = ["run.steps=10", "run.end_time=0.02"];
+    let e = rejection(SCENE, &both);
+    assert_eq!((e.field.as_str(), e.origin.clone()), ("run.end_time", Origin::Set(both[1].into())), "{e}");
+    assert!(e.to_string().contains("set together with run.steps"), "{e}");
+    let scene = Scene::parse(SCENE, &["run.steps=10".into(), "run.steps=20".into()]).unwrap();
+    assert_eq!((scene.run.steps, scene.run.end_time), (Some(20), None));
     // The value is still checked, and the text may still not give both.
     let e = rejection(SCENE, &["run.steps=0"]);
     assert_eq!((e.field.as_str(), e.origin.clone()), ("run.steps", Origin::Set("run.steps=0".into())), "{e}");

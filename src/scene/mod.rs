@@ -20,7 +20,7 @@ use droplet_systems::csf::CsfDelta;
 use droplet_systems::integrate::time_step;
 use droplet_systems::packing::ring_area_per_particle;
 use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension};
-use overrides::apply_override;
+use overrides::apply_overrides;
 use positions::Sources;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -199,9 +199,7 @@ impl Scene {
         } else {
             let mut value: serde_yaml::Value =
                 serde_yaml::from_str(text).map_err(|e| sources.yaml_error(String::new(), e))?;
-            for o in overrides {
-                apply_override(&mut value, o)?;
-            }
+            apply_overrides(&mut value, overrides)?;
             serde_path_to_error::deserialize(value).map_err(|e| sources.serde_error(e))?
         };
         scene.check(&Checker { sources })?;

@@ -11,10 +11,30 @@ const ONE_OF: [&[&str]; 1] = [&["run.end_time", "run.steps"]];
 /// `SurfaceTension` reads them (a unit test holds the two together).
 const MODEL_FIELDS: [(&str, &[&str]); 3] = [("none", &[]), ("csf", &["delta"]), ("iif", &["strength"])];
 
+/// Applies the overrides in order. Two fields of one choice on the same command line
+/// (`run.steps` and `run.end_time`) are an error, where otherwise the later would silently
+/// win; the same field twice takes the later value.
+pub(super) fn apply_overrides(root: &mut Value, assignments: &[String]) -> Result<(), SceneError> {
+    for (k, assignment) in assignments.iter().enumerate() {
+        let path = assignment.split_once('=').map_or(assignment.as_str(), |(p, _)| p);
+        let group = ONE_OF.iter().find(|g| g.contains(&path));
+        let earlier = assignments[..k].iter().map(|a| a.split_once('=').map_or(a.as_str(), |(p, _)| p));
+        if let Some(other) = earlier.filter(|&p| p != path).find(|p| group.is_some_and(|g| g.contains(p))) {
+            return Err(SceneError {
+                field: path.to_owned(),
+                origin: Origin::Set(assignment.clone()),
+                problem: Problem::Message(format!("set together with {other}: a run ends by one of them")),
+            });
+        }
+        apply_override(root, assignment)?;
+    }
+    Ok(())
+}
+
 /// Sets `a.b.c=value` in a YAML tree; the value is parsed as YAML (a number, a word, a list).
 /// Setting one of a choice replaces the others: `run.steps` drops `run.end_time` and the
 /// reverse, and `surface_tension.model` drops the fields that the new model does not have.
-pub(super) fn apply_override(root: &mut Value, assignment: &str) -> Result<(), SceneError> {
+fn apply_override(root: &mut Value, assignment: &str) -> Result<(), SceneError> {
     let error = |field: &str, message: String| SceneError {
         field: field.to_owned(),
         origin: Origin::Set(assignment.to_owned()),
