@@ -141,6 +141,24 @@ pub(super) const METRICS: &[Metric] = &[
         get: |s| s.mode2_trough_period.as_ref().map(|t| t.period_error_vs_req),
     },
     Metric {
+        name: "trough_period_error_vs_exact_req",
+        about: "2 x first trough of a_2 vs the exact viscous theory at R_eq",
+        start: Start::Stretched,
+        get: |s| s.mode2_trough_period.as_ref().and_then(|t| t.period_error_vs_exact_req),
+    },
+    Metric {
+        name: "trough_damping_rate",
+        about: "decay rate of a_2 from its first trough (1/s)",
+        start: Start::Stretched,
+        get: |s| s.mode2_trough_period.as_ref().and_then(|t| t.damping_rate),
+    },
+    Metric {
+        name: "trough_damping_error_vs_exact_req",
+        about: "decay rate of a_2 from its first trough vs the exact viscous theory at R_eq",
+        start: Start::Stretched,
+        get: |s| s.mode2_trough_period.as_ref().and_then(|t| t.damping_error_vs_exact_req),
+    },
+    Metric {
         name: "kappa_rc_mean",
         about: "settled kappa R_c",
         start: Start::Circular,
