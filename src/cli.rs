@@ -302,13 +302,14 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
     }
     if let (None, Some(t)) = (&s.oscillation, &s.mode2_trough_period) {
         let percent = |e: Option<f64>| e.map_or("-".to_string(), |e| format!("{:+.2}%", 100.0 * e));
+        // No rate where the trough does not fall below zero.
+        let rate = t.damping_rate.map_or("-".to_string(), |g| format!("{g:.3}"));
         writeln!(
             w,
-            "first trough      {:.5} s: period {:.5} s ({} vs exact), damping {:.3} 1/s ({} vs exact)",
+            "first trough      {:.5} s: period {:.5} s ({} vs exact), damping {rate} 1/s ({} vs exact)",
             t.trough.time,
             t.period,
             percent(t.period_error_vs_exact_req),
-            t.damping_rate.unwrap_or(f64::NAN),
             percent(t.damping_error_vs_exact_req)
         )?;
     }

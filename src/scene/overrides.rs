@@ -15,13 +15,17 @@ const MODEL_FIELDS: [(&str, &[&str]); 3] = [("none", &[]), ("csf", &["delta"]), 
 /// (`run.steps` and `run.end_time`) are an error, where otherwise the later would silently
 /// win; the same field twice takes the later value.
 pub(super) fn apply_overrides(root: &mut Value, assignments: &[String]) -> Result<(), SceneError> {
+    let path_of = |a: &str| a.split_once('=').map_or(a, |(p, _)| p).to_owned();
     for (k, assignment) in assignments.iter().enumerate() {
-        let path = assignment.split_once('=').map_or(assignment.as_str(), |(p, _)| p);
-        let group = ONE_OF.iter().find(|g| g.contains(&path));
-        let earlier = assignments[..k].iter().map(|a| a.split_once('=').map_or(a.as_str(), |(p, _)| p));
-        if let Some(other) = earlier.filter(|&p| p != path).find(|p| group.is_some_and(|g| g.contains(p))) {
+        let path = path_of(assignment);
+        if let Some(group) = ONE_OF.iter().find(|g| g.contains(&path.as_str()))
+            && let Some(other) = assignments[..k]
+                .iter()
+                .map(|a| path_of(a))
+                .find(|p| *p != path && group.contains(&p.as_str()))
+        {
             return Err(SceneError {
-                field: path.to_owned(),
+                field: path,
                 origin: Origin::Set(assignment.clone()),
                 problem: Problem::Message(format!("set together with {other}: a run ends by one of them")),
             });
