@@ -5,7 +5,7 @@
 //! pipe (`droplet ... | head`) ends the printing quietly.
 
 use crate::output::{claim_directory, is_broken_pipe};
-use crate::run::{self, Outcome, Summary};
+use crate::run::{self, ExactMode, Outcome, Summary};
 use crate::scene::{DEFAULT_SCENE, RerunSink, Scene};
 use crate::sweep::slurm;
 use anyhow::{Context, Result};
@@ -254,6 +254,7 @@ fn run_scene(scene: &Scene, out: &Path, force: bool) -> Result<ExitCode> {
 }
 
 fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> {
+    let percent = |e: Option<f64>| e.map_or("-".to_string(), |e| format!("{:+.2}%", 100.0 * e));
     writeln!(w, "outcome           {}", s.ending.describe())?;
     writeln!(w, "particles         {}", s.particles)?;
     writeln!(w, "steps             {}  (simulated {:.6} s)", s.steps, s.simulated_time)?;
@@ -299,9 +300,26 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
                 g, osc.theory_damping_rate
             )?;
         }
+        let exact = |m: &ExactMode| {
+            let period = m.period.map_or("none (overdamped)".to_string(), |t| format!("{t:.5} s"));
+            format!("T {period}, gamma {:.4} 1/s", m.damping_rate)
+        };
+        let (a2_period, a2_damping) = osc
+            .mode2
+            .as_ref()
+            .map_or((None, None), |m| (m.period_error_vs_exact_req, m.damping_error_vs_exact_req));
+        writeln!(
+            w,
+            "exact mode 2      {} at R_eq, {} at R; a_2 period {}, damping {}; r_x period {}, damping {} (vs R_eq)",
+            exact(&osc.exact_req),
+            exact(&osc.exact_r),
+            percent(a2_period),
+            percent(a2_damping),
+            percent(osc.period_error_vs_exact_req),
+            percent(osc.damping_error_vs_exact_req)
+        )?;
     }
     if let (None, Some(t)) = (&s.oscillation, &s.mode2_trough_period) {
-        let percent = |e: Option<f64>| e.map_or("-".to_string(), |e| format!("{:+.2}%", 100.0 * e));
         // No rate where the trough does not fall below zero.
         let rate = t.damping_rate.map_or("-".to_string(), |g| format!("{g:.3}"));
         writeln!(

@@ -1,6 +1,7 @@
 //! The command line with real processes: bad input exits with code 2 and a message, never a
 //! panic; results are not replaced without `--force`; Ctrl-C stops a run that still writes its
-//! summary and time series; a closed stdout (`| head`) is a clean exit.
+//! summary and time series; a closed stdout (`| head`) is a clean exit; an oscillating run
+//! prints its period and damping against the exact theory.
 
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
@@ -41,6 +42,29 @@ fn bad_scenes_exit_with_code_two_and_a_message_never_a_panic() {
     let o = droplet(&["run", STATIC, "--set", "numerics.h_over_dx=9"], &dir.path().join("set"));
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("numerics.h_over_dx = 9 from --set numerics.h_over_dx=9"), "{}", stderr(&o));
+}
+
+/// The terminal summary states the exact mode 2 and the errors against it that summary.json
+/// holds (the paper's drop at N = 331, 60 ms: two maxima of a_2).
+#[test]
+fn an_oscillating_run_prints_its_errors_against_the_exact_theory() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/liquids/water_paper_drop.yaml");
+    let args = ["run", scene, "--set", "geometry.spacing=0.0002", "--set", "run.end_time=0.06"];
+    let o = droplet(&args, &dir.path().join("run"));
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let s = summary(&dir.path().join("run"));
+    let osc = &s["oscillation"];
+    let exact = &osc["exact_req"];
+    let expected = format!(
+        "exact mode 2      T {:.5} s, gamma {:.4} 1/s at R_eq",
+        exact["period"].as_f64().unwrap(),
+        exact["damping_rate"].as_f64().unwrap()
+    );
+    let a2 =
+        format!("a_2 period {:+.2}%", 100.0 * osc["mode2"]["period_error_vs_exact_req"].as_f64().unwrap());
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains(&expected) && stdout.contains(&a2), "{stdout}\nexpected {expected} and {a2}");
 }
 
 #[test]

@@ -9,7 +9,7 @@ mod summary;
 mod vtk;
 
 pub use sampling::{ParticleState, Snapshot};
-pub use summary::{Ending, FailureClass, ModeTwo, Oscillation, Outcome, Summary, TroughPeriod};
+pub use summary::{Ending, ExactMode, FailureClass, ModeTwo, Oscillation, Outcome, Summary, TroughPeriod};
 
 use crate::analysis::Sample;
 use crate::output::write_atomic;
