@@ -111,6 +111,10 @@ impl Technique {
     }
 }
 
+/// What a physics-only scene gets (`numerics` and `surface_tension.delta` left out).
+pub const DEFAULTS: &str =
+    "Verlet, Monaghan-Cleary viscosity, the tangent delta (the alpha-shape line tension), shifting C = 1";
+
 /// The label of a configuration: the default, or the technique's override.
 pub fn configuration(technique: Option<Technique>) -> &'static str {
     technique.map_or("default (Verlet, Monaghan-Cleary, tangents, shifting)", Technique::set)

@@ -398,11 +398,12 @@ fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
     let _ = writeln!(
         md,
         "The physics-only scenes of `scenarios/liquids/` (geometry, fluid, model and run; CSF) with the \
-         engine's defaults (Monaghan-Cleary viscosity, surface-spacing delta), at each N. Each runs its \
+         engine's defaults ({}), at each N. Each runs its \
          scene's end time, and at least two exact periods so that a_2 gives a period{}. T and γ are the \
          mode-2 period and decay rate of a_2(t), set against the exact linear viscous mode 2 (SPEC.md \
          section 8) at R_eq = R + Δs/2 of that N; periods to 5% at the measured rate; the loss per period \
          1 − exp(−γT). Oh = μ/√(ρσR_eq). The section ran {:.2e} particle-steps (N × steps).\n",
+        super::liquids::DEFAULTS,
         l.max_periods.map_or(String::new(), |p| format!(" (`--quick`: at most {p})")),
         l.particle_steps
     );
@@ -423,7 +424,7 @@ fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
         let (text, met) = target(&c.target);
         let _ = writeln!(md, "| {} | {} | {} | {text} | {met} |", c.quantity, c.particles, c.ours);
     }
-    let _ = writeln!(md, "\n### Ablation: each technique switched on in turn\n");
+    let _ = writeln!(md, "\n### Ablation: each default off in turn, each other technique on in turn\n");
     let _ = writeln!(md, "Against the defaults (the matrix's run at the same N), one scene override each.\n");
     let _ = writeln!(md, "| case | Oh | N | configuration | {LIQUID_COLUMNS}");
     let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
