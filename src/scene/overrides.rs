@@ -15,17 +15,15 @@ const MODEL_FIELDS: [(&str, &[&str]); 3] = [("none", &[]), ("csf", &["delta"]), 
 /// (`run.steps` and `run.end_time`) are an error, where otherwise the later would silently
 /// win; the same field twice takes the later value.
 pub(super) fn apply_overrides(root: &mut Value, assignments: &[String]) -> Result<(), SceneError> {
-    let path_of = |a: &str| a.split_once('=').map_or(a, |(p, _)| p).to_owned();
+    let paths: Vec<&str> =
+        assignments.iter().map(|a| a.split_once('=').map_or(a.as_str(), |(p, _)| p)).collect();
     for (k, assignment) in assignments.iter().enumerate() {
-        let path = path_of(assignment);
-        if let Some(group) = ONE_OF.iter().find(|g| g.contains(&path.as_str()))
-            && let Some(other) = assignments[..k]
-                .iter()
-                .map(|a| path_of(a))
-                .find(|p| *p != path && group.contains(&p.as_str()))
+        let path = paths[k];
+        if let Some(group) = ONE_OF.iter().find(|g| g.contains(&path))
+            && let Some(other) = paths[..k].iter().find(|&&p| p != path && group.contains(&p))
         {
             return Err(SceneError {
-                field: path,
+                field: path.to_owned(),
                 origin: Origin::Set(assignment.clone()),
                 problem: Problem::Message(format!("set together with {other}: a run ends by one of them")),
             });
