@@ -19,15 +19,23 @@ use rayon::prelude::*;
 fn kernel_sum(x: &[Position], neighbours: &Neighbours, i: usize, disc: &Discretisation) -> f64 {
     let kernel = disc.kernel;
     let x_i = x[i].0;
-    let mut sum = Scalar::ZERO;
-    for js in neighbours.of(i).chunks(LANES) {
+    let lanes = |js: &[u32]| {
         // A lane left over sits at the support, where W is zero.
         let (mut rx, mut ry) = ([kernel.support(); LANES], [0.0; LANES]);
         for (k, &j) in js.iter().enumerate() {
             let r = x_i - x[j as usize].0;
             (rx[k], ry[k]) = (r.x, r.y);
         }
-        sum += kernel_w_lanes(&Vector::from_arrays(rx, ry), kernel);
+        kernel_w_lanes(&Vector::from_arrays(rx, ry), kernel)
+    };
+    // Full chunks first: their gather has a fixed length the compiler unrolls.
+    let mut chunks = neighbours.of(i).chunks_exact(LANES);
+    let mut sum = Scalar::ZERO;
+    for js in &mut chunks {
+        sum += lanes(js);
+    }
+    if !chunks.remainder().is_empty() {
+        sum += lanes(chunks.remainder());
     }
     disc.mass * (kernel.w(0.0) + sum.total())
 }
