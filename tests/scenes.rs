@@ -44,8 +44,10 @@ fn every_scenario_runs_a_few_steps() {
             if leapfrog { &["continuity", "pressure_gradient"][..] } else { &["pressure_gradient"][..] };
         assert_eq!(terms[..first.len()], *first, "{}", path.display());
         let model = &scene.surface_tension;
-        let csf = matches!(model, droplet_systems::params::SurfaceTension::Csf(_));
-        assert_eq!(terms.contains(&"curvature"), csf, "{}: {terms:?}", path.display());
+        // The curvature only where the force reads it: the line tension does not.
+        let curvature_force = matches!(model, droplet_systems::params::SurfaceTension::Csf(csf)
+            if csf.delta != droplet_systems::csf::CsfDelta::Tangents);
+        assert_eq!(terms.contains(&"curvature"), curvature_force, "{}: {terms:?}", path.display());
         let viscous = terms.iter().any(|t| t.ends_with("_viscosity"));
         assert_eq!(viscous, scene.fluid.viscosity > 0.0, "{}: {terms:?}", path.display());
     }

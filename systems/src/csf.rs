@@ -5,7 +5,8 @@
 //!
 //! The model adds free-surface detection (Eqs. 27, 28) to the fluid pass and runs one surface
 //! pass: the curvature (Eq. 29), then this force, which reads the curvature it leaves; the
-//! tangent form needs no curvature and runs its line tension after that pass.
+//! tangent form needs no curvature and runs its line tension alone (the samples' curvature
+//! comes from the probe, [`crate::Simulation::probe_surface`]).
 
 use crate::components::Acceleration;
 use crate::lanes::LANES;
@@ -73,11 +74,9 @@ impl Model for CsfParams {
                 surface::Compile
                     .then((CurvatureTerm, CsfForce { sigma_over_m, line: SurfaceSpacing { support2 } }))
             }
+            // The line tension reads no curvature: the probe measures it at sample times.
             CsfDelta::Tangents => {
-                let curvature = surface::Compile.then(CurvatureTerm);
-                let mut terms = curvature.terms;
-                terms.push("line_tension");
-                Compiled { system: (curvature.system, surface_polygon::line_tension).chain(), terms }
+                Compiled { system: surface_polygon::line_tension.into_configs(), terms: vec!["line_tension"] }
             }
         };
         Some(Compiled { system: pass.system.in_set(CsfSystems), terms: pass.terms })

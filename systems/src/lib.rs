@@ -77,7 +77,8 @@ stages! {
     Interactions => "interactions",
     /// The model's surface pass (group 2, [`terms::surface`]): reads Position, Volume,
     /// Density, SurfaceFlag, Normal; writes Curvature (Eq. 29) and adds the CSF force to
-    /// Acceleration (Eq. 25).
+    /// Acceleration (Eq. 25); for the tangent delta, the line tension alone
+    /// ([`surface_polygon`]), from Position and PositionDivergence.
     SurfaceTension => "surface_tension",
     /// Reads Acceleration, DensityRate; writes Position, Velocity and the [`SimClock`], and
     /// for the leapfrog Density, the previous values and Volume (Eqs. 16-24), for Verlet
@@ -141,6 +142,7 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
         inv_w_dx: 1.0 / disc.kernel.w(disc.spacing),
         surface_threshold: numerics.surface_threshold,
         inv_rho0: 1.0 / disc.fluid.density,
+        mass,
     });
     let surface = FreeSurface { threshold: numerics.surface_threshold };
     let shifting_surface = (shifting.is_some() && !model.finds_free_surface()).then_some(surface);

@@ -65,7 +65,7 @@ fn csf_runs_free_surface_curvature_and_its_force() {
         with(&["monaghan_cleary_viscosity", "free_surface", "curvature", "csf_force_surface_spacing"])
     );
     assert_eq!(terms(csf(CsfDelta::Literal), 0.0), with(&["free_surface", "curvature", "csf_force_literal"]));
-    assert_eq!(terms(csf(CsfDelta::Tangents), 0.0), with(&["free_surface", "curvature", "line_tension"]));
+    assert_eq!(terms(csf(CsfDelta::Tangents), 0.0), with(&["free_surface", "line_tension"]));
 }
 
 /// What a scene that names only geometry, fluid, model and run gets: Monaghan-Cleary viscosity,
@@ -75,7 +75,7 @@ fn a_physics_only_csf_scene_gets_the_defaults() {
     let csf = SurfaceTension::Csf(CsfParams { delta: CsfDelta::default() });
     assert_eq!(
         terms_with(csf, 1e-3, Numerics::default()),
-        with(&["monaghan_cleary_viscosity", "free_surface", "shifting", "curvature", "line_tension"])
+        with(&["monaghan_cleary_viscosity", "free_surface", "shifting", "line_tension"])
     );
 }
 

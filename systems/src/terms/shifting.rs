@@ -4,7 +4,8 @@
 //! with R = 0.2, n = 4 and CFL Ma = U_max dt / h; the tensile term R keeps pairs from closing in.
 //! Sun et al.'s first part is grad c_i = sum_j grad_i W_ij V_j, which moves particles towards a
 //! uniform kernel sum; here it is the density gradient <grad rho>_i = sum_j V_j (rho_j - rho_i)
-//! grad_i W_ij instead. The density (summed with offsets under Verlet, integrated under the
+//! grad_i W_ij instead, summed as m sum_j grad_i W_ij - rho_i grad c_i since V_j rho_j = m (no
+//! gather of rho_j). The density (summed with offsets under Verlet, integrated under the
 //! leapfrog) is the kernel sum corrected for the packing and the free surface's missing
 //! support, uniform at rest: grad c moved the ring packing's tight centre apart, whose
 //! particles carried their offsets with them and failed the inviscid drop (README, Liquids);
@@ -36,7 +37,7 @@ const BULK_DIV_R: f64 = 2.0;
 /// No step moves a particle by more than this fraction of Δs.
 pub const MAX_SHIFT: f64 = 0.05;
 
-/// Sums R sum_j (W_ij/W(Δs))^4 grad_i W_ij V_j and <grad rho>_i; with the normal (grad c_i) and
+/// Sums R sum_j (W_ij/W(Δs))^4 grad_i W_ij V_j and sum_j grad_i W_ij; with the normal (grad c_i) and
 /// div r_i from free_surface before it (Eqs. 27, 28), stores (2h)^2 times the bracket,
 /// projected, as [`ShiftDirection`].
 pub struct Shifting {
@@ -47,33 +48,36 @@ pub struct Shifting {
     pub surface_threshold: f64,
     /// 1 / rho0 (m^3/kg).
     pub inv_rho0: f64,
+    /// Particle mass m (kg per metre of depth).
+    pub mass: f64,
 }
 
 impl PairTerm<Fluid> for Shifting {
-    const NEEDS: Needs = Needs { volume: true, density: true, ..Needs::NONE };
-    /// The tensile part of the shifting sum without R, and <grad rho>_i.
+    const NEEDS: Needs = Needs { volume: true, ..Needs::NONE };
+    /// The tensile part of the shifting sum without R, and sum_j grad_i W_ij.
     type Sums = (Vector, Vector);
     type Out = &'static mut ShiftDirection;
 
     #[inline(always)]
-    fn add(&self, (tensile, grad_rho): &mut (Vector, Vector), pair: &FluidPair) {
+    fn add(&self, (tensile, grad_w): &mut (Vector, Vector), pair: &FluidPair) {
         let w = super::kernel_w_of_distance(pair.r, self.kernel) * self.inv_w_dx;
         let w2 = w * w;
         *tensile += (w2 * w2 * pair.vol_j) * pair.grad_w;
-        *grad_rho += (pair.vol_j * pair.rho_ji) * pair.grad_w;
+        *grad_w += pair.grad_w;
     }
 
     #[inline(always)]
     fn write(
         &self,
-        _: &FluidInput,
-        _: usize,
-        (tensile, grad_rho): &(Vector, Vector),
+        input: &FluidInput,
+        i: usize,
+        (tensile, grad_w): &(Vector, Vector),
         out: &mut ShiftDirection,
         results: &mut FluidRates,
     ) {
         let (div_r, grad_c, h) = (results.div_r, results.grad_c, self.kernel.h());
-        let density = DENSITY_GRADIENT_K * grad_rho.total() * self.inv_rho0;
+        let grad_rho = self.mass * grad_w.total() - input.rho[i].0 * grad_c;
+        let density = DENSITY_GRADIENT_K * grad_rho * self.inv_rho0;
         let direction = -4.0 * h * h * (density + TENSILE_R * tensile.total());
         out.0 = if div_r < ISOLATED_DIV_R {
             DVec2::ZERO
