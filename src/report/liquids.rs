@@ -63,23 +63,26 @@ fn liquid(name: &str) -> Option<&'static Liquid> {
 }
 
 /// A technique switched against the defaults of a physics-only scene (Verlet, Monaghan-Cleary
-/// viscosity, the tangent CSF delta, shifting C = 1, no other term): the paper's leapfrog,
-/// Morris or surface spacing in place of the default, shifting off, or another term on.
+/// viscosity, the tangent CSF delta with its Laplace pressure on the polygon, shifting C = 1, no
+/// other term): the paper's leapfrog, Morris, surface spacing or the Laplace pressure in the
+/// particles in place of the default, shifting off, or another term on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Technique {
     Leapfrog,
     Morris,
     SurfaceSpacing,
+    ParticleBackground,
     NoShifting,
     DensityDiffusion,
     TensileControl,
 }
 
 impl Technique {
-    pub const ALL: [Self; 6] = [
+    pub const ALL: [Self; 7] = [
         Self::Leapfrog,
         Self::Morris,
         Self::SurfaceSpacing,
+        Self::ParticleBackground,
         Self::NoShifting,
         Self::DensityDiffusion,
         Self::TensileControl,
@@ -92,6 +95,7 @@ impl Technique {
             Self::Leapfrog => "numerics.integrator=leapfrog",
             Self::Morris => "numerics.viscous_operator=morris",
             Self::SurfaceSpacing => "surface_tension.delta=surface_spacing",
+            Self::ParticleBackground => "numerics.background_pressure=particles",
             Self::NoShifting => "numerics.shifting=0",
             Self::DensityDiffusion => "numerics.density_diffusion=0.1",
             Self::TensileControl => "numerics.tensile_control=true",
@@ -104,6 +108,7 @@ impl Technique {
             Self::Leapfrog => "leapfrog",
             Self::Morris => "morris",
             Self::SurfaceSpacing => "surface_spacing",
+            Self::ParticleBackground => "particle_background",
             Self::NoShifting => "no_shifting",
             Self::DensityDiffusion => "diffusion",
             Self::TensileControl => "tensile",

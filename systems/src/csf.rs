@@ -35,7 +35,9 @@ pub enum CsfDelta {
     /// Eq. 25 integrated over the free surface as a line tension: minus the gradient of sigma
     /// times the length of the boundary of the particles' alpha shape, sigma (t_ahead +
     /// t_behind) on each vertex from the unit vectors along its edges
-    /// ([`crate::surface_polygon`]): conservative, with forces in equal and opposite pairs.
+    /// ([`crate::surface_polygon`]): conservative, with forces in equal and opposite pairs;
+    /// with `numerics.background_pressure: polygon` the boundary's polygon also carries the
+    /// drop's Laplace pressure, E = sigma L - p_b A.
     #[default]
     Tangents,
 }

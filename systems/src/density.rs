@@ -104,4 +104,30 @@ mod tests {
         // Round-off of ~30 terms.
         assert!((rho / 1000.0 - 1.0051423407773563).abs() < 1e-12, "rho {rho}");
     }
+
+    /// The ring packing's interior kernel sum under an area-preserving shear x(1 + e),
+    /// y/(1 + e): d^2(V0 sum_j W_ij)/de^2 averages +0.050790 over the particles more than 3Δs
+    /// inside (h = Δs, N = 1261; summed in Python). With p_b in every particle's pressure that
+    /// is the work p_b sum_i V_i d2_i e^2 / 2 of a shear that a liquid does freely: d2/3 of the
+    /// mode-2 capillary stiffness 3 pi sigma R e^2 / 2 at p_b = sigma / R, which the
+    /// polygon's area of [`crate::surface_polygon`] does not have.
+    #[test]
+    fn the_kernel_sum_of_a_ring_packing_moves_with_its_shear() {
+        let (dx, rings) = (1e-4, 21);
+        let radius = dx * (rings - 1) as f64;
+        let x = crate::packing::ring_packing(radius, rings);
+        let area = crate::packing::ring_area_per_particle(radius, dx, x.len());
+        let kernel = Wendland2D::new(dx);
+        let sum = |i: usize, e: f64| {
+            let shear = DVec2::new(1.0 + e, 1.0 / (1.0 + e));
+            area * x.iter().map(|p| kernel.w(((x[i] - *p) * shear).length())).sum::<f64>()
+        };
+        let inner: Vec<usize> = (0..x.len()).filter(|&i| x[i].length() < radius - 3.0 * dx + 1e-12).collect();
+        let e = 1e-3;
+        let d2 = inner.iter().map(|&i| (sum(i, e) - 2.0 * sum(i, 0.0) + sum(i, -e)) / (e * e)).sum::<f64>()
+            / inner.len() as f64;
+        assert_eq!(inner.len(), 919);
+        // Round-off of 1e-16 over e^2 = 1e-6 and the central difference's O(e^2).
+        assert!((d2 - 0.050790).abs() < 1e-5, "d2 {d2}");
+    }
 }

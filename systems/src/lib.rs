@@ -24,12 +24,13 @@ use bevy_ecs::prelude::*;
 use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, SingleThreadedExecutor};
 use bevy_ecs::system::ScheduleSystem;
 use components::ParticleBundle;
+use csf::{CsfDelta, CsfParams};
 use diagnostics::{Diagnostics, StageTimings, lap, start_stage_clock};
 use glam::DVec2;
 use integrate::SimClock;
 use model::{Model, ModelTerms, NoSurfaceTension};
 use neighbours::Neighbours;
-use params::{Discretisation, Integrator, SurfaceTension, ViscousOperator};
+use params::{BackgroundPressure, Discretisation, Integrator, SurfaceTension, ViscousOperator};
 use terms::continuity::Continuity;
 use terms::curvature::CurvatureTerm;
 use terms::density_diffusion::DensityDiffusion;
@@ -235,6 +236,10 @@ impl Simulation {
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho) = (disc.mass, disc.initial_density);
+        let tangents = matches!(model, SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents }));
+        if tangents && disc.numerics.background_pressure == BackgroundPressure::Polygon {
+            disc.background_pressure = surface_polygon::laplace_pressure(&disc, positions.len());
+        }
         let order = packing::spatial_order(positions, disc.kernel.support());
         world.spawn_batch(order.into_iter().map(|i| ParticleBundle::at_rest(positions[i], m, rho)));
         let (step, terms) = build_schedule(model, &disc);

@@ -86,6 +86,22 @@ pub struct Numerics {
     pub shifting: f64,
     /// Sun et al. (2018)'s tensile-instability control of the pressure gradient.
     pub tensile_control: bool,
+    /// Where a drop with the tangent CSF delta carries its Laplace pressure.
+    pub background_pressure: BackgroundPressure,
+}
+
+/// Where the Laplace pressure p_b = sigma / R_eq of a drop held by the line tension of
+/// [`crate::surface_polygon`] does its work.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BackgroundPressure {
+    /// On the area of the boundary polygon, E = sigma L - p_b A, with p - p_b in the pressure
+    /// term: the default, since the particles' own area, sum_i m / rho_i, also moves with the
+    /// lattice's shear (README, Liquids).
+    #[default]
+    Polygon,
+    /// In every particle's pressure, as Eq. 3 gives it.
+    Particles,
 }
 
 /// How a step advances the particles.
@@ -147,6 +163,7 @@ impl Default for Numerics {
             density_diffusion: 0.0,
             shifting: 1.0,
             tensile_control: false,
+            background_pressure: BackgroundPressure::default(),
         }
     }
 }
@@ -180,6 +197,9 @@ pub struct Discretisation {
     /// Density every particle starts with (kg/m^3).
     pub initial_density: f64,
     pub kernel: Wendland2D,
+    /// p_b (Pa): taken out of every particle's pressure term and put on the area of the
+    /// free-surface polygon instead ([`crate::surface_polygon`]); zero without that polygon.
+    pub background_pressure: f64,
 }
 
 /// The scalars of an initial particle layout.
@@ -208,6 +228,7 @@ impl Discretisation {
             radius: layout.radius,
             centre: DVec2::ZERO,
             kernel,
+            background_pressure: 0.0,
         }
     }
 

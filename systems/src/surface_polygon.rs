@@ -10,6 +10,17 @@
 //! boundary changes only where a particle crosses such a disc, within its sagitta
 //! alpha - sqrt(alpha^2 - |x_i - x_j|^2/4) of the edge, so E jumps by at most
 //! 2 sagitta^2 / |x_i - x_j| of sigma a change, not by the length of a misjoined edge.
+//!
+//! The boundary's polygon also carries the background pressure p_b = sigma / R_eq, the
+//! Laplace pressure of the drop's equivalent circle, which the equation of state leaves out
+//! (the fluid pass takes p - p_b): the energy p_b sum_i V_i of p_b in every particle is
+//! replaced by p_b A, A the polygon's area, so E = sigma L - p_b A and each vertex feels
+//! p_b dA/dx_i, p_b times half of each of its edges' outward normal length. The area of
+//! the kernel sums, sum_i m / rho_i, moves with the lattice's shear as well as with its area
+//! (a ring packing's interior kernel sum rises by d2 e^2 / 2, d2 = 0.051, at a shear e at
+//! h = Δs: `density::tests`), so p_b in every particle made the lattice an elastic solid of
+//! d2/3 of mode 2's capillary stiffness: a shorter period, and a numerical damping as the
+//! lattice relaxes it. The polygon's area has no such part.
 
 use crate::components::{Acceleration, Position, PositionDivergence, single_table};
 use crate::neighbours::Neighbours;
@@ -23,8 +34,9 @@ use rayon::prelude::*;
 /// support), for the smallest energy jumps (the sagitta falls as 1/alpha).
 pub const ALPHA_OVER_H: f64 = 1.5;
 
-/// How many sides of the edge a, b (a < b, so that both ends see the same discs) are open: 0,
-/// 1 or 2, looking for particles among `others` (positions, a and b among them or not).
+/// Which sides of the edge a, b (a < b, so that both ends see the same discs) are open, looking
+/// for particles among `others` (positions, a and b among them or not): bit 0 for the disc
+/// left of a -> b, bit 1 for the one on its right.
 fn open_sides(a: usize, b: usize, x: &[Position], others: &[u32], alpha: f64) -> u32 {
     let (xa, xb) = (x[a].0, x[b].0);
     let d = xb - xa;
@@ -35,15 +47,21 @@ fn open_sides(a: usize, b: usize, x: &[Position], others: &[u32], alpha: f64) ->
     }
     let mid = 0.5 * (xa + xb);
     let offset = d.perp() * ((alpha2 - 0.25 * l2) / l2).sqrt();
-    [mid + offset, mid - offset]
-        .into_iter()
-        .filter(|&c| {
-            others.iter().all(|&k| {
-                let k = k as usize;
-                k == a || k == b || (x[k].0 - c).length_squared() >= alpha2
-            })
+    let empty = |c: DVec2| {
+        others.iter().all(|&k| {
+            let k = k as usize;
+            k == a || k == b || (x[k].0 - c).length_squared() >= alpha2
         })
-        .count() as u32
+    };
+    u32::from(empty(mid + offset)) | (u32::from(empty(mid - offset)) << 1)
+}
+
+/// The boundary edges from i to j with open sides `sides` (of [`open_sides`]), directed with
+/// the liquid on their left: x_q - x_p of each, the open side on its right.
+fn directed(i: usize, j: usize, x: &[Position], sides: u32) -> impl Iterator<Item = DVec2> {
+    // The disc left of a -> b (a < b) is open, so the liquid is left of b -> a.
+    let d = if i < j { x[j].0 - x[i].0 } else { x[i].0 - x[j].0 };
+    [(sides & 1 != 0).then_some(-d), (sides & 2 != 0).then_some(d)].into_iter().flatten()
 }
 
 /// div r (Eq. 27) at and above which a particle is no vertex: an empty disc of radius alpha
@@ -51,7 +69,7 @@ fn open_sides(a: usize, b: usize, x: &[Position], others: &[u32], alpha: f64) ->
 /// cut out), so the free-surface region of [`SURFACE_REGION_DIV_R`] holds every vertex.
 const VERTEX_DIV_R: f64 = SURFACE_REGION_DIV_R;
 
-/// The boundary edges of particle i: (j, number of open sides) for each neighbour j.
+/// The boundary edges of particle i: (j, open sides) for each neighbour j.
 fn edges<'a>(
     i: usize,
     x: &'a [Position],
@@ -73,10 +91,27 @@ fn edges<'a>(
 /// The boundary of the alpha shape, as its energy needs it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Boundary {
-    /// Its length (m): E / sigma.
+    /// Its length (m).
     pub length: f64,
+    /// The area it encloses (m^2), the liquid on the left of each edge.
+    pub area: f64,
     /// How many particles are its vertices.
     pub vertices: usize,
+}
+
+impl Boundary {
+    const NONE: Self = Self { length: 0.0, area: 0.0, vertices: 0 };
+
+    /// Its energy sigma L - p_b A (J/m), with the background p_b of `disc`.
+    pub fn energy(&self, disc: &Discretisation) -> f64 {
+        disc.fluid.surface_tension * self.length - disc.background_pressure * self.area
+    }
+}
+
+/// p_b = sigma / R_eq, R_eq the radius of the circle of the `count` particles' area.
+pub fn laplace_pressure(disc: &Discretisation, count: usize) -> f64 {
+    let area = count as f64 * disc.mass / disc.initial_density;
+    disc.fluid.surface_tension / (area / std::f64::consts::PI).sqrt()
 }
 
 /// The boundary of the particles at `x` (div r and the neighbour lists of those positions).
@@ -85,22 +120,25 @@ pub fn boundary(x: &[Position], div_r: &[PositionDivergence], neighbours: &Neigh
     (0..x.len())
         .into_par_iter()
         .map(|i| {
-            // Each edge is found from both ends.
-            edges(i, x, div_r, neighbours, alpha).fold(
-                Boundary { length: 0.0, vertices: 0 },
-                |b, (j, sides)| Boundary {
-                    length: b.length + 0.5 * f64::from(sides) * (x[j].0 - x[i].0).length(),
-                    vertices: 1,
-                },
-            )
+            // Each edge is found from both ends; x_i x (x_i + d) / 2 = x_i x d / 2.
+            edges(i, x, div_r, neighbours, alpha).fold(Boundary::NONE, |b, (j, sides)| Boundary {
+                length: b.length + 0.5 * f64::from(sides.count_ones()) * (x[j].0 - x[i].0).length(),
+                area: b.area + directed(i, j, x, sides).map(|d| 0.25 * x[i].0.perp_dot(d)).sum::<f64>(),
+                vertices: 1,
+            })
         })
         .reduce(
-            || Boundary { length: 0.0, vertices: 0 },
-            |a, b| Boundary { length: a.length + b.length, vertices: a.vertices + b.vertices },
+            || Boundary::NONE,
+            |a, b| Boundary {
+                length: a.length + b.length,
+                area: a.area + b.area,
+                vertices: a.vertices + b.vertices,
+            },
         )
 }
 
-/// Adds the line tension sigma sum_edges (x_j - x_i)/|x_j - x_i| / m to every particle.
+/// Adds -grad(sigma L - p_b A) / m to every particle: sigma (x_j - x_i)/|x_j - x_i| and
+/// p_b times half the outward normal -perp(x_q - x_p) of each of its edges.
 pub fn line_tension(
     mut query: Query<(&Position, &PositionDivergence, &mut Acceleration)>,
     neighbours: Res<Neighbours>,
@@ -111,10 +149,14 @@ pub fn line_tension(
     };
     let alpha = ALPHA_OVER_H * disc.h();
     let sigma_over_m = disc.fluid.surface_tension / disc.mass;
+    let half_pb_over_m = 0.5 * disc.background_pressure / disc.mass;
     ContiguousMut::bypass_change_detection_split(acc).0.par_iter_mut().enumerate().for_each(|(i, acc)| {
-        let pull: DVec2 = edges(i, x, div_r, &neighbours, alpha)
-            .map(|(j, sides)| f64::from(sides) * (x[j].0 - x[i].0).normalize())
-            .sum();
-        acc.0 += sigma_over_m * pull;
+        acc.0 += edges(i, x, div_r, &neighbours, alpha)
+            .map(|(j, sides)| {
+                let pull = f64::from(sides.count_ones()) * (x[j].0 - x[i].0).normalize();
+                let push: DVec2 = directed(i, j, x, sides).map(|d| -d.perp()).sum();
+                sigma_over_m * pull + half_pb_over_m * push
+            })
+            .sum::<DVec2>();
     });
 }

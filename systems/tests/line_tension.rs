@@ -1,13 +1,13 @@
 //! The tangent form of the CSF force (`delta: tangents`): a line tension on the boundary of the
-//! particles' alpha shape. Its boundary on a ring-packed drop is the outer ring; its force is
-//! minus the gradient of sigma times the boundary's length, in equal and opposite pairs; a
-//! particle joins it with a jump in length below the sagitta bound; and an inviscid drop keeps
-//! kinetic + internal + surface energy.
+//! particles' alpha shape, which also carries the background pressure p_b. Its boundary on a
+//! ring-packed drop is the outer ring; its force is minus the gradient of sigma L - p_b A, with
+//! no net force or torque; a particle joins it with a jump in length below the sagitta bound;
+//! and an inviscid drop keeps kinetic + internal + surface energy.
 
 mod common;
 
 use droplet_systems::Simulation;
-use droplet_systems::components::{Acceleration, Position, PositionDivergence, Velocity};
+use droplet_systems::components::{Acceleration, Density, Position, PositionDivergence, Velocity};
 use droplet_systems::csf::{CsfDelta, CsfParams};
 use droplet_systems::neighbours::Neighbours;
 use droplet_systems::packing::{ring_area_per_particle, ring_packing, stretch};
@@ -27,7 +27,10 @@ fn drop(theta: f64, dt: f64) -> Simulation {
     // No shifting: it moves particles outside the equations of motion, so it is no energy's.
     let numerics = Numerics { fixed_dt: Some(dt), shifting: 0.0, ..Default::default() };
     let area_per_particle = ring_area_per_particle(radius, SPACING, x.len());
-    let layout = Layout { spacing: SPACING, area_per_particle, radius, initial_pressure: 0.0 };
+    // The Laplace start: p = p_b, so the pressure term p - p_b is zero at rest.
+    let equivalent_radius = (x.len() as f64 * area_per_particle / std::f64::consts::PI).sqrt();
+    let initial_pressure = SIGMA / equivalent_radius;
+    let layout = Layout { spacing: SPACING, area_per_particle, radius, initial_pressure };
     let model = SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents });
     Simulation::new(&x, Discretisation::new(fluid, numerics, layout), &model)
 }
@@ -46,7 +49,7 @@ fn boundary_now(sim: &mut Simulation, dt: f64) -> (Boundary, Vec<Position>, Vec<
 }
 
 /// A step so short that nothing moves: the accelerations are those of the start, where the
-/// pressure is zero everywhere, so they are the line tension's alone.
+/// pressure term p - p_b is zero everywhere, so they are the boundary's alone.
 fn at_rest() -> (Simulation, Vec<DVec2>) {
     let mut sim = drop(std::f64::consts::FRAC_PI_2, 1e-15);
     sim.step();
@@ -69,32 +72,36 @@ fn the_boundary_of_a_ring_drop_is_its_outer_ring() {
 }
 
 #[test]
-fn the_force_is_minus_the_gradient_of_sigma_times_the_length_in_pairs() {
+fn the_force_is_minus_the_gradient_of_the_boundary_energy_with_no_net_force_or_torque() {
     let (mut sim, acc) = at_rest();
-    let m = sim.discretisation().mass;
-    let h = sim.discretisation().kernel.h();
+    let disc = sim.discretisation().clone();
+    let (m, h) = (disc.mass, disc.kernel.h());
+    let radius = SPACING * (RINGS - 1) as f64;
+    // p_b = sigma / R_eq, R_eq = R + Δs/2 for the ring packing (SPEC.md section 2).
+    assert!((disc.background_pressure * (radius + 0.5 * SPACING) / SIGMA - 1.0).abs() < 1e-12);
     let (_, x, div_r) = boundary_now(&mut sim, 0.0);
     let neighbours = sim.world.resource::<Neighbours>();
     // A vertex, moved both ways along x and y by a millionth of the spacing.
     let i = x.iter().enumerate().max_by(|a, b| a.1.0.x.total_cmp(&b.1.0.x)).unwrap().0;
     let eps = 1e-6 * SPACING;
-    let length_at = |d: DVec2| {
+    let energy_at = |d: DVec2| {
         let mut moved = x.clone();
         moved[i].0 += d;
-        boundary(&moved, &div_r, neighbours, h).length
+        boundary(&moved, &div_r, neighbours, h).energy(&disc)
     };
     let gradient = DVec2::new(
-        (length_at(DVec2::X * eps) - length_at(-DVec2::X * eps)) / (2.0 * eps),
-        (length_at(DVec2::Y * eps) - length_at(-DVec2::Y * eps)) / (2.0 * eps),
+        (energy_at(DVec2::X * eps) - energy_at(-DVec2::X * eps)) / (2.0 * eps),
+        (energy_at(DVec2::Y * eps) - energy_at(-DVec2::Y * eps)) / (2.0 * eps),
     );
     let force = m * acc[i];
     // A central difference's error is O(eps^2 / spacing^2) of the force: round-off dominates.
-    assert!(
-        (force + SIGMA * gradient).length() < 1e-6 * force.length(),
-        "{force} against {}",
-        -SIGMA * gradient
-    );
-    // Equal and opposite pairs: no net force or torque, to round-off of sigma per particle.
+    assert!((force + gradient).length() < 1e-6 * force.length(), "{force} against {}", -gradient);
+    // The polygon's area: the ring's regular polygon, to round-off.
+    let (b, n) = (boundary(&x, &div_r, neighbours, h), 6.0 * (RINGS - 1) as f64);
+    let polygon = 0.5 * n * radius * radius * (2.0 * std::f64::consts::PI / n).sin();
+    assert!((b.area / polygon - 1.0).abs() < 1e-9, "area {} against {polygon}", b.area);
+    // Equal and opposite line tension pairs, and a uniform pressure on a closed polygon: no net
+    // force or torque, to round-off of sigma per particle.
     let net: DVec2 = acc.iter().map(|a| m * *a).sum();
     let torque: f64 = x.iter().zip(&acc).map(|(x, a)| x.0.perp_dot(m * *a)).sum();
     assert!(net.length() < 1e-12 * SIGMA, "net force {net}");
@@ -142,16 +149,20 @@ fn a_particle_joins_the_boundary_with_a_jump_of_at_most_the_sagitta_bound() {
 }
 
 /// Measured (N = 331, released from the paper's stretch, 3800 steps of 5 µs, about two
-/// periods, until just before it clumps at 19.4 ms): |E - E_0| at most 8.9e-10 J/m against
-/// 3.4e-6 J/m of kinetic + internal energy.
+/// periods): |E - E_0| at most 2.5e-11 J/m against 2.1e-6 J/m of kinetic + internal energy.
 #[test]
 fn an_inviscid_drop_keeps_kinetic_internal_and_surface_energy() {
     let dt = 5e-6;
     let mut sim = drop(0.55 * std::f64::consts::PI, dt);
-    // (kinetic + internal, surface energy)
+    // (kinetic + internal, surface energy): the pressure term's energy is that of Eq. 3's
+    // less p_b in every particle, e(rho) + p_b / rho, and the boundary's sigma L - p_b A.
     let energy = |sim: &mut Simulation| {
         let b = boundary_now(sim, dt).0;
-        (common::kinetic_and_internal(sim, Integrator::Verlet, dt), SIGMA * b.length)
+        let disc = sim.discretisation().clone();
+        let w = &mut sim.world;
+        let volume: f64 = w.query::<&Density>().iter(w).map(|rho| disc.mass / rho.0).sum();
+        let internal = common::kinetic_and_internal(sim, Integrator::Verlet, dt);
+        (internal + disc.background_pressure * volume, b.energy(&disc))
     };
     sim.step();
     let (k0, s0) = energy(&mut sim);

@@ -114,17 +114,18 @@ impl super::Group for Fluid {
     }
 }
 
-/// p = B ((rho/rho0)^7 - 1), Eq. 3, stored as p / rho^2.
+/// p = B ((rho/rho0)^7 - 1), Eq. 3, less the background p_b that the surface polygon carries,
+/// stored as (p - p_b) / rho^2.
 pub fn equation_of_state(mut query: Query<(&Density, &mut PressureTerm)>, disc: Res<Discretisation>) {
     let Some((rho, term)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
-    let fluid = &disc.fluid;
+    let (fluid, background) = (&disc.fluid, disc.background_pressure);
     ContiguousMut::bypass_change_detection_split(term)
         .0
         .par_iter_mut()
         .zip(rho.par_iter())
-        .for_each(|(t, rho)| t.0 = fluid.pressure(rho.0) / (rho.0 * rho.0));
+        .for_each(|(t, rho)| t.0 = (fluid.pressure(rho.0) - background) / (rho.0 * rho.0));
 }
 
 type InputQuery<'w, 's> = Query<
