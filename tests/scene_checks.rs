@@ -97,6 +97,13 @@ fn non_physical_numerics_run_and_output_are_rejected() {
         ("escape_radii: 4.0", "1.0", "numerics.escape_radii", "1", "(1, 10] R"),
         ("escape_radii: 4.0", "100", "numerics.escape_radii", "100", "(1, 10] R"),
         ("fixed_dt: 1.0e-6", "-1.0e-6", "numerics.fixed_dt", "-0.000001", "(0, inf) s"),
+        (
+            "laplace_pressure_in_particles: 0.2",
+            "1.5",
+            "numerics.laplace_pressure_in_particles",
+            "1.5",
+            "[0, 1]",
+        ),
     ] {
         check_value(&numerics(line), line, new, field, shown, allowed);
     }

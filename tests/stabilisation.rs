@@ -105,3 +105,19 @@ fn shifting_carries_the_inviscid_drop_past_where_the_kernel_sum_shifting_failed(
     // The bound at N = 4921 (measured here +0.19%; +0.14% over 20 periods at N = 4921).
     assert!(period.abs() < 0.003, "period {period:+.4} against the exact theory");
 }
+
+/// A fifth of the Laplace pressure in the particles (the default) carries the inviscid drop at
+/// N = 4921 past where all of it on the polygon clumped it (42.7 ms; a tenth failed the density
+/// limit at 0.18 s, README, Liquids): 60 ms, about 2 periods, 24000 steps.
+#[test]
+fn a_fifth_of_the_laplace_pressure_in_the_particles_carries_the_inviscid_drop_at_n_4921() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/liquids/water_inviscid.yaml");
+    let overrides = ["geometry.spacing=0.00005".into(), "run.end_time=0.06".into()];
+    let (scene, _) = Scene::load(std::path::Path::new(scene), &overrides).unwrap();
+    assert_eq!(scene.geometry.particles(), 4921);
+    let out = tempfile::tempdir().unwrap();
+    let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
+    assert!(summary.completed(), "{:?}", summary.ending);
+    // The first period's deviation of the paper's drop is 0.3-0.6% (README).
+    assert!(summary.max_density_deviation < 0.01, "{}", summary.max_density_deviation);
+}

@@ -63,26 +63,29 @@ fn liquid(name: &str) -> Option<&'static Liquid> {
 }
 
 /// A technique switched against the defaults of a physics-only scene (Verlet, Monaghan-Cleary
-/// viscosity, the tangent CSF delta with its Laplace pressure on the polygon, shifting C = 1, no
-/// other term): the paper's leapfrog, Morris, surface spacing or the Laplace pressure in the
-/// particles in place of the default, shifting off, or another term on.
+/// viscosity, the tangent CSF delta with a fifth of its Laplace pressure in the particles and the
+/// rest on the polygon, shifting C = 1, no other term): the paper's leapfrog, Morris, surface
+/// spacing, all of the Laplace pressure in the particles or all on the polygon in place of the
+/// default, shifting off, or another term on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Technique {
     Leapfrog,
     Morris,
     SurfaceSpacing,
-    ParticleBackground,
+    LaplaceInParticles,
+    LaplaceOnPolygon,
     NoShifting,
     DensityDiffusion,
     TensileControl,
 }
 
 impl Technique {
-    pub const ALL: [Self; 7] = [
+    pub const ALL: [Self; 8] = [
         Self::Leapfrog,
         Self::Morris,
         Self::SurfaceSpacing,
-        Self::ParticleBackground,
+        Self::LaplaceInParticles,
+        Self::LaplaceOnPolygon,
         Self::NoShifting,
         Self::DensityDiffusion,
         Self::TensileControl,
@@ -95,7 +98,8 @@ impl Technique {
             Self::Leapfrog => "numerics.integrator=leapfrog",
             Self::Morris => "numerics.viscous_operator=morris",
             Self::SurfaceSpacing => "surface_tension.delta=surface_spacing",
-            Self::ParticleBackground => "numerics.background_pressure=particles",
+            Self::LaplaceInParticles => "numerics.laplace_pressure_in_particles=1",
+            Self::LaplaceOnPolygon => "numerics.laplace_pressure_in_particles=0",
             Self::NoShifting => "numerics.shifting=0",
             Self::DensityDiffusion => "numerics.density_diffusion=0.1",
             Self::TensileControl => "numerics.tensile_control=true",
@@ -108,7 +112,8 @@ impl Technique {
             Self::Leapfrog => "leapfrog",
             Self::Morris => "morris",
             Self::SurfaceSpacing => "surface_spacing",
-            Self::ParticleBackground => "particle_background",
+            Self::LaplaceInParticles => "laplace_in_particles",
+            Self::LaplaceOnPolygon => "laplace_on_polygon",
             Self::NoShifting => "no_shifting",
             Self::DensityDiffusion => "diffusion",
             Self::TensileControl => "tensile",

@@ -71,6 +71,12 @@ impl Scene {
         c.number("numerics.density_diffusion", n.density_diffusion, Allowed::closed(0.0, 1.0, ""))?;
         // Sun et al. (2017) use 1; a step's shift is capped at 0.05 Δs whatever the factor.
         c.number("numerics.shifting", n.shifting, Allowed::closed(0.0, 100.0, ""))?;
+        // A share of the Laplace pressure: all of it in the particles at most, none at least.
+        c.number(
+            "numerics.laplace_pressure_in_particles",
+            n.laplace_pressure_in_particles,
+            Allowed::closed(0.0, 1.0, ""),
+        )?;
         if let Some(theta) = g.stretch_theta {
             let mut axes = [DVec2::X, DVec2::Y];
             stretch(&mut axes, theta);

@@ -36,8 +36,8 @@ pub enum CsfDelta {
     /// times the length of the boundary of the particles' alpha shape, sigma (t_ahead +
     /// t_behind) on each vertex from the unit vectors along its edges
     /// ([`crate::surface_polygon`]): conservative, with forces in equal and opposite pairs;
-    /// with `numerics.background_pressure: polygon` the boundary's polygon also carries the
-    /// drop's Laplace pressure, E = sigma L - p_b A.
+    /// the boundary's polygon also carries the drop's Laplace pressure, all but the share
+    /// `numerics.laplace_pressure_in_particles`, E = sigma L - p_b A.
     #[default]
     Tangents,
 }

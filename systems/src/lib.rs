@@ -30,7 +30,7 @@ use glam::DVec2;
 use integrate::SimClock;
 use model::{Model, ModelTerms, NoSurfaceTension};
 use neighbours::Neighbours;
-use params::{BackgroundPressure, Discretisation, Integrator, SurfaceTension, ViscousOperator};
+use params::{Discretisation, Integrator, SurfaceTension, ViscousOperator};
 use terms::continuity::Continuity;
 use terms::curvature::CurvatureTerm;
 use terms::density_diffusion::DensityDiffusion;
@@ -237,8 +237,9 @@ impl Simulation {
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho) = (disc.mass, disc.initial_density);
         let tangents = matches!(model, SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents }));
-        if tangents && disc.numerics.background_pressure == BackgroundPressure::Polygon {
-            disc.background_pressure = surface_polygon::laplace_pressure(&disc, positions.len());
+        if tangents {
+            disc.background_pressure = (1.0 - disc.numerics.laplace_pressure_in_particles)
+                * surface_polygon::laplace_pressure(&disc, positions.len());
         }
         let order = packing::spatial_order(positions, disc.kernel.support());
         world.spawn_batch(order.into_iter().map(|i| ParticleBundle::at_rest(positions[i], m, rho)));

@@ -86,22 +86,14 @@ pub struct Numerics {
     pub shifting: f64,
     /// Sun et al. (2018)'s tensile-instability control of the pressure gradient.
     pub tensile_control: bool,
-    /// Where a drop with the tangent CSF delta carries its Laplace pressure.
-    pub background_pressure: BackgroundPressure,
-}
-
-/// Where the Laplace pressure p_b = sigma / R_eq of a drop held by the line tension of
-/// [`crate::surface_polygon`] does its work.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum BackgroundPressure {
-    /// On the area of the boundary polygon, E = sigma L - p_b A, with p - p_b in the pressure
-    /// term: the default, since the particles' own area, sum_i m / rho_i, also moves with the
-    /// lattice's shear (README, Liquids).
-    #[default]
-    Polygon,
-    /// In every particle's pressure, as Eq. 3 gives it.
-    Particles,
+    /// The share of a drop's Laplace pressure p_b = sigma / R_eq that every particle's pressure
+    /// carries when the tangent CSF delta holds it; the boundary polygon's area carries the rest
+    /// ([`crate::surface_polygon`]). 1 is Eq. 3 as the paper has it. In the particles p_b is
+    /// the lattice's stiffness against pairing, but also a shear elasticity of d2/3 of mode 2's
+    /// capillary stiffness, damped as the lattice relaxes. 0.2, measured: the inviscid drop at
+    /// N = 4921 runs 20 periods with it and fails at 0.18 s with 0.1 and at 42.7 ms with 0
+    /// (README, Liquids).
+    pub laplace_pressure_in_particles: f64,
 }
 
 /// How a step advances the particles.
@@ -163,7 +155,7 @@ impl Default for Numerics {
             density_diffusion: 0.0,
             shifting: 1.0,
             tensile_control: false,
-            background_pressure: BackgroundPressure::default(),
+            laplace_pressure_in_particles: 0.2,
         }
     }
 }
@@ -197,8 +189,9 @@ pub struct Discretisation {
     /// Density every particle starts with (kg/m^3).
     pub initial_density: f64,
     pub kernel: Wendland2D,
-    /// p_b (Pa): taken out of every particle's pressure term and put on the area of the
-    /// free-surface polygon instead ([`crate::surface_polygon`]); zero without that polygon.
+    /// p_b (Pa): the part of the Laplace pressure taken out of every particle's pressure term
+    /// and put on the area of the free-surface polygon instead ([`crate::surface_polygon`]);
+    /// zero without that polygon.
     pub background_pressure: f64,
 }
 

@@ -19,15 +19,22 @@ const RINGS: usize = 11;
 const SPACING: f64 = 1e-4;
 const SIGMA: f64 = 0.0728;
 
-fn drop(theta: f64, dt: f64) -> Simulation {
+/// The drop released from `theta` with a share `in_particles` of its Laplace pressure in the
+/// particles' pressure and the rest on the polygon.
+fn drop(theta: f64, dt: f64, in_particles: f64) -> Simulation {
     let radius = SPACING * (RINGS - 1) as f64;
     let mut x = ring_packing(radius, RINGS);
     stretch(&mut x, theta);
     let fluid = Fluid { density: 1000.0, viscosity: 0.0, surface_tension: SIGMA, sound_speed: 5.0 };
     // No shifting: it moves particles outside the equations of motion, so it is no energy's.
-    let numerics = Numerics { fixed_dt: Some(dt), shifting: 0.0, ..Default::default() };
+    let numerics = Numerics {
+        fixed_dt: Some(dt),
+        shifting: 0.0,
+        laplace_pressure_in_particles: in_particles,
+        ..Default::default()
+    };
     let area_per_particle = ring_area_per_particle(radius, SPACING, x.len());
-    // The Laplace start: p = p_b, so the pressure term p - p_b is zero at rest.
+    // The Laplace start: p = sigma / R_eq, so the pressure term p - p_b is its particles' share.
     let equivalent_radius = (x.len() as f64 * area_per_particle / std::f64::consts::PI).sqrt();
     let initial_pressure = SIGMA / equivalent_radius;
     let layout = Layout { spacing: SPACING, area_per_particle, radius, initial_pressure };
@@ -49,9 +56,9 @@ fn boundary_now(sim: &mut Simulation, dt: f64) -> (Boundary, Vec<Position>, Vec<
 }
 
 /// A step so short that nothing moves: the accelerations are those of the start, where the
-/// pressure term p - p_b is zero everywhere, so they are the boundary's alone.
+/// polygon carries all of the Laplace pressure, so p - p_b is zero and they are the boundary's.
 fn at_rest() -> (Simulation, Vec<DVec2>) {
-    let mut sim = drop(std::f64::consts::FRAC_PI_2, 1e-15);
+    let mut sim = drop(std::f64::consts::FRAC_PI_2, 1e-15, 0.0);
     sim.step();
     let w = &mut sim.world;
     let acc = w.query::<&Acceleration>().iter(w).map(|a| a.0).collect();
@@ -149,13 +156,15 @@ fn a_particle_joins_the_boundary_with_a_jump_of_at_most_the_sagitta_bound() {
 }
 
 /// Measured (N = 331, released from the paper's stretch, 3800 steps of 5 µs, about two
-/// periods): |E - E_0| at most 2.5e-11 J/m against 2.1e-6 J/m of kinetic + internal energy.
+/// periods; the default share of the Laplace pressure in the particles): |E - E_0| at most
+/// 2.6e-11 J/m against 2.1e-6 J/m of kinetic + internal energy.
 #[test]
 fn an_inviscid_drop_keeps_kinetic_internal_and_surface_energy() {
     let dt = 5e-6;
-    let mut sim = drop(0.55 * std::f64::consts::PI, dt);
+    let mut sim = drop(0.55 * std::f64::consts::PI, dt, Numerics::default().laplace_pressure_in_particles);
     // (kinetic + internal, surface energy): the pressure term's energy is that of Eq. 3's
-    // less p_b in every particle, e(rho) + p_b / rho, and the boundary's sigma L - p_b A.
+    // less the polygon's p_b in every particle, e(rho) + p_b / rho, and the boundary's
+    // sigma L - p_b A.
     let energy = |sim: &mut Simulation| {
         let b = boundary_now(sim, dt).0;
         let disc = sim.discretisation().clone();
