@@ -11,16 +11,18 @@
 //! alpha - sqrt(alpha^2 - |x_i - x_j|^2/4) of the edge, so E jumps by at most
 //! 2 sagitta^2 / |x_i - x_j| of sigma a change, not by the length of a misjoined edge.
 //!
-//! The boundary's polygon also carries the background pressure p_b = sigma / R_eq, the
-//! Laplace pressure of the drop's equivalent circle, which the equation of state leaves out
-//! (the fluid pass takes p - p_b): the energy p_b sum_i V_i of p_b in every particle is
+//! The boundary's polygon also carries the background pressure p_b, the Laplace pressure
+//! sigma / R_eq of the drop's equivalent circle less the share that stays in the particles
+//! (`numerics.laplace_pressure_in_particles`), which the equation of state leaves out (the
+//! fluid pass takes p - p_b): the energy p_b sum_i V_i of p_b in every particle is
 //! replaced by p_b A, A the polygon's area, so E = sigma L - p_b A and each vertex feels
 //! p_b dA/dx_i, p_b times half of each of its edges' outward normal length. The area of
 //! the kernel sums, sum_i m / rho_i, moves with the lattice's shear as well as with its area
 //! (a ring packing's interior kernel sum rises by d2 e^2 / 2, d2 = 0.051, at a shear e at
 //! h = Δs: `density::tests`), so p_b in every particle made the lattice an elastic solid of
 //! d2/3 of mode 2's capillary stiffness: a shorter period, and a numerical damping as the
-//! lattice relaxes it. The polygon's area has no such part.
+//! lattice relaxes it. The polygon's area has no such part; the share left in the particles
+//! keeps the pair forces repulsive.
 
 use crate::components::{Acceleration, Position, PositionDivergence, single_table};
 use crate::neighbours::Neighbours;
