@@ -236,8 +236,7 @@ impl Simulation {
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho) = (disc.mass, disc.initial_density);
-        let tangents = matches!(model, SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents }));
-        if tangents {
+        if matches!(model, SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents })) {
             disc.background_pressure = (1.0 - disc.numerics.laplace_pressure_in_particles)
                 * surface_polygon::laplace_pressure(&disc, positions.len());
         }

@@ -110,7 +110,8 @@ impl Boundary {
     }
 }
 
-/// p_b = sigma / R_eq, R_eq the radius of the circle of the `count` particles' area.
+/// The drop's Laplace pressure sigma / R_eq, R_eq the radius of the circle of the `count`
+/// particles' area (p_b is the polygon's share of it).
 pub fn laplace_pressure(disc: &Discretisation, count: usize) -> f64 {
     let area = count as f64 * disc.mass / disc.initial_density;
     disc.fluid.surface_tension / (area / std::f64::consts::PI).sqrt()
