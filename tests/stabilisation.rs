@@ -101,9 +101,11 @@ fn shifting_carries_the_inviscid_drop_past_where_the_kernel_sum_shifting_failed(
     let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
     assert!(summary.completed(), "{:?}", summary.ending);
     let mode2 = summary.oscillation.as_ref().and_then(|o| o.mode2.as_ref()).expect("a mode-2 oscillation");
-    let period = mode2.period_error_vs_exact_req.unwrap();
-    // The bound at N = 4921 (measured here +0.19%; +0.14% over 20 periods at N = 4921).
-    assert!(period.abs() < 0.003, "period {period:+.4} against the exact theory");
+    let period = mode2.period_error_vs_exact_req_at_amplitude.unwrap();
+    eprintln!("period {:+.3}% against the exact theory at the release's amplitude", 100.0 * period);
+    // The bound at N = 4921, against the period at the release's amplitude (measured
+    // here +0.23%; +0.24% over 20 periods, +0.07% at N = 4921).
+    assert!(period.abs() < 0.003, "period {period:+.4} against the exact theory at its amplitude");
 }
 
 /// A fifth of the Laplace pressure in the particles (the default) carries the inviscid drop at

@@ -36,8 +36,9 @@ pub enum CsfDelta {
     /// times the length of the boundary of the particles' alpha shape, sigma (t_ahead +
     /// t_behind) on each vertex from the unit vectors along its edges
     /// ([`crate::surface_polygon`]): conservative, with forces in equal and opposite pairs;
-    /// the boundary's polygon also carries the drop's Laplace pressure, all but the share
-    /// `numerics.laplace_pressure_in_particles`, E = sigma L - p_b A.
+    /// the liquid's area, the boundary's polygon and the half row outside it, also carries the
+    /// drop's Laplace pressure, all but the share `numerics.laplace_pressure_in_particles`,
+    /// E = sigma L - p_b (A + L Δs/2).
     #[default]
     Tangents,
 }

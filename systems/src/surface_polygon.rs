@@ -15,8 +15,14 @@
 //! sigma / R_eq of the drop's equivalent circle less the share that stays in the particles
 //! (`numerics.laplace_pressure_in_particles`), which the equation of state leaves out (the
 //! fluid pass takes p - p_b): the energy p_b sum_i V_i of p_b in every particle is
-//! replaced by p_b A, A the polygon's area, so E = sigma L - p_b A and each vertex feels
-//! p_b dA/dx_i, p_b times half of each of its edges' outward normal length. The area of
+//! replaced by p_b times the liquid's area, the polygon's A plus the half row of its vertices
+//! outside it, L Δs/2. So E = (sigma - p_b Δs/2) L - p_b A, and each vertex feels the line
+//! tension sigma - p_b Δs/2 and p_b dA/dx_i, p_b times half of each of its edges' outward
+//! normal length. The half row puts p_b at R_eq = R_0 + Δs/2, not at the vertices' R_0: the
+//! polygon is then balanced by its own forces and the particles' share, and a mode's work
+//! against p_b is done at the liquid's edge, whose motion the vertices' row carries (without
+//! it, mode 2 of the discrete forces was 0.74% short at N = 1261 and 0.50% at 4921; with it
+//! +0.25% and +0.00%: `tests/linear_modes.rs`). The area of
 //! the kernel sums, sum_i m / rho_i, moves with the lattice's shear as well as with its area
 //! (a ring packing's interior kernel sum rises by d2 e^2 / 2, d2 = 0.051, at a shear e at
 //! h = Δs: `density::tests`), so p_b in every particle made the lattice an elastic solid of
@@ -104,10 +110,16 @@ pub struct Boundary {
 impl Boundary {
     const NONE: Self = Self { length: 0.0, area: 0.0, vertices: 0 };
 
-    /// Its energy sigma L - p_b A (J/m), with the background p_b of `disc`.
+    /// Its energy sigma L - p_b (A + L Δs/2) (J/m), with the background p_b of `disc`.
     pub fn energy(&self, disc: &Discretisation) -> f64 {
-        disc.fluid.surface_tension * self.length - disc.background_pressure * self.area
+        line_coefficient(disc) * self.length - disc.background_pressure * self.area
     }
+}
+
+/// sigma - p_b Δs/2: p_b acts on the liquid's area, the polygon's plus the half row of the
+/// vertices outside it, A + L Δs/2.
+pub fn line_coefficient(disc: &Discretisation) -> f64 {
+    disc.fluid.surface_tension - 0.5 * disc.background_pressure * disc.spacing
 }
 
 /// The drop's Laplace pressure sigma / R_eq, R_eq the radius of the circle of the `count`
@@ -140,8 +152,9 @@ pub fn boundary(x: &[Position], div_r: &[PositionDivergence], neighbours: &Neigh
         )
 }
 
-/// Adds -grad(sigma L - p_b A) / m to every particle: sigma (x_j - x_i)/|x_j - x_i| and
-/// p_b times half the outward normal -perp(x_q - x_p) of each of its edges.
+/// Adds -grad(sigma L - p_b (A + L Δs/2)) / m to every particle: (sigma - p_b Δs/2)
+/// (x_j - x_i)/|x_j - x_i| and p_b times half the outward normal -perp(x_q - x_p) of each of
+/// its edges.
 pub fn line_tension(
     mut query: Query<(&Position, &PositionDivergence, &mut Acceleration)>,
     neighbours: Res<Neighbours>,
@@ -151,7 +164,7 @@ pub fn line_tension(
         return;
     };
     let alpha = ALPHA_OVER_H * disc.h();
-    let sigma_over_m = disc.fluid.surface_tension / disc.mass;
+    let sigma_over_m = line_coefficient(&disc) / disc.mass;
     let half_pb_over_m = 0.5 * disc.background_pressure / disc.mass;
     ContiguousMut::bypass_change_detection_split(acc).0.par_iter_mut().enumerate().for_each(|(i, acc)| {
         acc.0 += edges(i, x, div_r, &neighbours, alpha)

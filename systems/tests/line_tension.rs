@@ -1,7 +1,7 @@
 //! The tangent form of the CSF force (`delta: tangents`): a line tension on the boundary of the
 //! particles' alpha shape, which also carries the background pressure p_b. Its boundary on a
-//! ring-packed drop is the outer ring; its force is minus the gradient of sigma L - p_b A, with
-//! no net force or torque; a particle joins it with a jump in length below the sagitta bound;
+//! ring-packed drop is the outer ring; a circle's polygon balances its own forces; its force is
+//! minus the gradient of (sigma - p_b Δs/2) L - p_b A, with no net force or torque; a particle joins it with a jump in length below the sagitta bound;
 //! and an inviscid drop keeps kinetic + internal + surface energy.
 
 mod common;
@@ -55,10 +55,11 @@ fn boundary_now(sim: &mut Simulation, dt: f64) -> (Boundary, Vec<Position>, Vec<
     (boundary(&x, &div_r, w.resource::<Neighbours>(), h), x, div_r)
 }
 
-/// A step so short that nothing moves: the accelerations are those of the start, where the
-/// polygon carries all of the Laplace pressure, so p - p_b is zero and they are the boundary's.
-fn at_rest() -> (Simulation, Vec<DVec2>) {
-    let mut sim = drop(std::f64::consts::FRAC_PI_2, 1e-15, 0.0);
+/// A step so short that nothing moves: the accelerations are those of the start (released
+/// from `theta`), where the polygon carries all of the Laplace pressure, so p - p_b is zero
+/// and they are the boundary's.
+fn at_rest(theta: f64) -> (Simulation, Vec<DVec2>) {
+    let mut sim = drop(theta, 1e-15, 0.0);
     sim.step();
     let w = &mut sim.world;
     let acc = w.query::<&Acceleration>().iter(w).map(|a| a.0).collect();
@@ -67,7 +68,7 @@ fn at_rest() -> (Simulation, Vec<DVec2>) {
 
 #[test]
 fn the_boundary_of_a_ring_drop_is_its_outer_ring() {
-    let (mut sim, _) = at_rest();
+    let (mut sim, _) = at_rest(std::f64::consts::FRAC_PI_2);
     let (b, x, _) = boundary_now(&mut sim, 0.0);
     let radius = SPACING * (RINGS - 1) as f64;
     let outer: Vec<DVec2> = x.iter().map(|p| p.0).filter(|p| p.length() > radius - 0.5 * SPACING).collect();
@@ -78,14 +79,41 @@ fn the_boundary_of_a_ring_drop_is_its_outer_ring() {
     assert!((b.length / perimeter - 1.0).abs() < 1e-9, "length {} against {perimeter}", b.length);
 }
 
+/// The circle at rest: p_b on the liquid's area, the polygon's and the half row outside it,
+/// acts at R_eq = R + Δs/2, where the line tension sigma - p_b Δs/2 of the vertices at R
+/// balances it but for the regular polygon's 1 - cos(pi/n); the polygon is the ring's.
 #[test]
-fn the_force_is_minus_the_gradient_of_the_boundary_energy_with_no_net_force_or_torque() {
-    let (mut sim, acc) = at_rest();
+fn the_polygon_of_a_circle_at_rest_balances_its_line_tension() {
+    let (mut sim, acc) = at_rest(std::f64::consts::FRAC_PI_2);
     let disc = sim.discretisation().clone();
-    let (m, h) = (disc.mass, disc.kernel.h());
     let radius = SPACING * (RINGS - 1) as f64;
     // p_b = sigma / R_eq, R_eq = R + Δs/2 for the ring packing (SPEC.md section 2).
     assert!((disc.background_pressure * (radius + 0.5 * SPACING) / SIGMA - 1.0).abs() < 1e-12);
+    // Each vertex is pulled by 2 (sigma - p_b Δs/2) sin(pi/n) and pushed by p_b R sin(2 pi/n),
+    // n = 6 (rings - 1) of them; nothing else moves (p - p_b is zero).
+    let n = 6.0 * (RINGS - 1) as f64;
+    let (sin, cos) = (std::f64::consts::PI / n).sin_cos();
+    let pb = disc.background_pressure;
+    let residual = 2.0 * sin * (SIGMA - 0.5 * pb * SPACING - pb * radius * cos);
+    let largest = acc.iter().map(|a| disc.mass * a.length()).fold(0.0, f64::max);
+    assert!((largest / residual.abs() - 1.0).abs() < 1e-6, "a force of {largest:e} N/m against {residual:e}");
+    // Without the half row the pull would exceed the push by about Δs/(2 R_eq) of it (1/21),
+    // against 1 - cos(pi/n) (1.4e-3): 3% of that.
+    let without = 2.0 * sin * (SIGMA - pb * radius * cos);
+    assert!(residual.abs() < 0.05 * without, "{residual:e} against {without:e} without the half row");
+    let (_, x, div_r) = boundary_now(&mut sim, 0.0);
+    let neighbours = sim.world.resource::<Neighbours>();
+    let b = boundary(&x, &div_r, neighbours, disc.kernel.h());
+    let polygon = 0.5 * n * radius * radius * (2.0 * std::f64::consts::PI / n).sin();
+    assert!((b.area / polygon - 1.0).abs() < 1e-9, "area {} against {polygon}", b.area);
+}
+
+/// The drop released from the paper's stretch, at rest, where the forces do not balance.
+#[test]
+fn the_force_is_minus_the_gradient_of_the_boundary_energy_with_no_net_force_or_torque() {
+    let (mut sim, acc) = at_rest(0.55 * std::f64::consts::PI);
+    let disc = sim.discretisation().clone();
+    let (m, h) = (disc.mass, disc.kernel.h());
     let (_, x, div_r) = boundary_now(&mut sim, 0.0);
     let neighbours = sim.world.resource::<Neighbours>();
     // A vertex, moved both ways along x and y by a millionth of the spacing.
@@ -103,10 +131,6 @@ fn the_force_is_minus_the_gradient_of_the_boundary_energy_with_no_net_force_or_t
     let force = m * acc[i];
     // A central difference's error is O(eps^2 / spacing^2) of the force: round-off dominates.
     assert!((force + gradient).length() < 1e-6 * force.length(), "{force} against {}", -gradient);
-    // The polygon's area: the ring's regular polygon, to round-off.
-    let (b, n) = (boundary(&x, &div_r, neighbours, h), 6.0 * (RINGS - 1) as f64);
-    let polygon = 0.5 * n * radius * radius * (2.0 * std::f64::consts::PI / n).sin();
-    assert!((b.area / polygon - 1.0).abs() < 1e-9, "area {} against {polygon}", b.area);
     // Equal and opposite line tension pairs, and a uniform pressure on a closed polygon: no net
     // force or torque, to round-off of sigma per particle.
     let net: DVec2 = acc.iter().map(|a| m * *a).sum();
@@ -120,7 +144,7 @@ fn the_force_is_minus_the_gradient_of_the_boundary_energy_with_no_net_force_or_t
 /// alpha disc on the edge of length l it splits (module note of `surface_polygon`).
 #[test]
 fn a_particle_joins_the_boundary_with_a_jump_of_at_most_the_sagitta_bound() {
-    let (mut sim, _) = at_rest();
+    let (mut sim, _) = at_rest(std::f64::consts::FRAC_PI_2);
     let h = sim.discretisation().kernel.h();
     let (start, mut x, div_r) = boundary_now(&mut sim, 0.0);
     // Every particle a candidate vertex: the div r of the start does not hold for moved ones.
@@ -165,7 +189,7 @@ fn an_inviscid_drop_keeps_kinetic_internal_and_surface_energy() {
         drop(0.55 * std::f64::consts::PI, dt, droplet_systems::params::LAPLACE_PRESSURE_IN_PARTICLES);
     // (kinetic + internal, surface energy): the pressure term's energy is that of Eq. 3's
     // less the polygon's p_b in every particle, e(rho) + p_b / rho, and the boundary's
-    // sigma L - p_b A.
+    // sigma L - p_b (A + L Δs/2).
     let energy = |sim: &mut Simulation| {
         let b = boundary_now(sim, dt).0;
         let disc = sim.discretisation().clone();

@@ -230,8 +230,9 @@ fn mode_two(rings: usize, sound_speed: f64, relax: usize) -> (f64, f64, f64) {
     (period / rayleigh_period - 1.0, dot(&v, &affine).powi(2), period_of(&difference) / period - 1.0)
 }
 
-/// N = 331, relaxed for 16000 steps (measured: T -0.88% against Rayleigh's at R_eq, overlap
-/// 0.992, the release's period the eigenvalue's less 3.9e-4). About 5 s.
+/// N = 331, relaxed for 16000 steps (measured: T +1.04% against Rayleigh's at R_eq, overlap
+/// 0.995, the release's period the eigenvalue's less 2.4e-4; -0.88% before p_b moved to the
+/// liquid's area). About 5 s.
 #[test]
 fn mode_two_is_an_eigenmode_of_the_discrete_forces_whose_period_the_step_keeps() {
     let (error, overlap, release) = mode_two(11, 5.0, 16000);
@@ -243,7 +244,7 @@ fn mode_two_is_an_eigenmode_of_the_discrete_forces_whose_period_the_step_keeps()
     assert!(overlap > 0.95, "overlap with the affine mode {overlap}");
     // Verlet's period error (omega dt)^2/24 is 2e-7, the crossings' interpolation below 1e-5;
     // the relaxed state is not an exact equilibrium, and its own drift under the kick moved the
-    // release's period by -5.4e-4 and -3.9e-4 after relaxations of 8000 and 16000 steps.
+    // release's period by up to 5.4e-4 (measured after relaxations of 8000 and 16000 steps).
     assert!(
         release.abs() < 1e-3,
         "a release along the eigenmode measures T {release:+e} against its eigenvalue"
