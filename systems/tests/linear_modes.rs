@@ -251,9 +251,10 @@ fn mode_two_is_an_eigenmode_of_the_discrete_forces_whose_period_the_step_keeps()
     );
 }
 
-/// N = 1261 at sound speeds 5, 10 and 20 m/s, relaxed for 16000 steps (measured: T -0.736%,
-/// -0.769%, -0.755%; overlap 0.993, 0.992, 0.990; release -7.8e-4, -7.8e-4, -1.05e-3; the
-/// release's bound doubled for the larger drop's longer drift). About 100 s:
+/// N = 1261 at sound speeds 5, 10 and 20 m/s, relaxed for 16000 steps (measured at 5 and
+/// 10 m/s: T +0.247% and +0.209%, overlap 0.956 and 0.974, release -9.9e-4 and -1.4e-3; with
+/// p_b on the polygon's area alone T was -0.736%, -0.769%, -0.755%; the release's bound is
+/// doubled for the larger drop's longer drift). About 100 s:
 /// `cargo test --release -p droplet-systems --test linear_modes -- --ignored --nocapture`.
 #[test]
 #[ignore]
