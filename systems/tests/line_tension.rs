@@ -1,8 +1,9 @@
 //! The tangent form of the CSF force (`delta: tangents`): a line tension on the boundary of the
 //! particles' alpha shape, which also carries the background pressure p_b. Its boundary on a
 //! ring-packed drop is the outer ring; a circle's polygon balances its own forces; its force is
-//! minus the gradient of (sigma - p_b Δs/2) L - p_b A, with no net force or torque; a particle joins it with a jump in length below the sagitta bound;
-//! and an inviscid drop keeps kinetic + internal + surface energy.
+//! minus the gradient of (sigma - p_b Δs/2) L - p_b A, with no net force or torque; a particle
+//! joins it with a jump in length below the sagitta bound; and an inviscid drop keeps kinetic +
+//! internal + surface energy.
 
 mod common;
 
@@ -98,7 +99,7 @@ fn the_polygon_of_a_circle_at_rest_balances_its_line_tension() {
     let largest = acc.iter().map(|a| disc.mass * a.length()).fold(0.0, f64::max);
     assert!((largest / residual.abs() - 1.0).abs() < 1e-6, "a force of {largest:e} N/m against {residual:e}");
     // Without the half row the pull would exceed the push by about Δs/(2 R_eq) of it (1/21),
-    // against 1 - cos(pi/n) (1.4e-3): 3% of that.
+    // against 1 - cos(pi/n) (1.4e-3), about 3% of it.
     let without = 2.0 * sin * (SIGMA - pb * radius * cos);
     assert!(residual.abs() < 0.05 * without, "{residual:e} against {without:e} without the half row");
     let (_, x, div_r) = boundary_now(&mut sim, 0.0);
