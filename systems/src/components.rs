@@ -77,6 +77,14 @@ pub struct NearestNeighbour(pub f64);
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct ShiftDirection(pub DVec2);
 
+/// Shifting's sums over the neighbours that read positions only (see `terms::shifting`),
+/// summed by the Density stage: sum_j grad_i W_ij and sum_j (W_ij/W(Δs))^4 grad_i W_ij (1/m).
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct ShiftSums {
+    pub grad_w: DVec2,
+    pub tensile: DVec2,
+}
+
 /// Everything a particle is spawned with.
 #[derive(Bundle, Clone, Copy, Debug, Default)]
 pub struct ParticleBundle {
@@ -96,6 +104,7 @@ pub struct ParticleBundle {
     pub curvature: Curvature,
     pub nearest: NearestNeighbour,
     pub shift: ShiftDirection,
+    pub shift_sums: ShiftSums,
 }
 
 impl ParticleBundle {

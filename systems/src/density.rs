@@ -4,46 +4,81 @@
 //! c_i fixed at the start so that every particle starts at the initial density (a surface
 //! particle's sum lacks the missing half of its support). The density is then a function of
 //! the positions, so the pressure force is conservative and a symplectic step keeps the
-//! energy; the continuity equation integrated in time does not.
+//! energy; the continuity equation integrated in time does not. The stage also sums shifting's
+//! sums that read positions only, from the same kernel values, so that the fluid pass carries no
+//! pair work of shifting (measured: 0.5 of its 1.4 ms a step at N = 4921 on one thread).
 
-use crate::components::{Density, DensityOffset, Position, Volume, single_table};
+use crate::components::{Density, DensityOffset, Position, ShiftSums, Volume, single_table};
+use crate::kernel::Wendland2D;
 use crate::lanes::{LANES, Scalar, Vector};
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
 use crate::terms::kernel_w_lanes;
+use crate::terms::shifting::PositionLanes;
 use bevy_ecs::prelude::*;
 use rayon::prelude::*;
 
-/// m sum_j W_ij over i itself and its candidates, in lanes.
+/// W_ij of up to [`LANES`] candidates `js` of i at `x_i` and, with `SHIFT`, adds their pairs
+/// to shifting's sums.
 #[inline(always)]
-fn kernel_sum(x: &[Position], neighbours: &Neighbours, i: usize, disc: &Discretisation) -> f64 {
-    let kernel = disc.kernel;
-    let x_i = x[i].0;
-    let lanes = |js: &[u32]| {
-        // A lane left over sits at the support, where W is zero.
-        let (mut rx, mut ry) = ([kernel.support(); LANES], [0.0; LANES]);
-        for (k, &j) in js.iter().enumerate() {
-            let r = x_i - x[j as usize].0;
-            (rx[k], ry[k]) = (r.x, r.y);
-        }
-        kernel_w_lanes(&Vector::from_arrays(rx, ry), kernel)
-    };
+fn lanes<const SHIFT: bool>(
+    x: &[Position],
+    x_i: glam::DVec2,
+    js: &[u32],
+    kernel: Wendland2D,
+    shift: &mut PositionLanes,
+) -> Scalar {
+    // A lane left over sits at the support, where W and grad W are zero.
+    let (mut rx, mut ry) = ([kernel.support(); LANES], [0.0; LANES]);
+    for (k, &j) in js.iter().enumerate() {
+        let r = x_i - x[j as usize].0;
+        (rx[k], ry[k]) = (r.x, r.y);
+    }
+    let r_ij = Vector::from_arrays(rx, ry);
+    if !SHIFT {
+        return kernel_w_lanes(&r_ij, kernel);
+    }
+    // W as kernel_w_lanes has it, and t^3 = F_ij / c from the same t.
+    let (w0, inv_support) = kernel.w_constants();
+    let s = r_ij.dot(r_ij).sqrt() * inv_support;
+    let t = (1.0 - s).max(Scalar::ZERO);
+    let t2 = t * t;
+    let w = w0 * t2 * t2 * (1.0 + 4.0 * s);
+    shift.add(&r_ij, w, t2 * t);
+    w
+}
+
+/// m sum_j W_ij over i itself and its candidates and, with `SHIFT`, shifting's sums
+/// ([`ShiftSums`]), in lanes: the sums that read positions only.
+#[inline(always)]
+fn position_sums<const SHIFT: bool>(
+    x: &[Position],
+    neighbours: &Neighbours,
+    i: usize,
+    disc: &Discretisation,
+) -> (f64, ShiftSums) {
+    let (kernel, x_i) = (disc.kernel, x[i].0);
+    let (mut w_sum, mut shift) = (Scalar::ZERO, PositionLanes::default());
     // Full chunks first: their gather has a fixed length the compiler unrolls.
     let mut chunks = neighbours.of(i).chunks_exact(LANES);
-    let mut sum = Scalar::ZERO;
     for js in &mut chunks {
-        sum += lanes(js);
+        w_sum += lanes::<SHIFT>(x, x_i, js, kernel, &mut shift);
     }
     if !chunks.remainder().is_empty() {
-        sum += lanes(chunks.remainder());
+        w_sum += lanes::<SHIFT>(x, x_i, chunks.remainder(), kernel, &mut shift);
     }
-    disc.mass * (kernel.w(0.0) + sum.total())
+    (disc.mass * (kernel.w(0.0) + w_sum.total()), shift.total(kernel, disc.spacing))
+}
+
+/// m sum_j W_ij over i itself and its candidates.
+fn kernel_sum(x: &[Position], neighbours: &Neighbours, i: usize, disc: &Discretisation) -> f64 {
+    position_sums::<false>(x, neighbours, i, disc).0
 }
 
 type DensityQuery<'w, 's> =
     Query<'w, 's, (&'static Position, &'static DensityOffset, &'static mut Density, &'static mut Volume)>;
 
-/// Stage `Density` (Verlet only): rho_i = c_i + m sum_j W_ij and V_i = m / rho_i.
+/// Stage `Density` (Verlet without shifting): rho_i = c_i + m sum_j W_ij and V_i = m / rho_i.
 pub fn summation_density(mut query: DensityQuery, neighbours: Res<Neighbours>, disc: Res<Discretisation>) {
     let Some((x, offset, mut rho, mut volume)) = single_table(query.contiguous_iter_mut().expect("dense"))
     else {
@@ -56,6 +91,54 @@ pub fn summation_density(mut query: DensityQuery, neighbours: Res<Neighbours>, d
             volume.0 = m / rho.0;
         },
     );
+}
+
+type ShiftedDensityQuery<'w, 's> = Query<
+    'w,
+    's,
+    (
+        &'static Position,
+        &'static DensityOffset,
+        &'static mut Density,
+        &'static mut Volume,
+        &'static mut ShiftSums,
+    ),
+>;
+
+/// Stage `Density` (Verlet with shifting): the summed density and volume, and shifting's sums
+/// from the same kernel values.
+pub fn summation_density_and_shift_sums(
+    mut query: ShiftedDensityQuery,
+    neighbours: Res<Neighbours>,
+    disc: Res<Discretisation>,
+) {
+    let Some((x, offset, mut rho, mut volume, mut sums)) =
+        single_table(query.contiguous_iter_mut().expect("dense"))
+    else {
+        return;
+    };
+    let m = disc.mass;
+    let rows = rho.par_iter_mut().zip(volume.par_iter_mut()).zip(sums.par_iter_mut());
+    rows.zip(offset.par_iter()).enumerate().for_each(|(i, (((rho, volume), sums), offset))| {
+        let (w_sum, shift) = position_sums::<true>(x, &neighbours, i, &disc);
+        rho.0 = offset.0 + w_sum;
+        volume.0 = m / rho.0;
+        *sums = shift;
+    });
+}
+
+/// Stage `Density` (the leapfrog with shifting): shifting's sums alone.
+pub fn shift_sums(
+    mut query: Query<(&Position, &mut ShiftSums)>,
+    neighbours: Res<Neighbours>,
+    disc: Res<Discretisation>,
+) {
+    let Some((x, mut sums)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
+        return;
+    };
+    sums.par_iter_mut().enumerate().for_each(|(i, sums)| {
+        *sums = position_sums::<true>(x, &neighbours, i, &disc).1;
+    });
 }
 
 /// Sets c_i so that the summed density is the density each particle holds now: run once,
@@ -103,6 +186,50 @@ mod tests {
         let rho = kernel_sum(&x, &neighbours, centre, &disc);
         // Round-off of ~30 terms.
         assert!((rho / 1000.0 - 1.0051423407773563).abs() < 1e-12, "rho {rho}");
+    }
+
+    /// Shifting's sums from the lanes are the pairwise sums of the scalar kernel, and the
+    /// density summed beside them is the density summed alone, to the bit.
+    #[test]
+    fn the_shift_sums_are_the_pairwise_sums_of_the_kernel() {
+        let dx = 1e-4;
+        // A lattice with a pseudo-random jitter of up to 0.2 Δs, so no sum cancels by symmetry.
+        let x: Vec<Position> = (0..169)
+            .map(|k| {
+                let (a, b) = ((k % 13) as f64 - 6.0, (k / 13) as f64 - 6.0);
+                let jitter = |m: usize| 0.2 * ((k * m % 97) as f64 / 48.5 - 1.0);
+                Position(DVec2::new((a + jitter(31)) * dx, (b + jitter(57)) * dx))
+            })
+            .collect();
+        let kernel = Wendland2D::new(dx);
+        let mut neighbours = Neighbours::default();
+        neighbours.rebuild(&x, &kernel);
+        let fluid =
+            crate::params::Fluid { density: 1000.0, viscosity: 0.0, surface_tension: 0.0, sound_speed: 5.0 };
+        let layout = crate::params::Layout {
+            spacing: dx,
+            area_per_particle: dx * dx,
+            radius: 6.0 * dx,
+            initial_pressure: 0.0,
+        };
+        let disc = Discretisation::new(fluid, Default::default(), layout);
+        let w_dx = kernel.w(dx);
+        for i in [0, 84, 100] {
+            let (rho, sums) = position_sums::<true>(&x, &neighbours, i, &disc);
+            assert_eq!(rho, kernel_sum(&x, &neighbours, i, &disc));
+            let (mut grad_w, mut tensile) = (DVec2::ZERO, DVec2::ZERO);
+            for (_, x_j) in x.iter().enumerate().filter(|&(j, _)| j != i) {
+                let r_ij = x[i].0 - x_j.0;
+                let g = kernel.dw_dr_over_r(r_ij.length()) * r_ij;
+                grad_w += g;
+                tensile += (kernel.w(r_ij.length()) / w_dx).powi(4) * g;
+            }
+            // Round-off of ~30 terms of either sign, against the sums' size.
+            let scale = kernel.dw_dr_over_r(0.0).abs() * dx;
+            assert!((sums.grad_w - grad_w).length() < 1e-12 * scale, "{i}: {:?} {grad_w:?}", sums.grad_w);
+            assert!((sums.tensile - tensile).length() < 1e-12 * scale, "{i}: {:?} {tensile:?}", sums.tensile);
+            assert!(grad_w.length() > 1e-3 * scale && tensile.length() > 1e-4 * scale, "{i}: sums near zero");
+        }
     }
 
     /// The ring packing's interior kernel sum under an area-preserving shear x(1 + e),

@@ -68,10 +68,11 @@ macro_rules! stages {
 stages! {
     /// Reads Position; writes the [`Neighbours`] resource (searched again when stale).
     NeighbourGrid => "neighbour_grid",
-    /// Verlet only ([`density`]): reads Position, DensityOffset; writes Density and Volume.
+    /// The sums that read positions only ([`density`]): reads Position, DensityOffset; writes,
+    /// for Verlet, Density and Volume, and with shifting ShiftSums.
     Density => "density",
-    /// The fluid pass (group 1, [`terms::fluid`]): reads Position, Velocity, Density, Volume;
-    /// writes PressureTerm (Eq. 3), DensityRate (Eq. 14 for the leapfrog), Acceleration without the surface
+    /// The fluid pass (group 1, [`terms::fluid`]): reads Position, Velocity, Density, Volume,
+    /// ShiftSums; writes PressureTerm (Eq. 3), DensityRate (Eq. 14 for the leapfrog), Acceleration without the surface
     /// force (Eq. 15 and for IIF Eq. 35), NearestNeighbour, for CSF or shifting
     /// PositionDivergence, SurfaceFlag and Normal (Eqs. 27, 28), and with shifting ShiftDirection.
     Interactions => "interactions",
@@ -139,8 +140,7 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
         .filter(|&delta| delta > 0.0)
         .map(|delta| DensityDiffusion { coefficient: -2.0 * delta * disc.h() * disc.fluid.sound_speed });
     let shifting = (numerics.shifting > 0.0).then(|| Shifting {
-        kernel: disc.kernel,
-        inv_w_dx: 1.0 / disc.kernel.w(disc.spacing),
+        h: disc.h(),
         surface_threshold: numerics.surface_threshold,
         inv_rho0: 1.0 / disc.fluid.density,
         mass,
@@ -167,9 +167,14 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
         SphSystems::NeighbourGrid,
         (start_stage_clock, neighbours::build_neighbours).chain(),
     );
-    let verlet = disc.numerics.integrator == Integrator::Verlet;
-    if verlet {
-        add_stage(&mut schedule, SphSystems::Density, density::summation_density);
+    let (verlet, shifting) = (disc.numerics.integrator == Integrator::Verlet, disc.numerics.shifting > 0.0);
+    match (verlet, shifting) {
+        (true, false) => add_stage(&mut schedule, SphSystems::Density, density::summation_density),
+        (true, true) => {
+            add_stage(&mut schedule, SphSystems::Density, density::summation_density_and_shift_sums)
+        }
+        (false, true) => add_stage(&mut schedule, SphSystems::Density, density::shift_sums),
+        (false, false) => {}
     }
     let fluid = fluid_pass(model, disc);
     add_stage(&mut schedule, SphSystems::Interactions, fluid.system);
@@ -180,7 +185,7 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
     }
     let integrate =
         if verlet { integrate::verlet.into_configs() } else { integrate::integrate.into_configs() };
-    if disc.numerics.shifting > 0.0 {
+    if shifting {
         add_stage(&mut schedule, SphSystems::Integrate, (integrate, shifting::shift).chain());
     } else {
         add_stage(&mut schedule, SphSystems::Integrate, integrate);

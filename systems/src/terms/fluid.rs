@@ -5,7 +5,7 @@
 
 use super::{Compiled, Needs, PairTerm, Scalar, Then, Vector, names, run_pass};
 use crate::components::{
-    Acceleration, Density, DensityRate, Position, PressureTerm, Velocity, Volume, single_table,
+    Acceleration, Density, DensityRate, Position, PressureTerm, ShiftSums, Velocity, Volume, single_table,
 };
 use crate::kernel::Wendland2D;
 use crate::lanes::LANES;
@@ -25,6 +25,8 @@ pub struct FluidInput<'a> {
     pub vol: &'a [Volume],
     pub p: &'a [PressureTerm],
     pub rho: &'a [Density],
+    /// Shifting's sums from the Density stage (read by shifting alone).
+    pub shift: &'a [ShiftSums],
     pub kernel: Wendland2D,
 }
 
@@ -131,7 +133,14 @@ pub fn equation_of_state(mut query: Query<(&Density, &mut PressureTerm)>, disc: 
 type InputQuery<'w, 's> = Query<
     'w,
     's,
-    (&'static Position, &'static Velocity, &'static Volume, &'static PressureTerm, &'static Density),
+    (
+        &'static Position,
+        &'static Velocity,
+        &'static Volume,
+        &'static PressureTerm,
+        &'static Density,
+        &'static ShiftSums,
+    ),
 >;
 
 /// The pass of the fluid `terms` as a system.
@@ -142,11 +151,11 @@ fn pass<T: PairTerm<Fluid>>(
           mut outs: Query<T::Out>,
           neighbours: Res<Neighbours>,
           disc: Res<Discretisation>| {
-        let Some((x, v, vol, p, rho)) = single_table(inputs.contiguous_iter().expect("dense")) else {
+        let Some((x, v, vol, p, rho, shift)) = single_table(inputs.contiguous_iter().expect("dense")) else {
             return;
         };
         let out = single_table(outs.contiguous_iter_mut().expect("dense")).expect("the same table");
-        let input = FluidInput { x, v, vol, p, rho, kernel: disc.kernel };
+        let input = FluidInput { x, v, vol, p, rho, shift, kernel: disc.kernel };
         run_pass(&terms, &input, out, x.len(), &neighbours);
     }
 }

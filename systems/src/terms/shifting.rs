@@ -15,10 +15,14 @@
 //! along the normal n_i = grad c_i / |grad c_i| (Eq. 28) and its normal part tapered by
 //! (div r_i - 1.5)/(2 - 1.5), zero at and outside the surface threshold and whole inside (the
 //! taper of DualSPHysics' JSphShifting on div r), so the surface does not move outward.
+//! The sums that read positions only, sum_j grad_i W_ij and the tensile part, come from the
+//! Density stage ([`PositionLanes`], [`ShiftSums`]), which has the kernel values already, so
+//! the tensile part takes V_i for Sun et al.'s V_j (equal to the density's variation over the
+//! support; its weight (W_ij/W(Δs))^4 keeps it to close pairs).
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
-use super::{Needs, PairTerm, Vector};
-use crate::components::{Position, ShiftDirection, Velocity, single_table};
+use super::{Needs, PairTerm, Scalar, Vector};
+use crate::components::{Position, ShiftDirection, ShiftSums, Velocity, single_table};
 use crate::integrate::SimClock;
 use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
@@ -37,13 +41,37 @@ const BULK_DIV_R: f64 = 2.0;
 /// No step moves a particle by more than this fraction of Δs.
 pub const MAX_SHIFT: f64 = 0.05;
 
-/// Sums R sum_j (W_ij/W(Δs))^4 grad_i W_ij V_j and sum_j grad_i W_ij; with the normal (grad c_i) and
-/// div r_i from free_surface before it (Eqs. 27, 28), stores (2h)^2 times the bracket,
-/// projected, as [`ShiftDirection`].
+/// [`ShiftSums`] in lanes without their constant factors, as the Density stage adds its pairs:
+/// sum_j t^3 r_ij and sum_j W_ij^4 t^3 r_ij, with F_ij = c t^3 (t = max(1 - r/(3h), 0)).
+#[derive(Clone, Copy, Default)]
+pub struct PositionLanes {
+    grad_w: Vector,
+    tensile: Vector,
+}
+
+impl PositionLanes {
+    /// Adds the pairs r_ij with W_ij and t^3.
+    #[inline(always)]
+    pub fn add(&mut self, r_ij: &Vector, w: Scalar, t3: Scalar) {
+        let g = t3 * *r_ij;
+        let w2 = w * w;
+        self.tensile += (w2 * w2) * g;
+        self.grad_w += g;
+    }
+
+    /// The sums with c and 1/W(Δs)^4, for `kernel` at spacing `dx`.
+    pub fn total(&self, kernel: crate::kernel::Wendland2D, dx: f64) -> ShiftSums {
+        let (c, inv_w_dx) = (kernel.factor_constants().0, 1.0 / kernel.w(dx));
+        ShiftSums { grad_w: c * self.grad_w.total(), tensile: c * inv_w_dx.powi(4) * self.tensile.total() }
+    }
+}
+
+/// With the normal (grad c_i) and div r_i from free_surface before it (Eqs. 27, 28) and the
+/// Density stage's [`ShiftSums`], stores (2h)^2 times the bracket, projected, as
+/// [`ShiftDirection`]: a term of the fluid pass with no pair work of its own.
 pub struct Shifting {
-    pub kernel: crate::kernel::Wendland2D,
-    /// 1 / W(Δs) (m^2).
-    pub inv_w_dx: f64,
+    /// The smoothing length h (m).
+    pub h: f64,
     /// The surface threshold on div r (Eq. 27).
     pub surface_threshold: f64,
     /// 1 / rho0 (m^3/kg).
@@ -53,32 +81,26 @@ pub struct Shifting {
 }
 
 impl PairTerm<Fluid> for Shifting {
-    const NEEDS: Needs = Needs { volume: true, ..Needs::NONE };
-    /// The tensile part of the shifting sum without R, and sum_j grad_i W_ij.
-    type Sums = (Vector, Vector);
+    const NEEDS: Needs = Needs::NONE;
+    type Sums = ();
     type Out = &'static mut ShiftDirection;
 
-    #[inline(always)]
-    fn add(&self, (tensile, grad_w): &mut (Vector, Vector), pair: &FluidPair) {
-        let w = super::kernel_w_of_distance(pair.r, self.kernel) * self.inv_w_dx;
-        let w2 = w * w;
-        *tensile += (w2 * w2 * pair.vol_j) * pair.grad_w;
-        *grad_w += pair.grad_w;
-    }
+    fn add(&self, _: &mut (), _: &FluidPair) {}
 
     #[inline(always)]
     fn write(
         &self,
         input: &FluidInput,
         i: usize,
-        (tensile, grad_w): &(Vector, Vector),
+        _: &(),
         out: &mut ShiftDirection,
         results: &mut FluidRates,
     ) {
-        let (div_r, grad_c, h) = (results.div_r, results.grad_c, self.kernel.h());
-        let grad_rho = self.mass * grad_w.total() - input.rho[i].0 * grad_c;
+        let (div_r, grad_c, h) = (results.div_r, results.grad_c, self.h);
+        let sums = input.shift[i];
+        let grad_rho = self.mass * sums.grad_w - input.rho[i].0 * grad_c;
         let density = DENSITY_GRADIENT_K * grad_rho * self.inv_rho0;
-        let direction = -4.0 * h * h * (density + TENSILE_R * tensile.total());
+        let direction = -4.0 * h * h * (density + TENSILE_R * input.vol[i].0 * sums.tensile);
         out.0 = if div_r < ISOLATED_DIV_R {
             DVec2::ZERO
         } else {
