@@ -162,6 +162,19 @@ mod tests {
     use crate::kernel::Wendland2D;
     use glam::DVec2;
 
+    /// An inviscid liquid on a lattice of spacing `dx` (h = Δs, a particle per dx^2).
+    fn lattice_discretisation(dx: f64) -> Discretisation {
+        let fluid =
+            crate::params::Fluid { density: 1000.0, viscosity: 0.0, surface_tension: 0.0, sound_speed: 5.0 };
+        let layout = crate::params::Layout {
+            spacing: dx,
+            area_per_particle: dx * dx,
+            radius: 6.0 * dx,
+            initial_pressure: 0.0,
+        };
+        Discretisation::new(fluid, Default::default(), layout)
+    }
+
     /// On a square lattice of spacing Δs with h = Δs the lanes give m times the lattice sum of
     /// Eq. 13 term by term (1.0051423407773563 / Δs^2, summed in Python): the kernel's unit
     /// integral plus the lattice's quadrature error, which the offset c_i takes out.
@@ -173,15 +186,7 @@ mod tests {
             .collect();
         let mut neighbours = Neighbours::default();
         neighbours.rebuild(&x, &Wendland2D::new(dx));
-        let fluid =
-            crate::params::Fluid { density: 1000.0, viscosity: 0.0, surface_tension: 0.0, sound_speed: 5.0 };
-        let layout = crate::params::Layout {
-            spacing: dx,
-            area_per_particle: dx * dx,
-            radius: 6.0 * dx,
-            initial_pressure: 0.0,
-        };
-        let disc = Discretisation::new(fluid, Default::default(), layout);
+        let disc = lattice_discretisation(dx);
         let centre = x.iter().position(|p| p.0 == DVec2::ZERO).unwrap();
         let rho = kernel_sum(&x, &neighbours, centre, &disc);
         // Round-off of ~30 terms.
@@ -204,15 +209,7 @@ mod tests {
         let kernel = Wendland2D::new(dx);
         let mut neighbours = Neighbours::default();
         neighbours.rebuild(&x, &kernel);
-        let fluid =
-            crate::params::Fluid { density: 1000.0, viscosity: 0.0, surface_tension: 0.0, sound_speed: 5.0 };
-        let layout = crate::params::Layout {
-            spacing: dx,
-            area_per_particle: dx * dx,
-            radius: 6.0 * dx,
-            initial_pressure: 0.0,
-        };
-        let disc = Discretisation::new(fluid, Default::default(), layout);
+        let disc = lattice_discretisation(dx);
         let w_dx = kernel.w(dx);
         for i in [0, 84, 100] {
             let (rho, sums) = position_sums::<true>(&x, &neighbours, i, &disc);
