@@ -71,14 +71,14 @@ pub struct Curvature(pub f64);
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct NearestNeighbour(pub f64);
 
-/// (2h)^2 [K <grad rho>_i / rho0 + R sum_j (W_ij/W(Δs))^4 grad_i W_ij V_j], projected at the
+/// (2h)^2 [K <grad rho>_i / rho0 + R V_i sum_j (W_ij/W(Δs))^4 grad_i W_ij], projected at the
 /// free surface: the direction and size of particle shifting before its factor (see
 /// `terms::shifting`).
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct ShiftDirection(pub DVec2);
 
 /// Shifting's sums over the neighbours that read positions only (see `terms::shifting`),
-/// summed by the Density stage: sum_j grad_i W_ij and sum_j (W_ij/W(Δs))^4 grad_i W_ij (1/m).
+/// summed by the Density stage: sum_j grad_i W_ij and sum_j (W_ij/W(Δs))^4 grad_i W_ij (1/m^3).
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct ShiftSums {
     pub grad_w: DVec2,

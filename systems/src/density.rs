@@ -13,8 +13,8 @@ use crate::kernel::Wendland2D;
 use crate::lanes::{LANES, Scalar, Vector};
 use crate::neighbours::Neighbours;
 use crate::params::Discretisation;
-use crate::terms::kernel_w_lanes;
 use crate::terms::shifting::PositionLanes;
+use crate::terms::{kernel_w_and_t_lanes, kernel_w_lanes};
 use bevy_ecs::prelude::*;
 use rayon::prelude::*;
 
@@ -38,13 +38,8 @@ fn lanes<const SHIFT: bool>(
     if !SHIFT {
         return kernel_w_lanes(&r_ij, kernel);
     }
-    // W as kernel_w_lanes has it, and t^3 = F_ij / c from the same t.
-    let (w0, inv_support) = kernel.w_constants();
-    let s = r_ij.dot(r_ij).sqrt() * inv_support;
-    let t = (1.0 - s).max(Scalar::ZERO);
-    let t2 = t * t;
-    let w = w0 * t2 * t2 * (1.0 + 4.0 * s);
-    shift.add(&r_ij, w, t2 * t);
+    let (w, t) = kernel_w_and_t_lanes(&r_ij, kernel);
+    shift.add(&r_ij, w, t * t * t);
     w
 }
 

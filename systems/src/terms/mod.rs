@@ -244,17 +244,17 @@ impl<G: Group, P: PairTerm<G>, K: Then<G>> Then<G> for Optional<P, K> {
 /// W(r_ij) of the lanes `r_ij`, as [`crate::kernel::Wendland2D::w`] (Eq. 13).
 #[inline(always)]
 pub fn kernel_w_lanes(r_ij: &Vector, kernel: crate::kernel::Wendland2D) -> Scalar {
-    kernel_w_of_distance(r_ij.dot(*r_ij).sqrt(), kernel)
+    kernel_w_and_t_lanes(r_ij, kernel).0
 }
 
-/// W of the lanes' distances r.
+/// W(r_ij) of the lanes `r_ij` and the t = max(1 - r/(3h), 0) it is made of (F_ij = c t^3).
 #[inline(always)]
-pub fn kernel_w_of_distance(r: Scalar, kernel: crate::kernel::Wendland2D) -> Scalar {
+pub fn kernel_w_and_t_lanes(r_ij: &Vector, kernel: crate::kernel::Wendland2D) -> (Scalar, Scalar) {
     let (w0, inv_support) = kernel.w_constants();
-    let s = r * inv_support;
+    let s = r_ij.dot(*r_ij).sqrt() * inv_support;
     let t = (1.0 - s).max(Scalar::ZERO);
     let t2 = t * t;
-    w0 * t2 * t2 * (1.0 + 4.0 * s)
+    (w0 * t2 * t2 * (1.0 + 4.0 * s), t)
 }
 
 /// r_ij^2, r_ij and F_ij = (1/r) dW/dr of the lanes `r_ij`: F = c max(1 - r/(3h), 0)^3, as

@@ -17,8 +17,8 @@
 //! taper of DualSPHysics' JSphShifting on div r), so the surface does not move outward.
 //! The sums that read positions only, sum_j grad_i W_ij and the tensile part, come from the
 //! Density stage ([`PositionLanes`], [`ShiftSums`]), which has the kernel values already, so
-//! the tensile part takes V_i for Sun et al.'s V_j (equal to the density's variation over the
-//! support; its weight (W_ij/W(Δs))^4 keeps it to close pairs).
+//! the tensile part takes V_i for Sun et al.'s V_j (they differ by the density's variation over
+//! the support, and the weight (W_ij/W(Δs))^4 keeps the sum to close pairs).
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar, Vector};
