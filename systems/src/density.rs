@@ -6,7 +6,7 @@
 //! the positions, so the pressure force is conservative and a symplectic step keeps the
 //! energy; the continuity equation integrated in time does not. The stage also sums shifting's
 //! sums that read positions only, from the same kernel values, so that the fluid pass carries no
-//! pair work of shifting (measured: 0.5 of its 1.4 ms a step at N = 4921 on one thread).
+//! pair work of shifting (measured: 0.31-0.37 of its 1.43 ms a step at N = 4921 on one thread).
 
 use crate::components::{Density, DensityOffset, Position, ShiftSums, Volume, single_table};
 use crate::kernel::Wendland2D;
