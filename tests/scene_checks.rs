@@ -441,6 +441,34 @@ fn a_viscous_drop_carries_none_of_its_laplace_pressure_in_its_particles() {
     assert_eq!(share(viscous, &["numerics.laplace_pressure_in_particles=0.2"]), 0.2);
 }
 
+/// From Oh = 0.1 at R_eq up a drop gets no shifting, whatever its model; just below, C = 1.
+/// A scene's own factor wins.
+#[test]
+fn a_viscous_drop_gets_no_shifting() {
+    use droplet_systems::params::{SHIFTING, VISCOUS_OHNESORGE};
+    let viscous = include_str!("../scenarios/liquids/water_100x_viscosity.yaml");
+    let factor = |text: &str, set: &[&str]| {
+        let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+        Scene::parse(text, &set).unwrap().numerics.shifting.unwrap()
+    };
+    assert_eq!(factor(viscous, &[]), 0.0);
+    let mu = VISCOUS_OHNESORGE * (1000.0 * 0.0728 * 0.00205f64).sqrt();
+    let at = |factor: f64| format!("fluid.viscosity={}", mu * factor);
+    assert_eq!(factor(viscous, &[&at(1.0 + 1e-9)]), 0.0);
+    assert_eq!(factor(viscous, &[&at(1.0 - 1e-9)]), SHIFTING);
+    let iif = "surface_tension={model: iif, strength: 0.0274}";
+    assert_eq!(factor(viscous, &[iif, &at(1.0 + 1e-9)]), 0.0);
+    assert_eq!(factor(viscous, &[iif, &at(1.0 - 1e-9)]), SHIFTING);
+    assert_eq!(factor(viscous, &["numerics.shifting=1"]), 1.0);
+    let paper = include_str!("../scenarios/liquids/water_paper_drop.yaml");
+    assert_eq!(factor(paper, &[]), SHIFTING);
+    // And the step schedules the term only where it is on.
+    let shifts =
+        |text: &str| droplet::run::build(&Scene::parse(text, &[]).unwrap()).terms().contains(&"shifting");
+    assert!(!shifts(viscous));
+    assert!(shifts(paper));
+}
+
 /// The artificial sound speed is numerics: a scene without one gets the capillary Mach number
 /// 0.02 (U_c = sqrt(sigma / (rho0 R)), 9.54 m/s for the paper's drop), which it states when
 /// written out, and a scene's own is kept.

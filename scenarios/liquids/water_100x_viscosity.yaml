@@ -4,7 +4,8 @@
 #   T = 0.03044 s, gamma = 69.614 1/s; Oh = mu / sqrt(rho sigma R_eq) = 0.259.
 # Runs until a_2 falls to 5% of its start (ln 20 / gamma, +10%): 0.04734 s.
 # Sound speed: the default, sqrt(sigma / (rho R)) / 0.02 = 9.54 m/s.
-# Laplace pressure: the default for Oh >= 0.1, none in the particles, all on the boundary polygon.
+# Laplace pressure and shifting: the defaults for Oh >= 0.1, none of the pressure in the particles
+#   (all on the boundary polygon) and no shifting.
 geometry:
   radius: 0.002             # m
   spacing: 0.0001           # m: R/20, 21 rings, N = 1261

@@ -122,8 +122,7 @@ impl Technique {
 }
 
 /// What a physics-only scene gets (`numerics` and `surface_tension.delta` left out).
-pub const DEFAULTS: &str =
-    "Verlet, Monaghan-Cleary viscosity, the tangent delta (the alpha-shape line tension), shifting C = 1";
+pub const DEFAULTS: &str = "Verlet, Monaghan-Cleary viscosity, the tangent delta (the alpha-shape line tension), shifting C = 1 below Oh = 0.1";
 
 /// The label of a configuration: the default, or the technique's override.
 pub fn configuration(technique: Option<Technique>) -> &'static str {

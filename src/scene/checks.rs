@@ -70,7 +70,9 @@ impl Scene {
             c.number("numerics.density_diffusion", delta, Allowed::closed(0.0, 1.0, ""))?;
         }
         // Sun et al. (2017) use 1; a step's shift is capped at 0.05 Δs whatever the factor.
-        c.number("numerics.shifting", n.shifting, Allowed::closed(0.0, 100.0, ""))?;
+        if let Some(factor) = n.shifting {
+            c.number("numerics.shifting", factor, Allowed::closed(0.0, 100.0, ""))?;
+        }
         if let Some(share) = n.laplace_pressure_in_particles {
             // A share of the Laplace pressure: all of it in the particles at most, none at least.
             c.number("numerics.laplace_pressure_in_particles", share, Allowed::closed(0.0, 1.0, ""))?;

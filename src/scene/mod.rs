@@ -22,7 +22,7 @@ use droplet_systems::integrate::time_step;
 use droplet_systems::packing::{ring_area_per_particle, stretch};
 use droplet_systems::params::{
     Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE, LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics,
-    SurfaceTension, capillary_sound_speed, laplace_pressure_in_particles,
+    SurfaceTension, capillary_sound_speed, laplace_pressure_in_particles, shifting_for,
 };
 use glam::DVec2;
 use overrides::apply_overrides;
@@ -47,10 +47,10 @@ pub struct Scene {
 }
 
 /// A scene as written: the artificial sound speed is numerics, not the liquid's, so a scene
-/// may leave it to [`capillary_sound_speed`]; with the alpha-shape line tension the Laplace
-/// pressure's share in the particles follows the liquid's Ohnesorge number and the release's
-/// flattest side ([`laplace_pressure_in_particles`]) and a large release gets
-/// [`LARGE_RELEASE_DENSITY_DIFFUSION`], where the scene sets neither.
+/// may leave it to [`capillary_sound_speed`]; shifting follows the liquid's Ohnesorge number
+/// ([`shifting_for`]); with the alpha-shape line tension the Laplace pressure's share in the
+/// particles follows it and the release's flattest side ([`laplace_pressure_in_particles`]) and
+/// a large release gets [`LARGE_RELEASE_DENSITY_DIFFUSION`], where the scene sets none of them.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SceneFile {
@@ -82,10 +82,11 @@ impl From<SceneFile> for Scene {
             sound_speed.unwrap_or_else(|| capillary_sound_speed(density, surface_tension, s.geometry.radius));
         let fluid = Fluid { density, viscosity, surface_tension, sound_speed };
         let mut numerics = s.numerics;
+        let g = &s.geometry;
+        let oh = ohnesorge(&fluid, g.equivalent_radius());
+        numerics.shifting.get_or_insert(shifting_for(oh));
         if s.surface_tension.has_boundary_polygon() {
-            let g = &s.geometry;
             let flattest = g.least_curvature() * g.equivalent_radius();
-            let oh = ohnesorge(&fluid, g.equivalent_radius());
             numerics.laplace_pressure_in_particles.get_or_insert(laplace_pressure_in_particles(flattest, oh));
             if g.is_large_release() {
                 numerics.density_diffusion.get_or_insert(LARGE_RELEASE_DENSITY_DIFFUSION);

@@ -139,7 +139,7 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
         .density_diffusion
         .filter(|&delta| delta > 0.0)
         .map(|delta| DensityDiffusion { coefficient: -2.0 * delta * disc.h() * disc.fluid.sound_speed });
-    let shifting = (numerics.shifting > 0.0).then(|| Shifting {
+    let shifting = (numerics.shifting_factor() > 0.0).then(|| Shifting {
         h: disc.h(),
         surface_threshold: numerics.surface_threshold,
         inv_rho0: 1.0 / disc.fluid.density,
@@ -167,7 +167,8 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
         SphSystems::NeighbourGrid,
         (start_stage_clock, neighbours::build_neighbours).chain(),
     );
-    let (verlet, shifting) = (disc.numerics.integrator == Integrator::Verlet, disc.numerics.shifting > 0.0);
+    let (verlet, shifting) =
+        (disc.numerics.integrator == Integrator::Verlet, disc.numerics.shifting_factor() > 0.0);
     match (verlet, shifting) {
         (true, false) => add_stage(&mut schedule, SphSystems::Density, density::summation_density),
         (true, true) => {
@@ -359,7 +360,7 @@ mod tests {
     #[test]
     fn shifting_reads_the_same_free_surface_under_every_model() {
         use crate::components::ShiftDirection;
-        let shifted = Numerics { shifting: 1.0, ..Default::default() };
+        let shifted = Numerics { shifting: Some(1.0), ..Default::default() };
         let first_shift = |model: &SurfaceTension| {
             let mut sim = small_droplet(model, shifted.clone());
             sim.step();

@@ -100,10 +100,9 @@ pub struct Numerics {
     /// Unset: none, except for a scene's large release (`LARGE_RELEASE_DENSITY_DIFFUSION`).
     pub density_diffusion: Option<f64>,
     /// Factor C on the particle shifting of [`crate::terms::shifting`] (Sun et al. 2017's, down
-    /// the density gradient); 0 for none. On (C = 1, theirs) by default: without it the drop
-    /// clumps at N = 4921 below Oh = 0.01, with it the inviscid drop runs 20 periods (README,
-    /// Liquids).
-    pub shifting: f64,
+    /// the density gradient); 0 for none. Unset: [`SHIFTING`]; a scene resolves it from its
+    /// liquid ([`shifting_for`]).
+    pub shifting: Option<f64>,
     /// Sun et al. (2018)'s tensile-instability control of the pressure gradient.
     pub tensile_control: bool,
     /// The share of a drop's Laplace pressure p_b = sigma / R_eq that every particle's pressure
@@ -128,13 +127,27 @@ pub const LAPLACE_PRESSURE_IN_PARTICLES: f64 = 0.2;
 /// kappa R_eq -0.9 at 5 ms). The paper's release has eps = 0.079.
 pub const LARGE_RELEASE_AMPLITUDE: f64 = 0.2;
 
-/// The Ohnesorge number mu / sqrt(rho0 sigma R_eq) from which a drop's particles carry none of
-/// its Laplace pressure: viscosity holds the lattice, and the share's shear elasticity (d2/3 of
-/// mode 2's stiffness per unit share, `density.rs`) only shortens the period. Measured at
-/// N = 4921: with the share 0.2 the period is -0.07% at Oh = 0.1 and -0.40% at 0.26, with none
-/// +0.07% and -0.25%. With none the paper's release completes from Oh = 2.6e-3 up at N = 1261,
-/// and every release tried from Oh = 0.1 up at N = 1261 and 4921 (README, Liquids).
+/// The Ohnesorge number mu / sqrt(rho0 sigma R_eq) from which a drop gets no stabilisation of
+/// its lattice, neither a share of its Laplace pressure in its particles nor shifting:
+/// viscosity holds the lattice, and the share's shear elasticity (d2/3 of mode 2's stiffness
+/// per unit share, `density.rs`) only shortens the period. Measured at N = 4921: with the share
+/// 0.2 the period is -0.07% at Oh = 0.1 and -0.40% at 0.26, with none +0.07% and -0.25%. With
+/// none the paper's release completes from Oh = 2.6e-3 up at N = 1261, and every release tried
+/// from Oh = 0.1 up at N = 1261 and 4921, with shifting and without (README, Liquids).
 pub const VISCOUS_OHNESORGE: f64 = 0.1;
+
+/// Sun et al. (2017)'s factor C of the shifting a drop gets unless its scene sets it: without
+/// shifting the paper's drop clumps at N = 4921, with it the inviscid drop runs 20 periods
+/// (README, Liquids).
+pub const SHIFTING: f64 = 1.0;
+
+/// The shifting factor C of a drop at Ohnesorge number `ohnesorge`: none from
+/// [`VISCOUS_OHNESORGE`] up, where the drop needs none to hold its lattice and shifting's own
+/// pressure gradient damps mode 2 and shortens its period (Oh = 0.26, N = 4921: T -0.25% and
+/// gamma -1.96% with it, -0.15% and -1.75% without); below, [`SHIFTING`].
+pub fn shifting_for(ohnesorge: f64) -> f64 {
+    if ohnesorge >= VISCOUS_OHNESORGE { 0.0 } else { SHIFTING }
+}
 
 /// The share of the Laplace pressure in the particles of a drop at Ohnesorge number `ohnesorge`
 /// whose release has the least curvature kappa_min: none from [`VISCOUS_OHNESORGE`] up;
@@ -200,6 +213,13 @@ impl ViscousOperator {
     }
 }
 
+impl Numerics {
+    /// The shifting factor C: the scene's, or [`SHIFTING`].
+    pub fn shifting_factor(&self) -> f64 {
+        self.shifting.unwrap_or(SHIFTING)
+    }
+}
+
 impl Default for Numerics {
     fn default() -> Self {
         Self {
@@ -215,7 +235,7 @@ impl Default for Numerics {
             escape_radii: 4.0,
             viscous_operator: ViscousOperator::default(),
             density_diffusion: None,
-            shifting: 1.0,
+            shifting: None,
             tensile_control: false,
             laplace_pressure_in_particles: None,
         }

@@ -30,7 +30,7 @@ fn drop(theta: f64, dt: f64, in_particles: f64) -> Simulation {
     // No shifting: it moves particles outside the equations of motion, so it is no energy's.
     let numerics = Numerics {
         fixed_dt: Some(dt),
-        shifting: 0.0,
+        shifting: Some(0.0),
         laplace_pressure_in_particles: Some(in_particles),
         ..Default::default()
     };

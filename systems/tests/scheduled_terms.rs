@@ -19,7 +19,7 @@ fn terms(model: SurfaceTension, viscosity: f64) -> Vec<&'static str> {
 }
 
 fn unshifted() -> Numerics {
-    Numerics { shifting: 0.0, ..Default::default() }
+    Numerics { shifting: Some(0.0), ..Default::default() }
 }
 
 fn terms_with(model: SurfaceTension, viscosity: f64, numerics: Numerics) -> Vec<&'static str> {
@@ -99,7 +99,7 @@ fn each_stabilisation_term_runs_only_when_asked() {
     assert_eq!(terms_with(iif.clone(), 0.0, morris), with(&["iif_force"]), "no viscosity without viscosity");
     let all = numerics(|n| {
         n.density_diffusion = Some(0.1);
-        n.shifting = 1.0;
+        n.shifting = Some(1.0);
         n.tensile_control = true;
     });
     assert_eq!(

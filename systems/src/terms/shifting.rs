@@ -128,7 +128,7 @@ pub fn shift(
         return;
     };
     let u_max = v.par_iter().map(|v| v.0.length()).reduce(|| 0.0, f64::max);
-    let scale = disc.numerics.shifting * u_max * clock.dt / disc.h();
+    let scale = disc.numerics.shifting_factor() * u_max * clock.dt / disc.h();
     let cap = MAX_SHIFT * disc.spacing;
     ContiguousMut::bypass_change_detection_split(x).0.par_iter_mut().zip(direction.par_iter()).for_each(
         |(x, d)| {
