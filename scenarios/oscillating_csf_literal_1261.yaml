@@ -19,7 +19,7 @@ fluid:
 numerics:
   viscous_operator: morris  # the paper's Eq. 15 (the engine's default is monaghan_cleary)
   integrator: leapfrog      # the paper's Eqs. 16-20 (the engine's default is verlet)
-  shifting: 0               # none in the paper (the engine's default is 1)
+  shifting: 0               # none in the paper (the engine's default is 1 below Oh = 0.1)
   h_over_dx: 1.0
 surface_tension:
   model: csf

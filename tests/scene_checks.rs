@@ -419,53 +419,56 @@ fn the_numerics_defaults_follow_the_release() {
     assert_eq!(other.numerics.density_diffusion, None);
 }
 
+/// The 100x-viscosity scene: a 2 mm water drop, R_eq = 2.05 mm at N = 1261.
+const VISCOUS: &str = include_str!("../scenarios/liquids/water_100x_viscosity.yaml");
+
+/// The numerics the scene `text` resolves with the `--set` overrides `set`.
+fn resolved(text: &str, set: &[&str]) -> droplet_systems::params::Numerics {
+    let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+    Scene::parse(text, &set).unwrap().numerics
+}
+
+/// `--set` of the 2 mm water drop's viscosity at `factor` times Oh = 0.1 at R_eq = 2.05 mm,
+/// mu = 0.1 sqrt(1000 x 0.0728 x 0.00205).
+fn viscosity_at_threshold(factor: f64) -> String {
+    let mu = droplet_systems::params::VISCOUS_OHNESORGE * (1000.0 * 0.0728 * 0.00205f64).sqrt();
+    format!("fluid.viscosity={}", mu * factor)
+}
+
 /// From Oh = 0.1 at R_eq up (`VISCOUS_OHNESORGE`) the particles carry none of the Laplace
 /// pressure, whatever the release; just below, the release's share. A scene's own value wins.
 #[test]
 fn a_viscous_drop_carries_none_of_its_laplace_pressure_in_its_particles() {
-    use droplet_systems::params::VISCOUS_OHNESORGE;
-    let viscous = include_str!("../scenarios/liquids/water_100x_viscosity.yaml");
-    let share = |text: &str, set: &[&str]| {
-        let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
-        Scene::parse(text, &set).unwrap().numerics.laplace_pressure_in_particles.unwrap()
-    };
-    assert_eq!(share(viscous, &[]), 0.0);
-    // mu at Oh = 0.1 of the 2 mm water drop at R_eq = 2.05 mm, sqrt(1000 x 0.0728 x 0.00205).
-    let mu = VISCOUS_OHNESORGE * (1000.0 * 0.0728 * 0.00205f64).sqrt();
-    let at = |factor: f64| format!("fluid.viscosity={}", mu * factor);
-    assert_eq!(share(viscous, &[&at(1.0 + 1e-9)]), 0.0);
-    assert_eq!(share(viscous, &[&at(1.0 - 1e-9)]), 0.2);
+    let share = |text: &str, set: &[&str]| resolved(text, set).laplace_pressure_in_particles.unwrap();
+    let (above, below) = (viscosity_at_threshold(1.0 + 1e-9), viscosity_at_threshold(1.0 - 1e-9));
+    assert_eq!(share(VISCOUS, &[]), 0.0);
+    assert_eq!(share(VISCOUS, &[&above]), 0.0);
+    assert_eq!(share(VISCOUS, &[&below]), 0.2);
     let large = include_str!("../scenarios/liquids/water_large_deformation.yaml");
-    assert_eq!(share(large, &[&at(1.0 + 1e-9)]), 0.0);
-    assert!((share(large, &[&at(1.0 - 1e-9)]) - 0.72675).abs() < 1e-5);
-    assert_eq!(share(viscous, &["numerics.laplace_pressure_in_particles=0.2"]), 0.2);
+    assert_eq!(share(large, &[&above]), 0.0);
+    assert!((share(large, &[&below]) - 0.72675).abs() < 1e-5);
+    assert_eq!(share(VISCOUS, &["numerics.laplace_pressure_in_particles=0.2"]), 0.2);
 }
 
 /// From Oh = 0.1 at R_eq up a drop gets no shifting, whatever its model; just below, C = 1.
-/// A scene's own factor wins.
+/// A scene's own factor wins, and the step schedules the term only where it is on.
 #[test]
 fn a_viscous_drop_gets_no_shifting() {
-    use droplet_systems::params::{SHIFTING, VISCOUS_OHNESORGE};
-    let viscous = include_str!("../scenarios/liquids/water_100x_viscosity.yaml");
-    let factor = |text: &str, set: &[&str]| {
-        let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
-        Scene::parse(text, &set).unwrap().numerics.shifting.unwrap()
-    };
-    assert_eq!(factor(viscous, &[]), 0.0);
-    let mu = VISCOUS_OHNESORGE * (1000.0 * 0.0728 * 0.00205f64).sqrt();
-    let at = |factor: f64| format!("fluid.viscosity={}", mu * factor);
-    assert_eq!(factor(viscous, &[&at(1.0 + 1e-9)]), 0.0);
-    assert_eq!(factor(viscous, &[&at(1.0 - 1e-9)]), SHIFTING);
+    use droplet_systems::params::SHIFTING;
+    let factor = |text: &str, set: &[&str]| resolved(text, set).shifting.unwrap();
+    let (above, below) = (viscosity_at_threshold(1.0 + 1e-9), viscosity_at_threshold(1.0 - 1e-9));
+    assert_eq!(factor(VISCOUS, &[]), 0.0);
+    assert_eq!(factor(VISCOUS, &[&above]), 0.0);
+    assert_eq!(factor(VISCOUS, &[&below]), SHIFTING);
     let iif = "surface_tension={model: iif, strength: 0.0274}";
-    assert_eq!(factor(viscous, &[iif, &at(1.0 + 1e-9)]), 0.0);
-    assert_eq!(factor(viscous, &[iif, &at(1.0 - 1e-9)]), SHIFTING);
-    assert_eq!(factor(viscous, &["numerics.shifting=1"]), 1.0);
+    assert_eq!(factor(VISCOUS, &[iif, &above]), 0.0);
+    assert_eq!(factor(VISCOUS, &[iif, &below]), SHIFTING);
+    assert_eq!(factor(VISCOUS, &["numerics.shifting=1"]), 1.0);
     let paper = include_str!("../scenarios/liquids/water_paper_drop.yaml");
     assert_eq!(factor(paper, &[]), SHIFTING);
-    // And the step schedules the term only where it is on.
     let shifts =
         |text: &str| droplet::run::build(&Scene::parse(text, &[]).unwrap()).terms().contains(&"shifting");
-    assert!(!shifts(viscous));
+    assert!(!shifts(VISCOUS));
     assert!(shifts(paper));
 }
 
