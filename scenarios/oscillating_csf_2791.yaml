@@ -22,7 +22,7 @@ numerics:
   h_over_dx: 1.0
 surface_tension:
   model: csf
-  delta: surface_spacing    # the literal 1/Δs drifts on a stretched droplet (SPEC.md section 7)
+  delta: surface_spacing    # the literal 1/Δs drifts on a stretched droplet (docs/theory.md section 7)
 run:
   end_time: 0.095           # s: three periods, and the fall after the fourth maximum
 output:

@@ -3,7 +3,7 @@
 #   oscillates in mode 2 under surface tension.
 # Reference: Rayleigh's 2D mode-2 period, Eq. 34: T = 2 pi sqrt(rho R^3 / (6 sigma)),
 #   0.02689 s with R = 2 mm, 0.02790 s with the area-equivalent R_eq = R + Δs/2.
-# Expected: the mean shape drifts prolate in y and the period comes out short (SPEC.md
+# Expected: the mean shape drifts prolate in y and the period comes out short (docs/theory.md
 #   section 7: 0.0245 s, 9% below T(R)); compare with oscillating_csf_1261.yaml.
 # Run time: about 16 s (release, 2 threads).
 geometry:

@@ -1,5 +1,5 @@
 //! The `droplet` application: the command line ([`cli`]), scenes ([`scene`]), the run loop
-//! and its outputs ([`run`]), the analysis of SPEC.md section 4 ([`analysis`]), the
+//! and its outputs ([`run`]), the analysis of docs/theory.md section 4 ([`analysis`]), the
 //! validation report ([`report`]) against named [`targets`], sweeps ([`sweep`]), the
 //! benchmark ([`bench`]), charts ([`charts`]) and the optional Rerun logging
 //! ([`rerun_log`]). Report cases and sweep points share one job runner ([`jobs`]); files are

@@ -2,7 +2,7 @@
 //! tests: each named once, with why it is what it is. All are relative errors (1 = 100%)
 //! unless a unit is given.
 
-/// Paper: kappa R error of the static CSF droplet, 0.4% (SPEC.md section 4).
+/// Paper: kappa R error of the static CSF droplet, 0.4% (docs/theory.md section 4).
 pub const PAPER_CSF_KAPPA_ERROR: f64 = 0.004;
 /// Paper: kappa R error of the static IIF droplet, about 3%.
 pub const PAPER_IIF_KAPPA_ERROR: f64 = 0.03;
@@ -11,7 +11,7 @@ pub const PAPER_PERIOD_ERROR: f64 = 0.005;
 /// Paper: max |rho/rho0 - 1| over the first period, 0.6% (at t = 0.015 s).
 pub const PAPER_DENSITY_DEVIATION: f64 = 0.006;
 
-/// Beyond the paper (issue 3): kappa R_c within 0.1% of 1, four times the paper's accuracy.
+/// Beyond the paper: kappa R_c within 0.1% of 1, four times the paper's accuracy.
 pub const KAPPA_ERROR: f64 = 0.001;
 /// Beyond the paper: the mode-2 period within 0.2% at the finest resolution.
 pub const PERIOD_ERROR_FINEST: f64 = 0.002;
@@ -40,18 +40,18 @@ pub const RX_PERIOD_ERROR: f64 = 0.01;
 pub const DEFAULT_SCENE_DAMPING_EXCESS: f64 = 0.34;
 /// How far that excess may move: 5 points of 4 nu/R^2, more than run-to-run round-off
 /// (none: runs are bit-identical) and less than a change of the viscous or surface operator
-/// moves it (tens of points, SPEC.md section 9).
+/// moves it (tens of points, docs/theory.md section 9).
 pub const DAMPING_EXCESS_TOLERANCE: f64 = 0.05;
 
-/// Issue 13: the mode-2 damping of a liquid within 10% of the exact gamma(R_eq) at N = 4921
+/// The liquids matrix: the mode-2 damping of a liquid within 10% of the exact gamma(R_eq) at N = 4921
 /// where Oh >= 5e-3, and within 25% below, where the numerical damping weighs more against a
 /// weak viscous one.
 pub const LIQUID_DAMPING_ERROR: f64 = 0.1;
 pub const LIQUID_DAMPING_ERROR_LOW_OH: f64 = 0.25;
 pub const LIQUID_LOW_OHNESORGE: f64 = 5e-3;
-/// Issue 13: the mode-2 period of every small-amplitude liquid within 0.3% of the exact
+/// The liquids matrix: the mode-2 period of every small-amplitude liquid within 0.3% of the exact
 /// T(R_eq) at N = 4921, tighter than the paper's 0.5%; checked at the release's amplitude.
 pub const LIQUID_PERIOD_ERROR: f64 = 0.003;
-/// Issue 13: with no viscosity all damping is numerical; at most 0.5% of the amplitude lost
+/// The liquids matrix: with no viscosity all damping is numerical; at most 0.5% of the amplitude lost
 /// per period at N = 4921 (about 13% over the 20 periods the drop must run).
 pub const INVISCID_LOSS_PER_PERIOD: f64 = 0.005;

@@ -1,4 +1,4 @@
-//! The failure checks of SPEC.md section 5 fire on constructed cases and name the reason: a
+//! The failure checks of docs/theory.md section 5 fire on constructed cases and name the reason: a
 //! time step far above the acoustic limit diverges, an IIF strength far too high clumps, and a
 //! NaN is caught on the step it appears.
 

@@ -30,7 +30,7 @@ fn period_matches_rayleigh_mode_two_csf() {
         osc.theory_period_r
     );
     assert!(osc.peaks.len() >= 4, "three full periods expected, got maxima {:?}", osc.peaks);
-    // SPEC.md section 7: the error against T(R) is first order in Δs and R_eq = R + Δs/2
+    // docs/theory.md section 7: the error against T(R) is first order in Δs and R_eq = R + Δs/2
     // absorbs it; the reference implementation gave -0.4% at N = 1261.
     assert!(
         osc.period_error_vs_req.abs() < targets::RX_PERIOD_ERROR,
@@ -50,7 +50,7 @@ fn mode_two_period_within_paper_accuracy_csf() {
         100.0 * m.period_error_vs_r
     );
     // The paper's 0.5%, against T(R_eq) (measured -0.24%): against T(R) the first-order
-    // radius error, +3.8% here, dominates until N is large (SPEC.md section 7).
+    // radius error, +3.8% here, dominates until N is large (docs/theory.md section 7).
     assert!(
         m.period_error_vs_req.abs() < targets::PAPER_PERIOD_ERROR,
         "{:+.3}%",
@@ -90,7 +90,7 @@ fn mode_two_damping_excess_over_viscous_theory_stays_as_measured_csf() {
 #[test]
 fn summary_states_the_exact_viscous_mode_two_at_r_and_req_csf() {
     let osc = default_run().oscillation.as_ref().expect("an oscillation");
-    // SPEC.md section 8's table (water, R = 2 and 2.05 mm), printed to six digits.
+    // docs/theory.md section 8's table (water, R = 2 and 2.05 mm), printed to six digits.
     let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-5;
     assert_eq!((osc.exact_r.radius, osc.exact_req.radius), (2.0e-3, 2.05e-3));
     assert!(close(osc.exact_r.period.unwrap(), 0.0268924) && close(osc.exact_r.damping_rate, 0.976720));

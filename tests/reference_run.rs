@@ -1,6 +1,6 @@
 //! The engine against a recorded reference: 100 steps of the default scene (CSF) and of its
 //! IIF variant, particle by particle. The fixtures were written by the engine before any
-//! speed work (issue 4); an optimisation may change round-off, never results.
+//! speed work; an optimisation may change round-off, never results.
 //! Regenerate (only for a deliberate change of the physics) with
 //! `cargo test --release --test reference_run -- --ignored`. The fixtures list particles
 //! in the ring packing's order; the engine stores them in its own (spatial) order, so the

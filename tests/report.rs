@@ -1,6 +1,6 @@
 //! `droplet report --quick`: its numbers meet the targets the report claims as met (static
 //! curvature and Laplace pressure, the mode-2 period against T(R_eq), the density deviation),
-//! its Liquids section states each liquid against issue 13's targets as the numbers say, it
+//! its Liquids section states each liquid against the liquids targets as the numbers say, it
 //! writes every figure it names, and its results do not depend on the number of jobs.
 
 use droplet::analysis::theory;

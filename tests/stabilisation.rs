@@ -1,4 +1,4 @@
-//! One short run per stabilisation technique of `numerics` (SPEC.md section 9), on the default
+//! One short run per stabilisation technique of `numerics` (docs/theory.md section 9), on the default
 //! scene: each runs, stays bounded and is listed in summary.json's terms. How far each one
 //! carries an inviscid drop, and at what cost in damping, is measured in README (Liquids).
 

@@ -24,7 +24,7 @@ fn csf() -> &'static Summary {
 fn settled_curvature_matches_one_over_r_csf() {
     let s = csf().settled.as_ref().expect("a settled surface");
     println!("kappa R_c {:.5} +- {:.4}, R_c {:.5e} m", s.kappa_rc_mean, s.kappa_rc_spread, s.surface_radius);
-    // Paper: 0.4% error; issue 3's target beyond it: 0.1% (measured 0.08%).
+    // Paper: 0.4% error; the project's target beyond it: 0.1% (measured 0.08%).
     assert!((s.kappa_rc_mean - 1.0).abs() < targets::KAPPA_ERROR, "kappa R_c = {}", s.kappa_rc_mean);
     // The surface stays evenly curved (measured 0.9%).
     assert!(s.kappa_rc_spread < targets::KAPPA_SPREAD, "spread {}", s.kappa_rc_spread);
@@ -50,7 +50,7 @@ fn interior_pressure_is_the_laplace_jump_over_r_eq_csf() {
 fn spurious_capillary_number_below_target_csf() {
     let s = csf().settled.as_ref().expect("a settled surface");
     println!("max speed {:.3e} m/s, Ca {:.2e}", s.max_speed, s.capillary_number);
-    // Issue 3's target (measured 6e-5).
+    // The project's target (measured 6e-5).
     assert!(s.capillary_number < targets::CAPILLARY_NUMBER, "Ca {}", s.capillary_number);
 }
 
@@ -71,7 +71,7 @@ fn iif_curvature_is_far_less_uniform_than_csf() {
 
 #[test]
 fn iif_at_the_paper_strength_fails_at_the_paper_sound_speed() {
-    // SPEC.md section 7: s_ij = 0.012 read as N/m is far too strong at c_s = 5 m/s.
+    // docs/theory.md section 7: s_ij = 0.012 read as N/m is far too strong at c_s = 5 m/s.
     let scene = Scene::parse(
         include_str!("../scenarios/static_csf_331.yaml"),
         &["geometry.laplace_start=false".into(), "surface_tension={model: iif, strength: 0.012}".into()],

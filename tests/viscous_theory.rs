@@ -1,4 +1,4 @@
-//! The exact linear theory of a viscous 2D drop (`droplet::analysis::theory`) against SPEC.md section 8:
+//! The exact linear theory of a viscous 2D drop (`droplet::analysis::theory`) against docs/theory.md section 8:
 //! its reference table, its limits (mu -> 0, small Oh, the onset of overdamping, Stokes) and
 //! independent high-precision roots for modes 2 and 3.
 
@@ -8,7 +8,7 @@ use droplet::analysis::theory::{
 };
 use droplet_systems::params::Fluid;
 
-/// shared/reference/viscous_drop_2d.csv (SPEC.md section 8's Python reference), copied.
+/// shared/reference/viscous_drop_2d.csv (docs/theory.md section 8's Python reference), copied.
 const REFERENCE_TABLE: &str = include_str!("fixtures/viscous_drop_2d.csv");
 
 /// The brief's tolerance on omega, gamma and T against the reference table, which holds 10
@@ -132,7 +132,7 @@ fn inviscid_limit() {
 
 #[test]
 fn weak_viscosity_expansion() {
-    // SPEC.md section 8: 1 - gamma R^2/(2n(n-1) nu) -> (n-1)/sqrt(2 Omega). The series
+    // docs/theory.md section 8: 1 - gamma R^2/(2n(n-1) nu) -> (n-1)/sqrt(2 Omega). The series
     // solution of G = 0 about S = i Omega in Omega^{-1/2} (sympy, in
     // tests/fixtures/viscous_modes_mpmath.py) continues, with no Omega^{-1} term,
     //   1 - gamma/gamma_weak = (n-1)/sqrt(2 Omega) + c3 Omega^{-3/2} + c4 Omega^{-2} + ...,
@@ -156,7 +156,7 @@ fn weak_viscosity_expansion() {
                  residual/(c3 Omega^-1.5) {:.6}",
                 residual / (c3 * big_omega.powf(-1.5))
             );
-            // The SPEC.md limit, to its next order.
+            // The docs/theory.md limit, to its next order.
             assert!(residual.abs() <= 2.0 * c3 * big_omega.powf(-1.5), "n {n}, Oh {oh}: {residual:e}");
             // The next order itself, to the one after.
             let beyond = residual - c3 * big_omega.powf(-1.5);
@@ -170,7 +170,7 @@ fn weak_viscosity_expansion() {
 
 #[test]
 fn mode_two_overdamped_above_oh_0_8451() {
-    // SPEC.md section 8 quotes 0.8451; mpmath gives 0.84509253951789 (the maximum of
+    // docs/theory.md section 8 quotes 0.8451; mpmath gives 0.84509253951789 (the maximum of
     // Omega^2(S) on the real axis). The 1e-12 allows the last digits of the golden section.
     let oh_c = critical_ohnesorge(2);
     assert!((oh_c - 0.84509253951789).abs() < 1e-12, "{oh_c}");

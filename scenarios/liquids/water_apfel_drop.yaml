@@ -1,6 +1,6 @@
-# Water, Apfel et al.'s 6.6 cm^3 microgravity drop, CSF, N = 1261: a physics-only scene of the liquids matrix (issue 13).
+# Water, Apfel et al.'s 6.6 cm^3 microgravity drop, CSF, N = 1261: a physics-only scene of the liquids matrix.
 # Shows: a 11.6 mm drop released from rest from the Eq. 33 stretch (theta = 0.55 pi).
-# Reference: the exact linear viscous mode 2 (SPEC.md section 8) at R_eq = R + Δs/2 = 11.89 mm:
+# Reference: the exact linear viscous mode 2 (docs/theory.md section 8) at R_eq = R + Δs/2 = 11.89 mm:
 #   T = 0.38978 s, gamma = 0.027874 1/s; Oh = mu / sqrt(rho sigma R_eq) = 0.00107.
 # Runs 20 periods: 7.796 s.
 # Sound speed: the default, sqrt(sigma / (rho R)) / 0.02 = 3.96 m/s.

@@ -1,6 +1,6 @@
-# Water with no viscosity, CSF, N = 1261: a physics-only scene of the liquids matrix (issue 13).
+# Water with no viscosity, CSF, N = 1261: a physics-only scene of the liquids matrix.
 # Shows: a 2 mm drop released from rest from the Eq. 33 stretch (theta = 0.55 pi).
-# Reference: the exact linear viscous mode 2 (SPEC.md section 8) at R_eq = R + Δs/2 = 2.05 mm:
+# Reference: the exact linear viscous mode 2 (docs/theory.md section 8) at R_eq = R + Δs/2 = 2.05 mm:
 #   T = 0.027904 s, gamma = 0 1/s; Oh = mu / sqrt(rho sigma R_eq) = 0.
 # Runs 20 periods: 0.5581 s.
 # Sound speed: the default, sqrt(sigma / (rho R)) / 0.02 = 9.54 m/s.

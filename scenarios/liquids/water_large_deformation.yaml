@@ -1,4 +1,4 @@
-# Water released from a large deformation, theta = 0.75 pi (axes 1.55 R, 0.64 R), CSF, N = 1261: a physics-only scene of the liquids matrix (issue 13).
+# Water released from a large deformation, theta = 0.75 pi (axes 1.55 R, 0.64 R), CSF, N = 1261: a physics-only scene of the liquids matrix.
 # Shows: a 2 mm drop released from rest from the Eq. 33 stretch (theta = 0.75 pi).
 # Reference: nonlinear; the exact linear mode 2 at R_eq = R + Δs/2 has T = 0.027907 s, gamma = 0.92979 1/s:
 #   the run reports the period shift and must stay stable for 5 periods.

@@ -2,9 +2,9 @@
 # Shows: the oscillating water droplet (N = 1261, R = 2 mm) released from the Eq. 33 stretch at
 #   eccentricities theta = 0.55 pi (the paper's, semi-axes 1.08 R and 0.92 R) to 0.95 pi
 #   (semi-axes 3.6 R and 0.28 R), at c_s = 5 and 20 m/s, for 50 ms at the paper's time step
-#   factor 1/4; each run completes or fails (diverged, clumped, escaped: SPEC.md §5).
+#   factor 1/4; each run completes or fails (diverged, clumped, escaped: docs/theory.md §5).
 # Reference: Eq. 33; the fastest speed of the release grows with the deformation, and c_s must
-#   stay at least ten times it (SPEC.md §4).
+#   stay at least ten times it (docs/theory.md §4).
 # Expected (measured, README "Where it breaks"): CSF completes only at 0.55 pi and clumps from
 #   0.65 pi (at 13-21 ms; within 3 ms from 0.85 pi, where the tips are under-resolved); IIF at
 #   20 m/s completes up to 0.85 pi and clumps at 0.95 pi; IIF fails at once at 5 m/s.

@@ -3,7 +3,7 @@
 #   the oscillating droplet (R = 2 mm water, theta = 0.55 pi, 70 ms, two periods; the mode-2
 #   period error) for CSF at Δs = 0.2, 0.1, 0.067, 0.05 mm (h/Δs = 1, and 1.3 at the middle two)
 #   and IIF at Δs = 0.1 and 0.067 mm with its calibrated strengths and c_s = 20 m/s.
-# Reference: kappa = 1/R_c; Eq. 34 with R and with R_eq = R + Δs/2 (SPEC.md §7); the first
+# Reference: kappa = 1/R_c; Eq. 34 with R and with R_eq = R + Δs/2 (docs/theory.md §7); the first
 #   trough of a_2 for an oscillation too damped for a second maximum (IIF).
 # Expected (measured, README "Accuracy against cost"): CSF on the Pareto front of every error
 #   (kappa R_c within 0.08%, mode-2 period within 0.3% of T(R_eq) from N = 1261 on); IIF at four

@@ -1,7 +1,7 @@
 # Stability map: where CSF and IIF break as the time step and the sound speed are pushed.
 # Shows: the oscillating water droplet (N = 1261, R = 2 mm, theta = 0.55 pi) for 50 ms at every
 #   time step safety factor (Eq. 24) against every sound speed c_s, for CSF and IIF, with and
-#   without viscosity; each run completes or fails (diverged, clumped, escaped: SPEC.md §5).
+#   without viscosity; each run completes or fails (diverged, clumped, escaped: docs/theory.md §5).
 # Reference: Eq. 24's factor 1/4 on h/c_s; the capillary limit 0.25 sqrt(rho h^3/(2 pi sigma))
 #   = 1.17e-5 s caps the step whatever the factor; README "Stability findings" (inviscid CSF
 #   clumps at 33 ms at c_s = 5 m/s and at 48 ms at 20 m/s; IIF needs c_s = 20 m/s).

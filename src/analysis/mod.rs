@@ -1,7 +1,7 @@
-//! Measured quantities of SPEC.md section 4 from a run's samples: the sample itself, the
+//! Measured quantities of docs/theory.md section 4 from a run's samples: the sample itself, the
 //! theory it is compared with, the mode-2 Fourier amplitude of the surface; oscillation
 //! period and damping from maxima ([`peaks`]); the settled surface ([`settled`]); the exact
-//! linear theory of a viscous 2D drop (SPEC.md section 8, [`theory`]).
+//! linear theory of a viscous 2D drop (docs/theory.md section 8, [`theory`]).
 
 mod peaks;
 #[cfg(test)]
@@ -53,7 +53,7 @@ pub fn rayleigh_period(density: f64, sigma: f64, radius: f64) -> f64 {
     2.0 * PI * (density * radius.powi(3) / (6.0 * sigma)).sqrt()
 }
 /// Viscous decay rate of mode 2 in the weak-viscosity limit, gamma = 2 n (n - 1) nu / R^2
-/// = 4 nu / R^2 (SPEC.md section 3) (1/s), for nu in m^2/s and R in m.
+/// = 4 nu / R^2 (docs/theory.md section 3) (1/s), for nu in m^2/s and R in m.
 pub fn viscous_damping_rate(kinematic_viscosity: f64, radius: f64) -> f64 {
     4.0 * kinematic_viscosity / (radius * radius)
 }
@@ -118,7 +118,7 @@ mod tests {
 
     #[test]
     fn rayleigh_period_of_the_paper() {
-        // SPEC.md section 3: 0.02689 s for water, R = 2 mm.
+        // docs/theory.md section 3: 0.02689 s for water, R = 2 mm.
         assert!((rayleigh_period(1000.0, 0.0728, 2.0e-3) - 0.02689).abs() < 5e-6);
     }
 }

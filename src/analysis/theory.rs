@@ -1,4 +1,4 @@
-//! Exact linear theory of a viscous 2D drop (SPEC.md section 8): the capillary mode n of a
+//! Exact linear theory of a viscous 2D drop (docs/theory.md section 8): the capillary mode n of a
 //! liquid cylinder in vacuum, r = R + eta e^{st} cos(n theta), s = -gamma + i omega.
 //!
 //! Everything is solved in the dimensionless S = s R^2/nu, whose roots depend only on n and
@@ -50,7 +50,7 @@ impl Mode {
 
 /// The time (s) by which the maxima of mode n of a drop released from rest at a_n(0), with
 /// no velocity, come after kT once its vortical modes have decayed (negative: before). The
-/// release's Laplace transform (SPEC.md section 8's equations with eta(0) = eta0, u(0) = 0)
+/// release's Laplace transform (docs/theory.md section 8's equations with eta(0) = eta0, u(0) = 0)
 /// has the residue r at the capillary root s, so eta -> 2 eta0 Re[r e^{st}], whose maxima
 /// fall where omega t + arg r + arg s = pi/2 (mod 2 pi): at kT + (pi/2 - arg r - arg s)/omega.
 /// -0.43% of T at Oh = 0.26, -3.1e-4 T for glycerol-water, -8e-6 T for water; 0 with no
@@ -125,7 +125,7 @@ pub fn inviscid_frequency(n: u32, fluid: &Fluid, radius: f64) -> f64 {
 }
 
 /// gamma = 2n(n-1) nu/R^2 (1/s), the weak-viscosity damping of the dissipation method
-/// (SPEC.md sections 3 and 8); the exact rate approaches it only as sqrt(Oh).
+/// (docs/theory.md sections 3 and 8); the exact rate approaches it only as sqrt(Oh).
 pub fn weak_damping(n: u32, fluid: &Fluid, radius: f64) -> f64 {
     let n = f64::from(n);
     2.0 * n * (n - 1.0) * fluid.kinematic_viscosity() / (radius * radius)
@@ -140,7 +140,7 @@ pub fn critical_ohnesorge(n: u32) -> f64 {
     (capillary(n) / critical_point(n).omega2).sqrt()
 }
 
-/// The exact least-damped mode n (SPEC.md section 8): the root of G(S) = 0 that continues
+/// The exact least-damped mode n (docs/theory.md section 8): the root of G(S) = 0 that continues
 /// s0 = -2n(n-1) nu/R^2 + i omega0, or, for Oh >= Oh_c(n), the slower real root. An
 /// inviscid liquid (mu = 0) gives omega0 and gamma = 0.
 ///
@@ -277,7 +277,7 @@ fn dq_of(n: u32, s: C, q: C) -> C {
 // ---------------------------------------------------------------------------------------------
 // The dispersion function.
 
-/// G and dG/dS at S = i Omega + delta (SPEC.md section 8), written without Omega^2/S:
+/// G and dG/dS at S = i Omega + delta (docs/theory.md section 8), written without Omega^2/S:
 /// G = A - 2 q B with A = S^2 + 4n(n-1) S + Omega^2, B = S^2 + 2n(n^2-1) S + Omega^2, and
 /// S^2 + Omega^2 = delta (delta + 2 i Omega) exactly, so that the cancellation of S^2 against
 /// Omega^2 at small Oh, where Omega is large, happens in exact algebra rather than rounding.
@@ -393,7 +393,7 @@ fn slow_real_root(n: u32, omega2: f64, s_c: f64) -> f64 {
 // ---------------------------------------------------------------------------------------------
 // The oscillatory root.
 
-/// Newton's starting delta = S - i Omega. Far from overdamping, s0 of SPEC.md section 8
+/// Newton's starting delta = S - i Omega. Far from overdamping, s0 of docs/theory.md section 8
 /// (delta = -2n(n-1)); closer, where the pair approaches its double root at S_c, the
 /// quadratic model G ~ (1 - 2q) [Omega^2 - Omega_c^2 - (curvature/2) (S - S_c)^2], whose
 /// root S_c + i sqrt(2 (Omega^2 - Omega_c^2)/|curvature|) lies in the upper root's basin.
@@ -579,7 +579,7 @@ mod tests {
     #[test]
     fn the_amplitude_shift_follows_the_maxima() {
         let eps0 = stretch_amplitude(0.55 * PI);
-        // SPEC.md section 4's semi-axes 2.164 and 1.848 mm: eps = 0.0787.
+        // docs/theory.md section 4's semi-axes 2.164 and 1.848 mm: eps = 0.0787.
         assert!((eps0 - 0.316 / 4.012).abs() < 1e-4, "{eps0}");
         let steady = amplitude_period_shift(eps0, &[2.0, 2.0, 2.0]);
         assert!((steady / (MODE2_PERIOD_AMPLITUDE * eps0 * eps0) - 1.0).abs() < 1e-15);

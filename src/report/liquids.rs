@@ -1,8 +1,8 @@
-//! The report's Liquids section (issue 13): what it runs and its typed results. The
+//! The report's Liquids section: what it runs and its typed results. The
 //! physics-only scenes of `scenarios/liquids/` at two resolutions with the engine's defaults,
 //! an ablation that switches each stabilisation technique on in turn, and a stability map of
 //! the 2 mm water drop over Oh (by its viscosity) and the release eccentricity theta. Every
-//! number is set against the exact linear mode 2 at R_eq (SPEC.md section 8) and the issue's
+//! number is set against the exact linear mode 2 at R_eq (docs/theory.md section 8) and the issue's
 //! targets in [`targets`](crate::targets).
 
 use super::plan::{Case, Role};
@@ -368,7 +368,7 @@ pub struct LiquidClaim {
 /// What a [`LiquidClaim`] is about.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Claimed {
-    /// The run completes its length (issue 13's "stable").
+    /// The run completes its length (the matrix's "stable").
     Stable,
     /// The mode-2 period against the exact T(R_eq).
     Period,

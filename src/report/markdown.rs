@@ -156,7 +156,7 @@ fn oscillating_section(md: &mut String, r: &Results, figures: &Figures) {
         let _ = writeln!(
             md,
             "{} (IIF: {IIF_SOUND_SPEED} m/s), released from the Eq. 33 ellipse, θ = {:.3}π. γ is fitted to \
-             the maxima of a_2(t); theory 4ν/R² = {:.3} 1/s; the exact linear viscous mode 2 (SPEC.md \
+             the maxima of a_2(t); theory 4ν/R² = {:.3} 1/s; the exact linear viscous mode 2 (docs/theory.md \
              section 8) at R_eq of this N: T = {} s, γ = {} 1/s.\n",
             fluid(c),
             g.stretch_theta.unwrap_or(f64::NAN) / PI,
@@ -395,13 +395,13 @@ const LIQUID_COLUMNS: &str = "outcome | exact T (s) | T (s) | T vs exact | T at 
 
 fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
     let l = &r.liquids;
-    let _ = writeln!(md, "## Liquids (issue 13)\n");
+    let _ = writeln!(md, "## Liquids\n");
     let _ = writeln!(
         md,
         "The physics-only scenes of `scenarios/liquids/` (geometry, fluid, model and run; CSF) with the \
          engine's defaults ({}), at each N. Each runs its \
          scene's end time, and at least two exact periods so that a_2 gives a period{}. T and γ are the \
-         mode-2 period and decay rate of a_2(t), set against the exact linear viscous mode 2 (SPEC.md \
+         mode-2 period and decay rate of a_2(t), set against the exact linear viscous mode 2 (docs/theory.md \
          section 8) at R_eq = R + Δs/2 of that N; periods to 5% at the measured rate; the loss per period \
          1 − exp(−γT). Oh = μ/√(ρσR_eq). The section ran {:.2e} particle-steps (N × steps).\n",
         super::liquids::DEFAULTS,
@@ -413,7 +413,7 @@ fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
     for m in &l.matrix {
         let _ = writeln!(md, "{}", liquid_row(m, false));
     }
-    let _ = writeln!(md, "\n### Against the targets of issue 13\n");
+    let _ = writeln!(md, "\n### Against the liquids targets\n");
     let _ = writeln!(
         md,
         "The issue states its damping, period and loss targets at N = 4921; they are checked here at the \

@@ -1,4 +1,4 @@
-//! `droplet report`: runs the paper's cases for both models and the liquids of issue 13, and
+//! `droplet report`: runs the paper's cases for both models and the liquids matrix, and
 //! writes `report.md`, with figures beside it (PNG and SVG), setting every number next to the
 //! paper's and theory's.
 //!

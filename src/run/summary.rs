@@ -1,4 +1,4 @@
-//! What summary.json holds: the run's outcome, cost and the measured quantities of SPEC.md
+//! What summary.json holds: the run's outcome, cost and the measured quantities of docs/theory.md
 //! section 4, from the samples of a finished run.
 
 use crate::analysis::{self, Peak, Sample, SettledSurface, theory};
@@ -8,7 +8,7 @@ use droplet_systems::diagnostics::FailureReason;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
-/// How a run ended (SPEC.md section 5).
+/// How a run ended (docs/theory.md section 5).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum Outcome {
@@ -104,7 +104,7 @@ pub struct Oscillation {
     /// Fitted decay rate of r_x peak - R (1/s), against 4 nu / R^2 (1/s).
     pub damping_rate: Option<f64>,
     pub theory_damping_rate: f64,
-    /// The exact linear viscous mode 2 (SPEC.md section 8) at R and at R_eq.
+    /// The exact linear viscous mode 2 (docs/theory.md section 8) at R and at R_eq.
     pub exact_r: ExactMode,
     pub exact_req: ExactMode,
     /// Period and fitted damping of r_x against the exact mode 2 at R_eq.
@@ -127,7 +127,7 @@ pub struct ModeTwo {
     pub period_error_vs_req: f64,
     /// Fitted decay rate of the a_2 maxima (1/s).
     pub damping_rate: Option<f64>,
-    /// Period and damping against the exact mode 2 at R_eq (SPEC.md section 8).
+    /// Period and damping against the exact mode 2 at R_eq (docs/theory.md section 8).
     pub period_error_vs_exact_req: Option<f64>,
     pub damping_error_vs_exact_req: Option<f64>,
     /// The weakly nonlinear lengthening of the period at the run's amplitudes,
@@ -141,7 +141,7 @@ pub struct ModeTwo {
     pub period_error_vs_exact_req_at_amplitude: Option<f64>,
 }
 
-/// The exact linear mode 2 of a viscous 2D drop of one radius (SPEC.md section 8).
+/// The exact linear mode 2 of a viscous 2D drop of one radius (docs/theory.md section 8).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct ExactMode {
     /// m

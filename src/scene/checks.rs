@@ -50,7 +50,7 @@ impl Scene {
         let n = &self.numerics;
         // Below 0.5 the support 3h holds little more than the nearest ring, too few neighbours
         // for the kernel sums; above 3 it holds hundreds, at ten times the cost, and the
-        // div r threshold no longer singles out the outer ring (SPEC.md section 2).
+        // div r threshold no longer singles out the outer ring (docs/theory.md section 2).
         c.number("numerics.h_over_dx", n.h_over_dx, Allowed::closed(0.5, 3.0, ""))?;
         // div r is about 2 inside the fluid (Eq. 27).
         c.number("numerics.surface_threshold", n.surface_threshold, Allowed::open(0.0, 2.0, ""))?;

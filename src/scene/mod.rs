@@ -133,7 +133,7 @@ impl Geometry {
     }
 
     /// The area-equivalent radius R_eq = R + Δs/2 (m): the particles fill pi R_eq^2
-    /// (SPEC.md section 7), so the Laplace pressure and Eq. 34 read it.
+    /// (docs/theory.md section 7), so the Laplace pressure and Eq. 34 read it.
     pub fn equivalent_radius(&self) -> f64 {
         self.radius + 0.5 * self.spacing
     }
@@ -335,7 +335,7 @@ mod tests {
 
     #[test]
     fn ring_counts_of_the_paper() {
-        // SPEC.md section 4: 331, 1261, 2791, 4921 particles for Nc = 11, 21, 31, 41.
+        // docs/theory.md section 4: 331, 1261, 2791, 4921 particles for Nc = 11, 21, 31, 41.
         assert_eq!([11, 21, 31, 41].map(ring_particles), [331, 1261, 2791, 4921]);
         assert_eq!(ring_particles(usize::MAX), usize::MAX);
     }

@@ -1,6 +1,6 @@
 //! The paper's modified continuum surface force (Eq. 25) on surface particles:
 //! a_i = sigma kappa_i n_i l_i / m_i, where l_i is the length of free surface that particle i
-//! carries. The paper's delta = 1/Δs makes l_i = V_i/Δs; SPEC.md section 7 shows that this
+//! carries. The paper's delta = 1/Δs makes l_i = V_i/Δs; docs/theory.md section 7 shows that this
 //! drifts on a stretched droplet, and the surface-spacing form measures l_i instead.
 //!
 //! The model adds free-surface detection (Eqs. 27, 28) to the fluid pass and runs one surface
@@ -30,7 +30,7 @@ pub enum CsfDelta {
     /// delta = 1/Δs as the paper writes it: l_i = V_i / Δs.
     Literal,
     /// l_i = half the distance between the nearest surface neighbour on each side of i along
-    /// its tangent (SPEC.md section 7).
+    /// its tangent (docs/theory.md section 7).
     SurfaceSpacing,
     /// Eq. 25 integrated over the free surface as a line tension: minus the gradient of sigma
     /// times the length of the boundary of the particles' alpha shape, sigma (t_ahead +
@@ -120,7 +120,7 @@ impl LineElement for Literal {
 
 /// l_i = half the distance between the nearest surface neighbours of i on either side of its
 /// tangent; the distance to the one side found when the other is empty; 0 for an isolated
-/// surface particle (SPEC.md section 7).
+/// surface particle (docs/theory.md section 7).
 pub struct SurfaceSpacing {
     /// (3h)^2: the candidates beyond the support are not neighbours.
     support2: f64,

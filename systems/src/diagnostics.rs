@@ -1,4 +1,4 @@
-//! Per-step diagnostics and the failure checks of SPEC.md section 5, plus wall time per stage.
+//! Per-step diagnostics and the failure checks of docs/theory.md section 5, plus wall time per stage.
 
 use crate::SphSystems;
 use crate::components::{Density, NearestNeighbour, Position, Velocity, Volume, single_table};

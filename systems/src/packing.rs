@@ -17,7 +17,7 @@ pub fn ring_packing(radius: f64, rings: usize) -> Vec<DVec2> {
     x
 }
 
-/// Area per particle of the ring packing, V0 = pi (R + Δs/2)^2 / N (SPEC.md section 2):
+/// Area per particle of the ring packing, V0 = pi (R + Δs/2)^2 / N (docs/theory.md section 2):
 /// the outer ring's particles fill out to half a spacing beyond their centres.
 pub fn ring_area_per_particle(radius: f64, spacing: f64, count: usize) -> f64 {
     PI * (radius + 0.5 * spacing).powi(2) / count as f64
@@ -103,7 +103,7 @@ mod tests {
         let theta = 0.55 * PI;
         let mut p = vec![DVec2::new(2.0e-3, 0.0), DVec2::new(0.0, 2.0e-3)];
         stretch(&mut p, theta);
-        // SPEC.md section 4: semi-axes 2.164 mm (x) and 1.848 mm (y), to the quoted digits.
+        // docs/theory.md section 4: semi-axes 2.164 mm (x) and 1.848 mm (y), to the quoted digits.
         assert!((p[0].x - 2.164e-3).abs() < 0.5e-6, "{}", p[0].x);
         assert!((p[1].y - 1.848e-3).abs() < 0.5e-6, "{}", p[1].y);
         assert!((p[0].x * p[1].y / 4.0e-6 - 1.0).abs() < 1e-12);

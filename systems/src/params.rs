@@ -16,7 +16,7 @@ pub const TAIT_GAMMA: i32 = 7;
 /// carries one of grad p / c_s^2, so it damps the mode at a rate of about 0.5 Ma_c^2 omega
 /// (Galinstan, N = 1261, c_s = 5 to 14 m/s: 0.018 + 8.1 / c_s^2 1/s; README, Liquids). At
 /// 0.02 that is 1.2e-4 / Oh of the weak viscous damping 1.63 Oh omega: 15% at Oh = 8e-4, the
-/// bottom of issue 13's range, and 0.13% of the amplitude a period with no viscosity.
+/// bottom of the liquids matrix's range, and 0.13% of the amplitude a period with no viscosity.
 pub const CAPILLARY_MACH: f64 = 0.02;
 
 /// The capillary velocity U_c = sqrt(sigma / (rho0 R)) of a drop of radius R (m/s).
@@ -194,7 +194,7 @@ pub enum ViscousOperator {
     Morris,
     /// Monaghan & Cleary (2005) / Español & Revenga (2003), K = 8: the default, since its
     /// dissipation is the exact one at a free surface (Colagrossi et al. 2011), where
-    /// Morris's is half that of an irrotational oscillation (SPEC.md section 8).
+    /// Morris's is half that of an irrotational oscillation (docs/theory.md section 8).
     #[default]
     MonaghanCleary,
 }

@@ -88,7 +88,7 @@ fn the_polygon_of_a_circle_at_rest_balances_its_line_tension() {
     let (mut sim, acc) = at_rest(std::f64::consts::FRAC_PI_2);
     let disc = sim.discretisation().clone();
     let radius = SPACING * (RINGS - 1) as f64;
-    // p_b = sigma / R_eq, R_eq = R + Δs/2 for the ring packing (SPEC.md section 2).
+    // p_b = sigma / R_eq, R_eq = R + Δs/2 for the ring packing (docs/theory.md section 2).
     assert!((disc.background_pressure * (radius + 0.5 * SPACING) / SIGMA - 1.0).abs() < 1e-12);
     // Each vertex is pulled by 2 (sigma - p_b Δs/2) sin(pi/n) and pushed by p_b R sin(2 pi/n),
     // n = 6 (rings - 1) of them; nothing else moves (p - p_b is zero).

@@ -1,13 +1,13 @@
 //! Curvature of the free surface (Eq. 29), from the flags and normals that group 1 found
 //! (Eqs. 27, 28): kappa_i = -epsilon d [sum_j V_j (n_i - n_j) . grad_i W_ij] /
-//! [sum_j V_j |r_ij| dW/dr], both sums over surface neighbours j only (SPEC.md section 2);
+//! [sum_j V_j |r_ij| dW/dr], both sums over surface neighbours j only (docs/theory.md section 2);
 //! zero off the surface or with no surface neighbour.
 
 use super::surface::{Surface, SurfaceInput, SurfacePair, SurfaceResults};
 use super::{Needs, PairTerm, Scalar};
 use crate::components::Curvature;
 
-/// epsilon * d of Eq. 29 (epsilon = 0.5, d = 2): the reading of SPEC.md section 2, under which
+/// epsilon * d of Eq. 29 (epsilon = 0.5, d = 2): the reading of docs/theory.md section 2, under which
 /// points on a circle with radial normals give kappa = 1/R exactly.
 const CURVATURE_SCALE: f64 = 0.5 * 2.0;
 

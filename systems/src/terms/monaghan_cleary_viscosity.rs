@@ -2,7 +2,7 @@
 //! Eq. 15: a_i = K (mu / rho_i) sum_j V_j (v_ij . r_ij) / (r_ij^2 + eta^2) grad_i W_ij with
 //! K = 2(d + 2) = 8 in 2D and eta^2 = 0.01 h^2. Its sum converges to mu [2 e:e + (div u)^2]
 //! even where a free surface cuts the support (Colagrossi et al. 2011, PRE 84:046705), so an
-//! irrotational oscillation loses energy at the rate 2 mu e:e of the theory (SPEC.md
+//! irrotational oscillation loses energy at the rate 2 mu e:e of the theory (docs/theory.md
 //! section 8); Morris's converges to mu |grad u|^2 only in the bulk.
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};

@@ -1,7 +1,7 @@
 //! Morris et al. (1997) viscosity, the viscous part of the momentum equation (Eq. 15):
 //! a_i = sum_j m_j (mu_i + mu_j)/(rho_i rho_j) (v_i - v_j) (1/r_ij) dW/dr. With one mu it is
 //! (2 mu / rho_i) sum_j V_j v_ij F_ij. At a free surface it dissipates mu |grad u|^2 rather than
-//! 2 mu e:e (SPEC.md section 8).
+//! 2 mu e:e (docs/theory.md section 8).
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Vector};

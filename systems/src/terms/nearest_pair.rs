@@ -1,5 +1,5 @@
 //! The distance from each particle to its nearest neighbour within the support, for the
-//! clumping check of SPEC.md section 5.
+//! clumping check of docs/theory.md section 5.
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar};
