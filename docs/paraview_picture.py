@@ -2,7 +2,7 @@
 droplet (oscillating water, CSF, N = 1261) at three snapshot times (released stretched, round,
 compressed: half a period), coloured by density.
 
-    cargo run --release -- run scenarios/oscillating_csf_1261.yaml --vtk --out out/paraview \
+    cargo run --release -- run scenarios/paper/oscillating_csf_1261.yaml --vtk --out out/paraview \
         --set 'output.snapshot_times=[0.0, 0.007, 0.014]' --set run.end_time=0.015
     xvfb-run -a pvbatch docs/paraview_picture.py out/paraview/snapshots.pvd docs/paraview.png
 

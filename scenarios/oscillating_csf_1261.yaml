@@ -1,29 +1,23 @@
-# Oscillating water droplet, CSF (paper section 4.2, Figure 3), N = 1261.
-# Shows: a 2 mm water droplet released from rest from the Eq. 33 stretch (theta = 0.55 pi)
-#   oscillates in mode 2 under surface tension.
-# Reference: Rayleigh's 2D mode-2 period, Eq. 34: T = 2 pi sqrt(rho R^3 / (6 sigma)),
-#   0.02689 s with R = 2 mm, 0.02790 s with the area-equivalent R_eq = R + Δs/2.
-# Expected: period within 0.5% of T(R_eq); max density deviation below 0.6% in the first period.
-# Run time: about 16 s (release, 2 threads). This is the scene `droplet` runs by default.
+# The paper's oscillating water drop with the engine's default numerics, CSF, N = 1261: the
+#   scene `droplet` runs with no arguments.
+# Shows: a 2 mm water drop released from rest from the Eq. 33 stretch (theta = 0.55 pi)
+#   oscillates in mode 2 under surface tension and is damped by its viscosity.
+# Reference: the exact linear viscous mode 2 (docs/theory.md section 8) at the area-equivalent
+#   R_eq = R + Δs/2 = 2.05 mm: T = 0.027907 s, gamma = 0.92979 1/s (Eq. 34 gives 0.02790 s).
+# Expected: the a_2 period within 0.3% of T(R_eq) once lengthened for the release's amplitude,
+#   the damping within 10% of gamma (5 periods: +2.0% measured), density within 0.2%.
+# Run time: about 30 s (release, 2 threads). The paper's own numerics: scenarios/paper/.
 geometry:
-  radius: 2.0e-3            # m
-  spacing: 1.0e-4           # m: 21 rings, N = 1261
-  stretch_theta: 1.7278759594743862   # rad, 0.55 pi
-  laplace_start: true       # interior starts at sigma/R_eq: no acoustic ringing from the start
+  radius: 0.002             # m
+  spacing: 0.0001           # m: R/20, 21 rings, N = 1261
+  stretch_theta: 1.7278759594743864   # rad, 0.55 pi
 fluid:
-  density: 1000.0           # kg/m^3
-  viscosity: 1.0e-3         # Pa s (water)
+  density: 1000             # kg/m^3
+  viscosity: 0.001          # Pa s
   surface_tension: 0.0728   # N/m
-  sound_speed: 5.0          # m/s
-numerics:
-  viscous_operator: morris  # the paper's Eq. 15 (the engine's default is monaghan_cleary)
-  integrator: leapfrog      # the paper's Eqs. 16-20 (the engine's default is verlet)
-  shifting: 0               # none in the paper (the engine's default is 1 below Oh = 0.1)
-  h_over_dx: 1.0
 surface_tension:
   model: csf
-  delta: surface_spacing    # the literal 1/Δs drifts on a stretched droplet (docs/theory.md section 7)
 run:
-  end_time: 0.095           # s: three periods, and the fall after the fourth maximum
+  end_time: 0.142           # s: five periods and the fall after the fifth maximum
 output:
   sample_interval: 1.0e-4   # s

@@ -5,6 +5,7 @@
 //! pipe (`droplet ... | head`) ends the printing quietly.
 
 use crate::output::{claim_directory, is_broken_pipe};
+use crate::report::plan::Depth;
 use crate::run::{self, ExactMode, Outcome, Summary};
 use crate::scene::{DEFAULT_SCENE, RerunSink, Scene};
 use crate::sweep::slurm;
@@ -107,11 +108,16 @@ enum Command {
         #[arg(long)]
         collect: bool,
     },
-    /// Run the paper's cases for both models and write report.md with figures.
+    /// Run the paper's cases for both models and the liquids, and write report.md with figures;
+    /// a case an earlier report left in the directory is reused while its scene and the
+    /// build's physics are the same.
     Report {
-        /// The reduced version: coarsest cases, shorter runs (under a minute).
-        #[arg(long)]
+        /// The smoke run: every section on the coarsest cases, shorter runs (under a minute).
+        #[arg(long, conflicts_with = "full")]
         quick: bool,
+        /// Everything: N = 4921, the liquids at N = 4921, their ablation and stability map.
+        #[arg(long)]
+        full: bool,
         /// Cases run at once, longest first, each on max(1, cores/K) threads (default: one
         /// per core).
         #[arg(long)]
@@ -119,7 +125,7 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out/report")]
         out: PathBuf,
-        /// Replace the results of an earlier report in the output directory.
+        /// Run every case again, and write into a directory that holds other results.
         #[arg(long)]
         force: bool,
     },
@@ -226,9 +232,17 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Some(Command::Report { quick, jobs, out, force }) => {
-            claim_directory(&out, force)?;
-            crate::report::report(quick, jobs.unwrap_or_else(crate::report::default_jobs), &out)?;
+        Some(Command::Report { quick, full, jobs, out, force }) => {
+            // A report's own directory is its cache; any other that holds files is refused.
+            if !out.join("cases").is_dir() {
+                claim_directory(&out, force)?;
+            }
+            let depth = match (quick, full) {
+                (true, _) => Depth::Quick,
+                (_, true) => Depth::Full,
+                _ => Depth::Default,
+            };
+            crate::report::report(depth, jobs.unwrap_or_else(crate::report::default_jobs), &out, force)?;
             Ok(ExitCode::SUCCESS)
         }
     }
@@ -254,89 +268,67 @@ fn run_scene(scene: &Scene, out: &Path, force: bool) -> Result<ExitCode> {
     }
 }
 
+/// The run in at most 15 lines: what ran, how it ended, its cost, and its numbers against the
+/// theory; everything else is in summary.json.
 fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> {
     let percent = |e: Option<f64>| e.map_or("-".to_string(), |e| format!("{:+.2}%", 100.0 * e));
-    writeln!(w, "outcome           {}", s.ending.describe())?;
-    writeln!(w, "particles         {}", s.particles)?;
-    let (f, r) = (&s.scene.fluid, s.scene.geometry.radius);
-    let capillary_mach = capillary_velocity(f.density, f.surface_tension, r) / f.sound_speed;
-    writeln!(w, "sound speed       {:.3} m/s (capillary Mach number {capillary_mach:.4})", f.sound_speed)?;
-    writeln!(w, "pair terms        {}", s.terms.join(", "))?;
-    let n = &s.scene.numerics;
-    if let Some(share) = n.laplace_pressure_in_particles {
-        writeln!(
-            w,
-            "Laplace pressure  {share:.3} of sigma/R_eq in the particles, the rest on the boundary polygon"
-        )?;
-    }
-    writeln!(w, "steps             {}  (simulated {:.6} s)", s.steps, s.simulated_time)?;
+    let (f, g, n) = (&s.scene.fluid, &s.scene.geometry, &s.scene.numerics);
+    writeln!(w, "outcome    {}", s.ending.describe())?;
     writeln!(
         w,
-        "wall time         {:.2} s, {:.3e} particle-steps/s on {} threads",
-        s.wall_seconds, s.particle_steps_per_second, s.threads
+        "scene      {}, N = {}, R_eq {:.4} mm, Oh {:.2e}",
+        crate::scene::model_label(&s.scene.surface_tension),
+        s.particles,
+        1e3 * g.equivalent_radius(),
+        f.viscosity / (f.density * f.surface_tension * g.equivalent_radius()).sqrt()
     )?;
-    let stages: Vec<String> = s.stage_ms_per_step.iter().map(|(k, v)| format!("{k} {:.3}", v)).collect();
-    writeln!(w, "ms per step       {}", stages.join(", "))?;
+    let capillary_mach = capillary_velocity(f.density, f.surface_tension, g.radius) / f.sound_speed;
+    let share = n
+        .laplace_pressure_in_particles
+        .map_or(String::new(), |share| format!(", Laplace share {share:.3} in the particles"));
     writeln!(
         w,
-        "max |rho/rho0-1|  {:.4}% (first period {:.4}%)",
+        "numerics   {:?}, sound speed {:.3} m/s (capillary Mach {capillary_mach:.3}){share}",
+        n.integrator, f.sound_speed
+    )?;
+    writeln!(w, "terms      {}", s.terms.join(", "))?;
+    writeln!(
+        w,
+        "run time   {:.1} s for {} steps ({:.6} s simulated), {:.3e} particle-steps/s on {} threads",
+        s.wall_seconds, s.steps, s.simulated_time, s.particle_steps_per_second, s.threads
+    )?;
+    writeln!(
+        w,
+        "density    max |rho/rho0 - 1| {:.3}% ({:.3}% in the first period)",
         100.0 * s.max_density_deviation,
         100.0 * s.max_density_deviation_first_period
     )?;
     if let Some(osc) = &s.oscillation {
-        writeln!(
-            w,
-            "period            {:.5} s over {} maxima: {:+.2}% vs Eq. 34 with R_eq ({:.5} s), {:+.2}% with R ({:.5} s)",
-            osc.period,
-            osc.peaks.len(),
-            100.0 * osc.period_error_vs_req,
-            osc.theory_period_req,
-            100.0 * osc.period_error_vs_r,
-            osc.theory_period_r
-        )?;
-        if let Some(m) = &osc.mode2 {
-            writeln!(
-                w,
-                "mode-2 period     {:.5} s over {} maxima of a_2: {:+.2}% vs R_eq, {:+.2}% vs R; damping {:.3} 1/s",
-                m.period,
-                m.peaks.len(),
-                100.0 * m.period_error_vs_req,
-                100.0 * m.period_error_vs_r,
-                m.damping_rate.unwrap_or(f64::NAN)
-            )?;
-        }
-        if let Some(g) = osc.damping_rate {
-            writeln!(
-                w,
-                "damping rate      {:.3} 1/s (viscous theory 4 nu/R^2 = {:.3} 1/s)",
-                g, osc.theory_damping_rate
-            )?;
-        }
         let exact = |m: &ExactMode| {
             let period = m.period.map_or("none (overdamped)".to_string(), |t| format!("{t:.5} s"));
             format!("T {period}, gamma {:.4} 1/s", m.damping_rate)
         };
-        let (a2_period, a2_damping) = osc
-            .mode2
-            .as_ref()
-            .map_or((None, None), |m| (m.period_error_vs_exact_req, m.damping_error_vs_exact_req));
-        writeln!(
-            w,
-            "exact mode 2      {} at R_eq, {} at R; a_2 period {}, damping {}; r_x period {}, damping {} (vs R_eq)",
-            exact(&osc.exact_req),
-            exact(&osc.exact_r),
-            percent(a2_period),
-            percent(a2_damping),
-            percent(osc.period_error_vs_exact_req),
-            percent(osc.damping_error_vs_exact_req)
-        )?;
-        if let (Some(m), Some(theta)) = (&osc.mode2, s.scene.geometry.stretch_theta) {
+        writeln!(w, "exact      mode 2 at R_eq: {}", exact(&osc.exact_req))?;
+        if let Some(m) = &osc.mode2 {
+            let at_amplitude = s.scene.geometry.stretch_theta.map_or(String::new(), |theta| {
+                format!(
+                    "; {} at its amplitude (eps {:.3})",
+                    percent(m.period_error_vs_exact_req_at_amplitude),
+                    crate::analysis::theory::stretch_amplitude(theta)
+                )
+            });
             writeln!(
                 w,
-                "at its amplitude  eps {:.4} at release: the nonlinear period {:+.2}% over the maxima; a_2 period {} vs the exact T(R_eq) so lengthened and shifted for a release from rest",
-                crate::analysis::theory::stretch_amplitude(theta),
-                100.0 * m.amplitude_period_shift,
-                percent(m.period_error_vs_exact_req_at_amplitude)
+                "period     {:.5} s over {} maxima of a_2: {} vs exact{at_amplitude}",
+                m.period,
+                m.peaks.len(),
+                percent(m.period_error_vs_exact_req)
+            )?;
+            let rate = m.damping_rate.map_or("-".to_string(), |g| format!("{g:.4} 1/s"));
+            writeln!(
+                w,
+                "damping    {rate} from the maxima of a_2: {} vs exact",
+                percent(m.damping_error_vs_exact_req)
             )?;
         }
     }
@@ -345,7 +337,7 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
         let rate = t.damping_rate.map_or("-".to_string(), |g| format!("{g:.3}"));
         writeln!(
             w,
-            "first trough      {:.5} s: period {:.5} s ({} vs exact), damping {rate} 1/s ({} vs exact)",
+            "trough     {:.5} s: period {:.5} s ({} vs exact), damping {rate} 1/s ({} vs exact)",
             t.trough.time,
             t.period,
             percent(t.period_error_vs_exact_req),
@@ -355,16 +347,13 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
     if let Some(st) = &s.settled {
         writeln!(
             w,
-            "settled surface   kappa R_c {:.4} +- {:.4}; R_c {:.4e} m; interior p {:.2} Pa vs sigma/R_c {:.2} Pa ({:+.2}%); max speed {:.3e} m/s (Ca {:.2e})",
+            "settled    kappa R_c {:.4} +- {:.4}; interior p {:.2} Pa vs sigma/R_c {:.2} Pa ({:+.2}%)",
             st.kappa_rc_mean,
             st.kappa_rc_spread,
-            st.surface_radius,
             st.interior_pressure,
             st.laplace_pressure,
             100.0 * st.pressure_error,
-            st.max_speed,
-            st.capillary_number
         )?;
     }
-    writeln!(w, "outputs           {}", out.display())
+    writeln!(w, "outputs    {} (summary.json, timeseries.csv)", out.display())
 }

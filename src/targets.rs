@@ -35,13 +35,17 @@ pub const IIF_SPREAD_RATIO: f64 = 10.0;
 /// The period of r_x within 1% of T(R_eq): its single maxima scatter by about 0.8% from
 /// period to period (the extreme particle jitters), so it cannot be held to the paper's 0.5%.
 pub const RX_PERIOD_ERROR: f64 = 0.01;
-/// The default scene's mode-2 decay rate, measured 1.34 1/s against 4 nu/R^2 = 1.0 1/s:
-/// +34% of numerical dissipation at N = 1261 (README, Damping).
-pub const DEFAULT_SCENE_DAMPING_EXCESS: f64 = 0.34;
+/// The paper's scene's mode-2 decay rate with the paper's numerics, measured 1.34 1/s against
+/// 4 nu/R^2 = 1.0 1/s: +34% of numerical dissipation at N = 1261 (docs/validation.md).
+pub const PAPER_SCENE_DAMPING_EXCESS: f64 = 0.34;
 /// How far that excess may move: 5 points of 4 nu/R^2, more than run-to-run round-off
 /// (none: runs are bit-identical) and less than a change of the viscous or surface operator
 /// moves it (tens of points, docs/theory.md section 9).
 pub const DAMPING_EXCESS_TOLERANCE: f64 = 0.05;
+/// The demo's claim: the engine's default numerics damp the paper's drop within 10% of the
+/// exact gamma(R_eq) at N = 1261 (measured +3.0% over three periods, +4.4% over twenty); the
+/// bound is the liquids matrix's for Oh >= 5e-3, which the demo's N and Oh do not need relaxed.
+pub const DEFAULT_NUMERICS_DAMPING_ERROR: f64 = 0.1;
 
 /// The liquids matrix: the mode-2 damping of a liquid within 10% of the exact gamma(R_eq) at N = 4921
 /// where Oh >= 5e-3, and within 25% below, where the numerical damping weighs more against a

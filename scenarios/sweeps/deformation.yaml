@@ -5,11 +5,11 @@
 #   factor 1/4; each run completes or fails (diverged, clumped, escaped: docs/theory.md §5).
 # Reference: Eq. 33; the fastest speed of the release grows with the deformation, and c_s must
 #   stay at least ten times it (docs/theory.md §4).
-# Expected (measured, README "Where it breaks"): CSF completes only at 0.55 pi and clumps from
+# Expected (measured, docs/cluster.md, "Where it breaks"): CSF completes only at 0.55 pi and clumps from
 #   0.65 pi (at 13-21 ms; within 3 ms from 0.85 pi, where the tips are under-resolved); IIF at
 #   20 m/s completes up to 0.85 pi and clumps at 0.95 pi; IIF fails at once at 5 m/s.
 # Run time: 2 min on 2 cores (`droplet sweep scenarios/sweeps/deformation.yaml --jobs 2`).
-base: ../oscillating_csf_1261.yaml
+base: ../paper/oscillating_csf_1261.yaml
 set:
   run.end_time: 0.05        # s: nearly two periods of the paper's case
   output.sample_interval: 2.0e-4   # s

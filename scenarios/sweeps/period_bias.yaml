@@ -5,7 +5,7 @@
 #   amplitude a_2/R from 0.031 to 0.25), at N = 331 to 4921, for 0.14 s (4.5 periods).
 # Reference: the exact linear mode-2 period at R_eq (docs/theory.md §8; 0.031189 s at N = 1261): the
 #   column mode2_period_error_vs_exact_req; the linear theory holds as a_2 -> 0.
-# Expected (measured, docs/sweeps/period_bias.csv, README "Liquids"): at N = 1261 the error
+# Expected (measured, docs/sweeps/period_bias.csv, docs/liquids.md): at N = 1261 the error
 #   is -0.69%, -0.44%, +0.28% and +1.45% from 0.52 pi to 0.65 pi, close to linear in (a_2/R)^2 (about +40% of the period per unit); at 0.52 pi it is
 #   +0.03%, -0.69%, -0.87% and -0.94% at N = 331, 1261, 2791 and 4921: the small-amplitude
 #   period is short, by about 1% as Δs -> 0, and the paper's amplitude (0.55 pi) hides a

@@ -5,12 +5,12 @@
 #   and IIF at Δs = 0.1 and 0.067 mm with its calibrated strengths and c_s = 20 m/s.
 # Reference: kappa = 1/R_c; Eq. 34 with R and with R_eq = R + Δs/2 (docs/theory.md §7); the first
 #   trough of a_2 for an oscillation too damped for a second maximum (IIF).
-# Expected (measured, README "Accuracy against cost"): CSF on the Pareto front of every error
+# Expected (measured, docs/cluster.md, "Accuracy against cost"): CSF on the Pareto front of every error
 #   (kappa R_c within 0.08%, mode-2 period within 0.3% of T(R_eq) from N = 1261 on); IIF at four
 #   times the particle-steps with a kappa R_c spread of 37-65% and no mode-2 period.
 # Run time: 6-8 min on 2 cores (`droplet sweep scenarios/sweeps/speed_vs_accuracy.yaml`,
 #   one point at a time so that every wall time is on the same 2 threads).
-base: ../oscillating_csf_1261.yaml
+base: ../paper/oscillating_csf_1261.yaml
 axes:
   - key: [geometry.radius, geometry.stretch_theta, fluid.viscosity, run.end_time]
     name: droplet

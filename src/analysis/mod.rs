@@ -12,11 +12,11 @@ pub mod theory;
 pub use peaks::{Peak, damping_rate, first_trough, maxima, period, trough_damping_rate};
 pub use settled::{SettledSurface, settled_surface};
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// One row of timeseries.csv: the state at a sample time.
-#[derive(Clone, Debug, Default, Serialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct Sample {
     /// s
     pub time: f64,

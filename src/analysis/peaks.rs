@@ -1,9 +1,9 @@
 //! Maxima and troughs of a sampled signal, and the period and decay rate they give.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A maximum of r_x(t).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Peak {
     pub time: f64,
     pub value: f64,

@@ -2,10 +2,10 @@
 //! of the run of curvature, radius, interior pressure and spurious speed.
 
 use super::Sample;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Time averages over the samples from `start` on, of the settled surface.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SettledSurface {
     /// Start of the averaging window (s).
     pub window_start: f64,

@@ -9,7 +9,7 @@ pub mod heap;
 use crate::charts::{LineChart, Series, SeriesStyle};
 use crate::output::write_atomic;
 use crate::run::build;
-use crate::scene::{DEFAULT_SCENE, Scene};
+use crate::scene::{PAPER_SCENE, Scene};
 use crate::tables::{header_of, line_of, record_line};
 use anyhow::{Context, Result};
 use droplet_systems::SphSystems;
@@ -29,8 +29,8 @@ const MIN_STEPS: usize = 10;
 const WARMUP_STEPS: usize = 3;
 const SPACING: f64 = 1.0e-4;
 
-/// The models measured, each a label and its overrides of the default scene: the default
-/// scene's CSF (the paper's leapfrog, Morris viscosity, surface spacing, no shifting), CSF with
+/// The models measured, each a label and its overrides of the paper's scene: the paper's
+/// CSF (leapfrog, Morris viscosity, surface spacing, no shifting), CSF with
 /// the engine's defaults for a physics-only scene (Verlet, Monaghan-Cleary, tangents,
 /// shifting), and IIF at a strength that keeps the
 /// larger droplets stable (the cost does not depend on the strength; at the calibrated one
@@ -84,7 +84,7 @@ fn scene(model: &[&str], target: usize) -> Result<Scene> {
     let radius = SPACING * (rings_for(target) - 1) as f64;
     let mut overrides = vec![format!("geometry.radius={radius:e}"), format!("geometry.spacing={SPACING:e}")];
     overrides.extend(model.iter().map(|o| o.to_string()));
-    Scene::parse(DEFAULT_SCENE, &overrides)
+    Scene::parse(PAPER_SCENE, &overrides)
 }
 
 /// Timed repetitions per size, alternating the thread counts. This machine's speed drifts by

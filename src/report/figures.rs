@@ -56,7 +56,11 @@ pub(super) fn draw(
         clumping: clumping(out, results)?,
         convergence: convergence(out, results)?,
         liquids_damping: liquids_damping(out, &results.liquids)?,
-        liquids_map: liquids_map(out, &results.liquids)?,
+        liquids_map: if results.liquids.map.is_empty() {
+            String::new()
+        } else {
+            liquids_map(out, &results.liquids)?
+        },
     })
 }
 

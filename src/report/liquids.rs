@@ -5,7 +5,7 @@
 //! number is set against the exact linear mode 2 at R_eq (docs/theory.md section 8) and the issue's
 //! targets in [`targets`](crate::targets).
 
-use super::plan::{Case, Role};
+use super::plan::{Case, Depth, Role};
 use super::results::{CaseResult, Target};
 use crate::analysis::theory::{self, Mode};
 use crate::scene::Scene;
@@ -142,9 +142,10 @@ const MEASURED_PERIODS: f64 = 2.0;
 
 /// What the Liquids section runs.
 pub struct LiquidsPlan {
-    /// R/Δs of each resolution of the matrix: 20 and 40 give N = 1261 and 4921.
-    pub divisions: Vec<u32>,
-    /// `--quick`: at most this many exact periods per case.
+    /// R/Δs of each resolution of the matrix (20 and 40 give N = 1261 and 4921), each with its
+    /// cap on a case's length in exact periods (none: the scene's own end).
+    pub divisions: Vec<(u32, Option<f64>)>,
+    /// The cap on the ablation's and the map's cases, in exact periods (`--quick`).
     pub max_periods: Option<f64>,
     /// The ablation's cases and their R/Δs.
     pub ablation_cases: Vec<&'static str>,
@@ -155,28 +156,42 @@ pub struct LiquidsPlan {
     pub map_divisions: u32,
 }
 
+/// Periods the matrix runs at N = 4921 in the full report: the period and damping converge in
+/// five, and the twenty that stability asks are run at N = 1261 (a 20-period N = 4921 liquid
+/// costs half an hour of a core).
+const FINE_MATRIX_PERIODS: f64 = 5.0;
+
 impl LiquidsPlan {
-    pub fn new(quick: bool) -> Self {
-        if quick {
-            Self {
-                divisions: vec![10],
+    pub fn new(depth: Depth) -> Self {
+        match depth {
+            Depth::Quick => Self {
+                divisions: vec![(10, Some(MEASURED_PERIODS))],
                 max_periods: Some(MEASURED_PERIODS),
                 ablation_cases: vec!["glycerol_water_60"],
                 ablation_divisions: 10,
                 map_ohnesorge: vec![3e-3, 0.1],
                 map_theta: vec![0.55, 0.75],
                 map_divisions: 10,
-            }
-        } else {
-            Self {
-                divisions: vec![20, 40],
+            },
+            // The matrix at N = 1261 to each scene's end; the studies are the full report's.
+            Depth::Default => Self {
+                divisions: vec![(20, None)],
+                max_periods: None,
+                ablation_cases: Vec::new(),
+                ablation_divisions: 20,
+                map_ohnesorge: Vec::new(),
+                map_theta: Vec::new(),
+                map_divisions: 20,
+            },
+            Depth::Full => Self {
+                divisions: vec![(20, None), (40, Some(FINE_MATRIX_PERIODS))],
                 max_periods: None,
                 ablation_cases: vec!["water_paper_drop", "glycerol_water_60", "water_100x_viscosity"],
                 ablation_divisions: 20,
                 map_ohnesorge: vec![1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3],
                 map_theta: vec![0.55, 0.65, 0.75],
                 map_divisions: 20,
-            }
+            },
         }
     }
 
@@ -184,14 +199,14 @@ impl LiquidsPlan {
     pub fn cases(&self) -> Result<Vec<Case>> {
         let mut cases = Vec::new();
         for l in &LIQUIDS {
-            for &div in &self.divisions {
-                cases.push(self.liquid_case(l, div, None)?);
+            for &(div, cap) in &self.divisions {
+                cases.push(self.liquid_case(l, div, None, cap)?);
             }
         }
         for name in &self.ablation_cases {
             let l = liquid(name).with_context(|| format!("no liquid {name}"))?;
             for t in Technique::ALL {
-                cases.push(self.liquid_case(l, self.ablation_divisions, Some(t))?);
+                cases.push(self.liquid_case(l, self.ablation_divisions, Some(t), self.max_periods)?);
             }
         }
         let base = liquid(MAP_BASE).context("the map's base scene")?;
@@ -203,13 +218,19 @@ impl LiquidsPlan {
         Ok(cases)
     }
 
-    /// The scene `l` at R/Δs = `div` with `technique` on, to its scene's end (or the quick cap).
-    fn liquid_case(&self, l: &'static Liquid, div: u32, technique: Option<Technique>) -> Result<Case> {
+    /// The scene `l` at R/Δs = `div` with `technique` on, to its scene's end or `cap` periods.
+    fn liquid_case(
+        &self,
+        l: &'static Liquid,
+        div: u32,
+        technique: Option<Technique>,
+        cap: Option<f64>,
+    ) -> Result<Case> {
         let mut overrides = vec![spacing(l.text, div)?];
         overrides.extend(technique.map(|t| t.set().to_owned()));
         let scene = Scene::parse(l.text, &overrides).with_context(|| format!("liquid {}", l.name))?;
         let scene_end = scene.run.end_time.with_context(|| format!("liquid {} has no end time", l.name))?;
-        let end = self.length(&scene, &scene.fluid, scene_end);
+        let end = length(&scene, &scene.fluid, scene_end, cap);
         if end != scene_end {
             overrides.push(format!("run.end_time={end}"));
         }
@@ -236,7 +257,7 @@ impl LiquidsPlan {
         } else {
             (STABLE_PERIODS * period).min(FIVE_PERCENT_MARGIN * 20f64.ln() / mode.decay_rate())
         };
-        let end = self.length(&scene, &fluid, end);
+        let end = length(&scene, &fluid, end, self.max_periods);
         overrides.extend([
             format!("fluid.viscosity={:e}", fluid.viscosity),
             format!("geometry.stretch_theta={}", theta * std::f64::consts::PI),
@@ -245,16 +266,16 @@ impl LiquidsPlan {
         let name = format!("map_oh{ohnesorge:e}_theta{theta}pi_{}", g.particles());
         Case::new(name, Role::StabilityCell { ohnesorge, theta }, base.text, &overrides)
     }
+}
 
-    /// `end` (s) lengthened to [`MEASURED_PERIODS`] of the exact mode 2 of `fluid` in the
-    /// scene's geometry, then shortened to the quick cap.
-    fn length(&self, scene: &Scene, fluid: &Fluid, end: f64) -> f64 {
-        let Some(period) = theory::viscous_mode(2, fluid, scene.geometry.equivalent_radius()).period() else {
-            return end;
-        };
-        let end = end.max(MEASURED_PERIODS * period);
-        self.max_periods.map_or(end, |p| end.min(p * period))
-    }
+/// `end` (s) lengthened to [`MEASURED_PERIODS`] of the exact mode 2 of `fluid` in the scene's
+/// geometry, then shortened to `cap` periods.
+fn length(scene: &Scene, fluid: &Fluid, end: f64, cap: Option<f64>) -> f64 {
+    let Some(period) = theory::viscous_mode(2, fluid, scene.geometry.equivalent_radius()).period() else {
+        return end;
+    };
+    let end = end.max(MEASURED_PERIODS * period);
+    cap.map_or(end, |p| end.min(p * period))
 }
 
 /// The override that gives the scene `text` R/Δs = `div`.
@@ -389,8 +410,8 @@ pub struct LiquidsResults {
     pub ablation: Vec<LiquidRow>,
     /// By theta, then Oh.
     pub map: Vec<MapCell>,
-    /// The quick report's cap on a case's length, in exact periods.
-    pub max_periods: Option<f64>,
+    /// Each resolution's cap on a case's length, in exact periods.
+    pub divisions: Vec<(u32, Option<f64>)>,
     /// The map's axes.
     pub map_ohnesorge: Vec<f64>,
     pub map_theta: Vec<f64>,
@@ -431,7 +452,7 @@ impl LiquidsResults {
                 default.chain(techniques.iter().filter(|r| r.case == *case)).cloned().collect::<Vec<_>>()
             })
             .collect();
-        let finest = plan.divisions.iter().max().copied().unwrap_or_default();
+        let finest = plan.divisions.iter().map(|d| d.0).max().unwrap_or_default();
         let finest: Vec<&LiquidRow> = matrix.iter().filter(|r| at(finest, r)).collect();
         let particle_steps = results
             .iter()
@@ -443,7 +464,7 @@ impl LiquidsResults {
             matrix,
             ablation,
             map,
-            max_periods: plan.max_periods,
+            divisions: plan.divisions.clone(),
             map_ohnesorge: plan.map_ohnesorge.clone(),
             map_theta: plan.map_theta.clone(),
             particle_steps,

@@ -79,7 +79,7 @@ fn header(md: &mut String, report: &Report) {
          R_eq = R + Δs/2 (the particles fill π R_eq²). The period is measured two ways: from the maxima of \
          r_x(t) as the paper does, and from the maxima of the surface's mode-2 Fourier amplitude a_2(t), \
          which the higher modes of the elliptic start and the jitter of the extreme particle do not shift.\n",
-        if report.quick { " --quick" } else { "" },
+        report.depth.flag(),
         report.wall_seconds,
         report.runner.jobs,
         if report.runner.jobs == 1 { "" } else { "s" },
@@ -393,6 +393,15 @@ fn liquid_row(r: &LiquidRow, ablation: bool) -> String {
 const LIQUID_COLUMNS: &str = "outcome | exact T (s) | T (s) | T vs exact | T at its amplitude | exact γ (1/s) | γ (1/s) | γ vs exact | \
      loss per period | periods to 5% | end (s) | max δρ/ρ0 |";
 
+/// The matrix's caps on a case's length, as the Liquids section's text states them.
+fn caps(divisions: &[(u32, Option<f64>)]) -> String {
+    let capped: Vec<String> = divisions
+        .iter()
+        .filter_map(|&(div, cap)| cap.map(|p| format!("at most {p} at R/Δs = {div}")))
+        .collect();
+    if capped.is_empty() { String::new() } else { format!(" ({})", capped.join(", ")) }
+}
+
 fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
     let l = &r.liquids;
     let _ = writeln!(md, "## Liquids\n");
@@ -405,7 +414,7 @@ fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
          section 8) at R_eq = R + Δs/2 of that N; periods to 5% at the measured rate; the loss per period \
          1 − exp(−γT). Oh = μ/√(ρσR_eq). The section ran {:.2e} particle-steps (N × steps).\n",
         super::liquids::DEFAULTS,
-        l.max_periods.map_or(String::new(), |p| format!(" (`--quick`: at most {p})")),
+        caps(&l.divisions),
         l.particle_steps
     );
     let _ = writeln!(md, "| case | Oh | N | {LIQUID_COLUMNS}");
@@ -424,6 +433,11 @@ fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
     for c in &l.claims {
         let (text, met) = target(&c.target);
         let _ = writeln!(md, "| {} | {} | {} | {text} | {met} |", c.quantity, c.particles, c.ours);
+    }
+    if l.ablation.is_empty() && l.map.is_empty() {
+        let _ = writeln!(md, "\nThe ablation and the stability map are run by `droplet report --full`.\n");
+        md.push_str(&figures.liquids_damping);
+        return;
     }
     let _ = writeln!(md, "\n### Ablation: each default off in turn, each other technique on in turn\n");
     let _ = writeln!(md, "Against the defaults (the matrix's run at the same N), one scene override each.\n");

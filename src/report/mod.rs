@@ -7,6 +7,7 @@
 //! and [`liquids`] turn their records into typed numbers and claims, and only then
 //! [`figures`] and [`markdown`] write them out.
 
+mod cache;
 mod figures;
 pub mod liquids;
 mod markdown;
@@ -19,43 +20,89 @@ use crate::jobs::Runner;
 use crate::output::{note, write_atomic};
 use crate::run::{self, RunRecord};
 use anyhow::{Context, Result, ensure};
+use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use liquids::LiquidsResults;
-use plan::{Case, Plan, Role};
+use plan::{Case, Depth, Plan, Role};
 use std::fs;
 use std::path::Path;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 /// What a report run found, and how it ran.
 pub struct Report {
-    pub quick: bool,
+    pub depth: Depth,
     /// Jobs at once and threads each, of the larger batch.
     pub runner: Runner,
     /// s
     pub wall_seconds: f64,
+    /// Cases taken from an earlier run's cache, of all the cases.
+    pub cached: usize,
+    pub cases: usize,
     pub results: Results,
 }
 
 /// Jobs the report runs at once by default: one per core. The cases start longest first
-/// (see [`run_cases`]), and most of them are too small to gain from a second thread: on 2
-/// idle cores the report before its Liquids section took 405 s with 2 jobs; `--quick`
-/// 14.5-15.0 s with 1 job or 2.
+/// (see [`run_cases`]), and most of them are too small to gain from a second thread.
 pub fn default_jobs() -> usize {
     crate::jobs::cores()
 }
 
-/// A case that ran: its typed result, and its record for the figures.
+/// A case that ran, or came from the cache: its typed result, and its record for the figures.
 pub struct CaseRun {
     pub result: CaseResult,
     pub record: RunRecord,
+    pub cached: bool,
+}
+
+/// The report's progress on stderr: one bar over every case, weighted by their estimated cost,
+/// with the elapsed time and an estimate of the rest, and a bar for each running case below it.
+pub struct Progress {
+    multi: MultiProgress,
+    total: ProgressBar,
+}
+
+impl Progress {
+    /// A bar over `cost` particle-steps (millions, as the bar counts them).
+    pub fn new(cost: f64) -> Self {
+        let multi = MultiProgress::new();
+        let total = multi.add(ProgressBar::new(units(cost))).with_style(
+            ProgressStyle::with_template(
+                "{bar:40} {percent:>3}% of the report [{elapsed_precise} < {eta_precise}] {msg}",
+            )
+            .expect("valid template"),
+        );
+        Self { multi, total }
+    }
+
+    /// A line above the bars on a terminal; straight to stderr (a log) when they are hidden.
+    fn say(&self, line: String) {
+        if self.multi.is_hidden() { eprintln!("{line}") } else { self.multi.suspend(|| eprintln!("{line}")) }
+    }
+
+    pub fn finish(&self) {
+        self.total.finish_and_clear();
+    }
+}
+
+/// Millions of particle-steps, the bar's unit.
+fn units(cost: f64) -> u64 {
+    (cost / 1e6).ceil() as u64
 }
 
 /// Runs `cases` `jobs` at a time into `cases_dir/<name>`, the longest first (so that no long
 /// case starts last while the other workers idle), noting each on stderr as it finishes; the
-/// runs come back in the cases' order.
-pub fn run_cases(cases: &[Case], jobs: usize, cases_dir: &Path) -> Result<(Runner, Vec<CaseRun>)> {
+/// runs come back in the cases' order. A case whose directory holds the record of a run of
+/// the same scene by a build of the same physics is read back instead of run, unless `rerun`.
+pub fn run_cases(
+    cases: &[Case],
+    jobs: usize,
+    cases_dir: &Path,
+    rerun: bool,
+    progress: &Progress,
+) -> Result<(Runner, Vec<CaseRun>)> {
     let runner = Runner::new(jobs, cases.len());
     let planned: f64 = cases.iter().map(cost).sum();
-    note(format_args!(
+    progress.say(format!(
         "  {} cases, {planned:.2e} particle-steps at their stability limits at rest",
         cases.len()
     ));
@@ -63,17 +110,34 @@ pub fn run_cases(cases: &[Case], jobs: usize, cases_dir: &Path) -> Result<(Runne
     order.sort_by(|&a, &b| cost(&cases[b]).total_cmp(&cost(&cases[a])));
     let runs: Vec<(usize, CaseRun)> = runner.map(&order, |&k| {
         let case = &cases[k];
+        let dir = cases_dir.join(&case.name);
+        let key = cache::key(&case.scene)?;
         let started = Instant::now();
-        let record = run::run(&case.scene, &cases_dir.join(&case.name))
-            .with_context(|| format!("case {}", case.name))?;
-        note(format_args!(
-            "  {}: {} after {} steps, {:.1} s",
+        let (record, cached) = match cache::read(&dir, &key).filter(|_| !rerun) {
+            Some(record) => (record, true),
+            None => {
+                let bar = progress.multi.add(ProgressBar::new(1000));
+                let record = run::run_until(&case.scene, &dir, &AtomicBool::new(false), bar.clone())
+                    .with_context(|| format!("case {}", case.name));
+                progress.multi.remove(&bar);
+                let record = record?;
+                cache::write(&dir, &key, &record)?;
+                (record, false)
+            }
+        };
+        progress.total.inc(units(cost(case)));
+        progress.say(format!(
+            "  {}: {} after {} steps, {}",
             case.name,
             record.summary.ending.outcome.status(),
             record.summary.steps,
-            started.elapsed().as_secs_f64()
+            if cached {
+                "from the cache".to_string()
+            } else {
+                format!("{:.1} s", started.elapsed().as_secs_f64())
+            }
         ));
-        Ok((k, CaseRun { result: CaseResult::new(case, &record), record }))
+        Ok((k, CaseRun { result: CaseResult::new(case, &record), record, cached }))
     })?;
     let mut runs = runs;
     runs.sort_by_key(|(k, _)| *k);
@@ -91,16 +155,22 @@ fn cost(case: &Case) -> f64 {
     scene.geometry.particles() as f64 * steps
 }
 
-/// Runs everything `jobs` cases at a time and writes the report into `out`.
-pub fn report(quick: bool, jobs: usize, out: &Path) -> Result<Report> {
+/// Runs everything `jobs` cases at a time and writes the report into `out`, reusing the cases
+/// an earlier report left in `out/cases` unless `rerun`.
+pub fn report(depth: Depth, jobs: usize, out: &Path, rerun: bool) -> Result<Report> {
     let started = Instant::now();
-    let plan = Plan::new(quick);
+    let plan = Plan::new(depth);
     let cases_dir = out.join("cases");
     fs::create_dir_all(&cases_dir).with_context(|| format!("cannot create {}", out.display()))?;
     let sigma = Plan::static_scene()?.fluid.surface_tension;
+    let independent = plan.independent_cases()?;
+    // The IIF cases cost the same at any strength: the bar knows them before the calibration.
+    let mut dependent = plan.iif_cases(|_| plan::IIF_REFERENCE_STRENGTH)?;
+    dependent.extend(plan.liquids.cases()?);
+    let progress = Progress::new(independent.iter().chain(&dependent).map(cost).sum());
 
-    note(format_args!("calibration and the cases that need none"));
-    let (runner, first) = run_cases(&plan.independent_cases()?, jobs, &cases_dir)?;
+    progress.say("calibration and the cases that need none".into());
+    let (runner, first) = run_cases(&independent, jobs, &cases_dir, rerun, &progress)?;
     // A calibration that fails is reported, and the others serve.
     let calibration_runs: Vec<&CaseResult> =
         first.iter().map(|r| &r.result).filter(|r| r.role == Role::Calibration).collect();
@@ -121,10 +191,11 @@ pub fn report(quick: bool, jobs: usize, out: &Path) -> Result<Report> {
             .strength
     };
     // The liquids fill the cores while the long IIF oscillation runs.
-    note(format_args!("IIF at the calibrated strengths, and the liquids"));
+    progress.say("IIF at the calibrated strengths, and the liquids".into());
     let mut cases = plan.iif_cases(strength_for)?;
     cases.extend(plan.liquids.cases()?);
-    let (_, second) = run_cases(&cases, jobs, &cases_dir)?;
+    let (_, second) = run_cases(&cases, jobs, &cases_dir, rerun, &progress)?;
+    progress.finish();
 
     fn take(runs: &[CaseRun], role: Role) -> Vec<&CaseRun> {
         runs.iter().filter(|r| r.result.role == role).collect()
@@ -161,7 +232,8 @@ pub fn report(quick: bool, jobs: usize, out: &Path) -> Result<Report> {
 
     note(format_args!("figures"));
     let wall_seconds = started.elapsed().as_secs_f64();
-    let report = Report { quick, runner, wall_seconds, results };
+    let cached = first.iter().chain(&second).filter(|r| r.cached).count();
+    let report = Report { depth, runner, wall_seconds, cached, cases: first.len() + second.len(), results };
     let figures = figures::draw(out, &report.results, &statics, &oscillating)?;
     let md = markdown::render(&report, &figures);
     write_atomic(&out.join("report.md"), md.as_bytes())?;

@@ -1,8 +1,9 @@
 //! What the report runs: the paper's cases for both models as the shipped scenes with
 //! overrides (so the report and the scenes cannot drift apart), the IIF calibration runs,
 //! the one-factor-at-a-time error budget of the period; the Liquids section's cases are
-//! [`LiquidsPlan`]'s. `--quick` runs the same sections on the coarsest cases and shorter
-//! times.
+//! [`LiquidsPlan`]'s. The default report runs the paper's tables to N = 2791 and the liquids
+//! at N = 1261; `--full` adds N = 4921, the liquids at N = 4921, their ablation and stability
+//! map; `--quick` runs the same sections as `--full` on the coarsest cases and shorter times.
 
 use super::liquids::{LiquidsPlan, Technique};
 use crate::analysis::rayleigh_period;
@@ -10,8 +11,8 @@ use crate::scene::Scene;
 use anyhow::{Context, Result};
 use std::f64::consts::PI;
 
-pub(super) const STATIC_BASE: &str = include_str!("../../scenarios/static_csf_331.yaml");
-pub(super) const OSCILLATING_BASE: &str = include_str!("../../scenarios/oscillating_csf_1261.yaml");
+pub(super) const STATIC_BASE: &str = include_str!("../../scenarios/paper/static_csf_331.yaml");
+pub(super) const OSCILLATING_BASE: &str = include_str!("../../scenarios/paper/oscillating_csf_1261.yaml");
 
 /// IIF needs a stiffer equation of state than CSF: at the calibrated strength the bulk
 /// virial of the pair force (about 2 kPa) compresses the fluid by several percent and fails
@@ -36,9 +37,31 @@ pub(super) const CALIBRATION_NU_OVER_CH: f64 = 0.06;
 /// The paper's time of largest density deviation (s), where the density field is shown.
 pub(super) const PAPER_WORST_DENSITY_TIME: f64 = 0.015;
 
+/// How much the report runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Depth {
+    /// Every section on the coarsest cases, in under a minute: a smoke run.
+    Quick,
+    /// The paper's tables (N up to 2791) and the liquids at N = 1261, in minutes.
+    Default,
+    /// Everything: N = 4921, the liquids at N = 4921, the ablation and the stability map.
+    Full,
+}
+
+impl Depth {
+    /// The command's flag for it, as report.md names it.
+    pub fn flag(self) -> &'static str {
+        match self {
+            Self::Quick => " --quick",
+            Self::Default => "",
+            Self::Full => " --full",
+        }
+    }
+}
+
 /// What to run.
 pub struct Plan {
-    pub quick: bool,
+    pub depth: Depth,
     /// Spacings of the static droplet and the oscillating one (m).
     pub static_spacings: Vec<f64>,
     pub oscillating_spacings: Vec<f64>,
@@ -103,10 +126,11 @@ impl Case {
 }
 
 impl Plan {
-    pub fn new(quick: bool) -> Self {
-        if quick {
-            Self {
-                quick,
+    pub fn new(depth: Depth) -> Self {
+        let liquids = LiquidsPlan::new(depth);
+        match depth {
+            Depth::Quick => Self {
+                depth,
                 static_spacings: vec![1.0e-4],
                 oscillating_spacings: vec![1.0e-4],
                 calibration_spacings: vec![1.0e-4],
@@ -114,11 +138,21 @@ impl Plan {
                 oscillating_end: 0.037,
                 calibration_end: 0.03,
                 budget: false,
-                liquids: LiquidsPlan::new(quick),
-            }
-        } else {
-            Self {
-                quick,
+                liquids,
+            },
+            Depth::Default => Self {
+                depth,
+                static_spacings: vec![1.0e-4, 5.0e-5],
+                oscillating_spacings: vec![1.0e-4, 2.0e-3 / 30.0],
+                calibration_spacings: vec![1.0e-4],
+                static_end: 0.04,
+                oscillating_end: 0.095,
+                calibration_end: 0.08,
+                budget: true,
+                liquids,
+            },
+            Depth::Full => Self {
+                depth,
                 static_spacings: vec![1.0e-4, 5.0e-5, 2.5e-5],
                 oscillating_spacings: vec![1.0e-4, 2.0e-3 / 30.0, 5.0e-5],
                 calibration_spacings: vec![1.0e-4, 5.0e-5],
@@ -126,8 +160,8 @@ impl Plan {
                 oscillating_end: 0.095,
                 calibration_end: 0.08,
                 budget: true,
-                liquids: LiquidsPlan::new(quick),
-            }
+                liquids,
+            },
         }
     }
 

@@ -23,6 +23,7 @@ use droplet_systems::packing::{ring_packing, stretch};
 use files::{SeriesWriter, remove_earlier_run, write_snapshot};
 use indicatif::{ProgressBar, ProgressStyle};
 use sampling::{sample, take_snapshot};
+use serde::{Deserialize, Serialize};
 use std::fs;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -40,6 +41,7 @@ pub fn build(scene: &Scene) -> Simulation {
 }
 
 /// What a run leaves in memory beside its files.
+#[derive(Serialize, Deserialize)]
 pub struct RunRecord {
     pub summary: Summary,
     pub samples: Vec<Sample>,

@@ -9,6 +9,7 @@ use droplet_systems::components::{
 };
 use droplet_systems::neighbours::Neighbours;
 use glam::DVec2;
+use serde::{Deserialize, Serialize};
 
 /// Measures the state now, probing the free surface for every model; the application's
 /// sample systems (the Rerun logger) run on the probed state.
@@ -72,7 +73,7 @@ fn close_pair_fraction(world: &mut World, limit: f64) -> f64 {
 }
 
 /// The state of one particle in a snapshot.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct ParticleState {
     pub x: DVec2,
     pub v: DVec2,
@@ -85,7 +86,7 @@ pub struct ParticleState {
 }
 
 /// All particles at one time, with the free surface probed.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Snapshot {
     pub time: f64,
     pub particles: Vec<ParticleState>,

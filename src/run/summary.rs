@@ -6,6 +6,7 @@ use crate::scene::Scene;
 use droplet_systems::Simulation;
 use droplet_systems::diagnostics::FailureReason;
 use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 
 /// How a run ended (docs/theory.md section 5).
@@ -73,7 +74,7 @@ impl From<&FailureReason> for FailureClass {
 }
 
 /// The outcome with the step and time it came at: summary.json's `outcome`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Ending {
     #[serde(flatten)]
     pub outcome: Outcome,
@@ -91,7 +92,7 @@ impl Ending {
 }
 
 /// Period and damping of r_x(t).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Oscillation {
     pub peaks: Vec<Peak>,
     /// Mean spacing of successive maxima (s).
@@ -118,7 +119,7 @@ pub struct Oscillation {
 }
 
 /// Period and damping of the mode-2 amplitude a_2(t).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ModeTwo {
     pub peaks: Vec<Peak>,
     /// s
@@ -142,7 +143,7 @@ pub struct ModeTwo {
 }
 
 /// The exact linear mode 2 of a viscous 2D drop of one radius (docs/theory.md section 8).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ExactMode {
     /// m
     pub radius: f64,
@@ -178,7 +179,7 @@ impl ExactMode {
 
 /// A period and decay rate from the first trough of a_2(t)
 /// ([`analysis::trough_damping_rate`]).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TroughPeriod {
     pub trough: Peak,
     /// s
@@ -191,7 +192,7 @@ pub struct TroughPeriod {
 }
 
 /// Everything summary.json holds.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Summary {
     pub scene: Scene,
     pub particles: usize,
@@ -204,9 +205,9 @@ pub struct Summary {
     /// N x steps / wall seconds of the stepping loop (1/s).
     pub particle_steps_per_second: f64,
     /// Wall milliseconds per step in each stage.
-    pub stage_ms_per_step: BTreeMap<&'static str, f64>,
+    pub stage_ms_per_step: BTreeMap<Cow<'static, str>, f64>,
     /// The pair terms a step ran, in order (continuity, pressure_gradient, ...).
-    pub terms: Vec<&'static str>,
+    pub terms: Vec<Cow<'static, str>>,
     #[serde(rename = "outcome")]
     pub ending: Ending,
     /// max |rho/rho0 - 1| over the run, and over the first period (Eq. 34 with R_eq when no
@@ -324,7 +325,7 @@ pub(super) fn summarise(
     let stage_ms_per_step = sim
         .timings()
         .per_stage()
-        .map(|(stage, t)| (stage.name(), 1e3 * t.as_secs_f64() / steps.max(1) as f64))
+        .map(|(stage, t)| (Cow::Borrowed(stage.name()), 1e3 * t.as_secs_f64() / steps.max(1) as f64))
         .collect();
     let ending = match end {
         End::Completed => Ending { outcome: Outcome::Completed, step: steps, time: clock.time },
@@ -344,7 +345,7 @@ pub(super) fn summarise(
         threads: rayon::current_num_threads(),
         particle_steps_per_second: particles as f64 * steps as f64 / wall,
         stage_ms_per_step,
-        terms: sim.terms().to_vec(),
+        terms: sim.terms().iter().map(|&t| Cow::Borrowed(t)).collect(),
         ending,
         max_density_deviation: max_over(f64::INFINITY),
         max_density_deviation_first_period: max_over(first_period),

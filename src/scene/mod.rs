@@ -30,9 +30,13 @@ use positions::Sources;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
-/// The scene `droplet` runs with no arguments: the paper's oscillating water droplet, CSF,
-/// N = 1261, three periods.
+/// The scene `droplet` runs with no arguments: the paper's oscillating water drop with the
+/// engine's default numerics, CSF, N = 1261, five periods.
 pub const DEFAULT_SCENE: &str = include_str!("../../scenarios/oscillating_csf_1261.yaml");
+/// The paper's oscillating drop with the paper's numerics (leapfrog, Morris viscosity, the
+/// surface-spacing delta), N = 1261: the base of the reproduction tests, the bench's `CSF` row
+/// and the sweeps.
+pub const PAPER_SCENE: &str = include_str!("../../scenarios/paper/oscillating_csf_1261.yaml");
 
 /// A complete scene, with the sound speed and the release's numerics resolved ([`SceneFile`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -8,7 +8,7 @@ use droplet::targets;
 use std::sync::OnceLock;
 
 fn run(overrides: &[String]) -> Summary {
-    let scene = Scene::parse(include_str!("../scenarios/static_csf_331.yaml"), overrides).unwrap();
+    let scene = Scene::parse(include_str!("../../scenarios/paper/static_csf_331.yaml"), overrides).unwrap();
     let out = tempfile::tempdir().unwrap();
     let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
     assert!(summary.completed(), "{:?}", summary.ending);
@@ -73,7 +73,7 @@ fn iif_curvature_is_far_less_uniform_than_csf() {
 fn iif_at_the_paper_strength_fails_at_the_paper_sound_speed() {
     // docs/theory.md section 7: s_ij = 0.012 read as N/m is far too strong at c_s = 5 m/s.
     let scene = Scene::parse(
-        include_str!("../scenarios/static_csf_331.yaml"),
+        include_str!("../../scenarios/paper/static_csf_331.yaml"),
         &["geometry.laplace_start=false".into(), "surface_tension={model: iif, strength: 0.012}".into()],
     )
     .unwrap();

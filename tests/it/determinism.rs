@@ -13,7 +13,7 @@ use droplet_systems::components::{
 const STEPS: usize = 150;
 
 fn scene(model: &str) -> Scene {
-    let text = include_str!("../scenarios/static_csf_331.yaml");
+    let text = include_str!("../../scenarios/paper/static_csf_331.yaml");
     // Stretched, so that the state is not symmetric and every stage does work.
     Scene::parse(text, &[format!("surface_tension={model}"), "geometry.stretch_theta=1.7".into()]).unwrap()
 }
@@ -61,7 +61,7 @@ fn same_scene_same_threads_gives_bit_identical_particles() {
 #[test]
 fn same_scene_gives_byte_identical_time_series() {
     let scene = Scene::parse(
-        include_str!("../scenarios/static_iif_331.yaml"),
+        include_str!("../../scenarios/paper/static_iif_331.yaml"),
         &["run={steps: 100}".into(), "output.sample_interval=1.0e-5".into()],
     )
     .unwrap();

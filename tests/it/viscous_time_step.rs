@@ -1,14 +1,14 @@
 //! The default time step holds a very viscous liquid: the leapfrog limit of
 //! `systems/src/integrate.rs` (nu dt M / h^2 <= 1.5) is part of Eqs. 21-24's minimum.
 
-use droplet::scene::{DEFAULT_SCENE, Scene};
+use droplet::scene::{PAPER_SCENE, Scene};
 
 #[test]
 fn a_liquid_at_100_times_water_viscosity_runs_with_the_default_time_step() {
     // Oh = 0.26 at R = 2 mm, N = 1261: with the acoustic step alone (nu dt M / h^2 = 2.5) this
     // failed the density limit at 1.4 ms; 10 ms is 70% of its exact decay time 1/gamma.
     let overrides = ["fluid.viscosity=0.1".to_string(), "run={end_time: 0.01}".to_string()];
-    let scene = Scene::parse(DEFAULT_SCENE, &overrides).unwrap();
+    let scene = Scene::parse(PAPER_SCENE, &overrides).unwrap();
     let out = tempfile::tempdir().unwrap();
     let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
     assert!(summary.completed(), "{:?}", summary.ending);
@@ -28,7 +28,7 @@ fn verlet_runs_a_very_viscous_liquid_in_fewer_steps() {
             format!("numerics.integrator={integrator}"),
             "run={end_time: 0.01}".to_string(),
         ];
-        let scene = Scene::parse(DEFAULT_SCENE, &overrides).unwrap();
+        let scene = Scene::parse(PAPER_SCENE, &overrides).unwrap();
         let out = tempfile::tempdir().unwrap();
         let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
         assert!(summary.completed(), "{integrator}: {:?}", summary.ending);

@@ -7,7 +7,7 @@ use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-const STATIC: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/static_csf_331.yaml");
+const STATIC: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/paper/static_csf_331.yaml");
 
 fn droplet(args: &[&str], out: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_droplet")).args(args).arg("--out").arg(out).output().unwrap()
@@ -44,8 +44,8 @@ fn bad_scenes_exit_with_code_two_and_a_message_never_a_panic() {
     assert!(stderr(&o).contains("numerics.h_over_dx = 9 from --set numerics.h_over_dx=9"), "{}", stderr(&o));
 }
 
-/// The terminal summary states the exact mode 2 and the errors against it that summary.json
-/// holds (the paper's drop at N = 331, 60 ms: two maxima of a_2).
+/// The terminal summary fits in 15 lines and states the exact mode 2 and the errors against it
+/// that summary.json holds (the paper's drop at N = 331, 60 ms: two maxima of a_2).
 #[test]
 fn an_oscillating_run_prints_its_errors_against_the_exact_theory() {
     let dir = tempfile::tempdir().unwrap();
@@ -54,17 +54,27 @@ fn an_oscillating_run_prints_its_errors_against_the_exact_theory() {
     let o = droplet(&args, &dir.path().join("run"));
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let s = summary(&dir.path().join("run"));
-    let osc = &s["oscillation"];
-    let exact = &osc["exact_req"];
-    let expected = format!(
-        "exact mode 2      T {:.5} s, gamma {:.4} 1/s at R_eq",
-        exact["period"].as_f64().unwrap(),
-        exact["damping_rate"].as_f64().unwrap()
-    );
-    let a2 =
-        format!("a_2 period {:+.2}%", 100.0 * osc["mode2"]["period_error_vs_exact_req"].as_f64().unwrap());
+    let exact = &s["oscillation"]["exact_req"];
+    let mode2 = &s["oscillation"]["mode2"];
+    let percent = |key: &str| format!("{:+.2}% vs exact", 100.0 * mode2[key].as_f64().unwrap());
+    let expected = [
+        format!(
+            "exact      mode 2 at R_eq: T {:.5} s, gamma {:.4} 1/s",
+            exact["period"].as_f64().unwrap(),
+            exact["damping_rate"].as_f64().unwrap()
+        ),
+        format!("maxima of a_2: {}", percent("period_error_vs_exact_req")),
+        format!(
+            "damping    {:.4} 1/s from the maxima of a_2: {}",
+            mode2["damping_rate"].as_f64().unwrap(),
+            percent("damping_error_vs_exact_req")
+        ),
+    ];
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(stdout.contains(&expected) && stdout.contains(&a2), "{stdout}\nexpected {expected} and {a2}");
+    for line in &expected {
+        assert!(stdout.contains(line.as_str()), "{stdout}\nexpected {line}");
+    }
+    assert!(stdout.lines().count() <= 15, "{stdout}");
 }
 
 #[test]
@@ -141,7 +151,7 @@ fn interrupt(signals: &[&str]) {
     let series = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
     let last: u64 = series.lines().last().unwrap().split(',').nth(1).unwrap().parse().unwrap();
     assert_eq!(last, step, "the series runs up to the interrupt");
-    assert!(String::from_utf8_lossy(&o.stdout).contains("outcome           interrupted at step"));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("outcome    interrupted at step"));
 }
 
 #[test]

@@ -2,11 +2,11 @@
 //! IIF variant, particle by particle. The fixtures were written by the engine before any
 //! speed work; an optimisation may change round-off, never results.
 //! Regenerate (only for a deliberate change of the physics) with
-//! `cargo test --release --test reference_run -- --ignored`. The fixtures list particles
+//! `cargo test --release --test it reference_run:: -- --ignored`. The fixtures list particles
 //! in the ring packing's order; the engine stores them in its own (spatial) order, so the
 //! comparison matches particles by their initial position.
 
-use droplet::scene::{DEFAULT_SCENE, Scene};
+use droplet::scene::{PAPER_SCENE, Scene};
 use droplet_systems::components::{Density, Position, Velocity};
 use droplet_systems::packing::{ring_packing, stretch};
 use std::fmt::Write as _;
@@ -29,7 +29,7 @@ fn variants() -> [(&'static str, Vec<String>); 2] {
 
 /// x, y, vx, vy, rho of every particle after STEPS steps, in shortest round-trip form.
 fn state(overrides: &[String]) -> Vec<[f64; 5]> {
-    let scene = Scene::parse(DEFAULT_SCENE, overrides).unwrap();
+    let scene = Scene::parse(PAPER_SCENE, overrides).unwrap();
     let mut sim = droplet::run::build(&scene);
     let start = positions(&mut sim);
     for _ in 0..STEPS {

@@ -2,13 +2,13 @@
 //! and non-physical values, each with the field, where its value came from (line and column
 //! of the text, or the `--set` that gave it), the value and what is allowed.
 
-use droplet::scene::{DEFAULT_SCENE, MAX_BYTES, Origin, Problem, Scene, SceneError, check_text};
+use droplet::scene::{MAX_BYTES, Origin, PAPER_SCENE, Problem, Scene, SceneError, check_text};
 use droplet_systems::csf::CsfDelta;
 use droplet_systems::params::SurfaceTension;
 
 /// The default scene (oscillating, CSF): it has every section, numerics included.
-const SCENE: &str = DEFAULT_SCENE;
-const IIF: &str = include_str!("../scenarios/static_iif_331.yaml");
+const SCENE: &str = PAPER_SCENE;
+const IIF: &str = include_str!("../../scenarios/paper/static_iif_331.yaml");
 
 fn rejection(text: &str, overrides: &[&str]) -> SceneError {
     let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
@@ -344,19 +344,14 @@ fn every_shipped_scene_and_sweep_is_well_within_the_text_limits() {
         let body: String = text.lines().map(|l| format!("{}{l}\n", "  ".repeat(24))).collect();
         keys + &body
     };
-    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
-    let sweeps = std::fs::read_dir(format!("{root}/sweeps")).unwrap();
     let mut files = 0;
-    for entry in std::fs::read_dir(root).unwrap().chain(sweeps) {
-        let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "yaml") {
-            let text = std::fs::read_to_string(&path).unwrap();
-            assert!(text.len() < 4096, "{}", path.display());
-            check_text(&nested(&text)).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-            files += 1;
-        }
+    for path in crate::common::scene_files().into_iter().chain(crate::common::sweep_files()) {
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(text.len() < 4096, "{}", path.display());
+        check_text(&nested(&text)).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        files += 1;
     }
-    assert!(files >= 16, "{files}");
+    assert!(files >= 24, "{files}");
 }
 
 #[test]
@@ -397,7 +392,7 @@ fn the_share_of_the_laplace_pressure_is_refused_where_no_polygon_carries_the_res
 /// scene's own values win, and no other surface force gets either.
 #[test]
 fn the_numerics_defaults_follow_the_release() {
-    let large = include_str!("../scenarios/liquids/water_large_deformation.yaml");
+    let large = include_str!("../../scenarios/liquids/water_large_deformation.yaml");
     let scene = Scene::parse(large, &[]).unwrap();
     // theta = 0.75 pi: semi-axes 1.55377 R and 0.64359 R, so kappa_min R_eq = 0.64359 /
     // 1.55377^2 x 2.05 / 2 = 0.27325.
@@ -420,7 +415,7 @@ fn the_numerics_defaults_follow_the_release() {
 }
 
 /// The 100x-viscosity scene: a 2 mm water drop, R_eq = 2.05 mm at N = 1261.
-const VISCOUS: &str = include_str!("../scenarios/liquids/water_100x_viscosity.yaml");
+const VISCOUS: &str = include_str!("../../scenarios/liquids/water_100x_viscosity.yaml");
 
 /// The numerics the scene `text` resolves with the `--set` overrides `set`.
 fn resolved(text: &str, set: &[&str]) -> droplet_systems::params::Numerics {
@@ -444,7 +439,7 @@ fn a_viscous_drop_carries_none_of_its_laplace_pressure_in_its_particles() {
     assert_eq!(share(VISCOUS, &[]), 0.0);
     assert_eq!(share(VISCOUS, &[&above]), 0.0);
     assert_eq!(share(VISCOUS, &[&below]), 0.2);
-    let large = include_str!("../scenarios/liquids/water_large_deformation.yaml");
+    let large = include_str!("../../scenarios/liquids/water_large_deformation.yaml");
     assert_eq!(share(large, &[&above]), 0.0);
     assert!((share(large, &[&below]) - 0.72675).abs() < 1e-5);
     assert_eq!(share(VISCOUS, &["numerics.laplace_pressure_in_particles=0.2"]), 0.2);
@@ -464,7 +459,7 @@ fn a_viscous_drop_gets_no_shifting() {
     assert_eq!(factor(VISCOUS, &[iif, &above]), 0.0);
     assert_eq!(factor(VISCOUS, &[iif, &below]), SHIFTING);
     assert_eq!(factor(VISCOUS, &["numerics.shifting=1"]), 1.0);
-    let paper = include_str!("../scenarios/liquids/water_paper_drop.yaml");
+    let paper = include_str!("../../scenarios/liquids/water_paper_drop.yaml");
     assert_eq!(factor(paper, &[]), SHIFTING);
     let shifts =
         |text: &str| droplet::run::build(&Scene::parse(text, &[]).unwrap()).terms().contains(&"shifting");

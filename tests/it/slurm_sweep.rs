@@ -4,7 +4,7 @@
 //! is resubmitted alone with `sbatch --array=K` and collected. Prints the job ids, the task
 //! states and the number of rows compared (run with `--nocapture` to see them).
 
-mod common;
+use crate::common;
 
 use common::{POINTS, assert_same_rows, droplet, fixture, stdout_of, task_cpus};
 use std::path::Path;

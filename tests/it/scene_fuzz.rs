@@ -7,10 +7,10 @@ use droplet::scene::{Scene, SceneError};
 use proptest::prelude::*;
 
 const SCENES: [&str; 4] = [
-    include_str!("../scenarios/oscillating_csf_1261.yaml"),
-    include_str!("../scenarios/static_csf_331.yaml"),
-    include_str!("../scenarios/static_iif_331.yaml"),
-    include_str!("../scenarios/oscillating_csf_literal_1261.yaml"),
+    include_str!("../../scenarios/paper/oscillating_csf_1261.yaml"),
+    include_str!("../../scenarios/paper/static_csf_331.yaml"),
+    include_str!("../../scenarios/paper/static_iif_331.yaml"),
+    include_str!("../../scenarios/paper/oscillating_csf_literal_1261.yaml"),
 ];
 
 /// Pieces of YAML that parsers trip on.

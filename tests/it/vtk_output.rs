@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::{Command, Output};
 
-const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/static_csf_331.yaml");
+const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/paper/static_csf_331.yaml");
 const RADIUS: f64 = 1.0e-3;
 /// The snapshot times, equal to sample times (interval 5e-5 s), so that each VTK file's time
 /// is a row of timeseries.csv.

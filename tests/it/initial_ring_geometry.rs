@@ -4,7 +4,7 @@ use droplet::run::build;
 use droplet::scene::Scene;
 use droplet_systems::components::{Curvature, Normal, Position, PositionDivergence, SurfaceFlag};
 
-const STATIC: &str = include_str!("../scenarios/static_csf_331.yaml");
+const STATIC: &str = include_str!("../../scenarios/paper/static_csf_331.yaml");
 
 /// (x, div r, surface, normal, kappa) of one particle.
 type Row = (glam::DVec2, f64, bool, glam::DVec2, f64);

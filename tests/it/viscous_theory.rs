@@ -9,7 +9,7 @@ use droplet::analysis::theory::{
 use droplet_systems::params::Fluid;
 
 /// shared/reference/viscous_drop_2d.csv (docs/theory.md section 8's Python reference), copied.
-const REFERENCE_TABLE: &str = include_str!("fixtures/viscous_drop_2d.csv");
+const REFERENCE_TABLE: &str = include_str!("../fixtures/viscous_drop_2d.csv");
 
 /// The brief's tolerance on omega, gamma and T against the reference table, which holds 10
 /// significant digits (5e-10 relative) of a root found to ~1e-14: an error in the theory,

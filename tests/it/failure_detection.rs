@@ -9,8 +9,8 @@ use droplet_systems::components::Velocity;
 use droplet_systems::diagnostics::{Failure, FailureReason};
 use droplet_systems::params::Discretisation;
 
-const STATIC_CSF_331: &str = include_str!("../scenarios/static_csf_331.yaml");
-const STATIC_IIF_331: &str = include_str!("../scenarios/static_iif_331.yaml");
+const STATIC_CSF_331: &str = include_str!("../../scenarios/paper/static_csf_331.yaml");
+const STATIC_IIF_331: &str = include_str!("../../scenarios/paper/static_iif_331.yaml");
 
 /// Steps until the diagnostics record a failure, at most `max_steps`.
 fn first_failure(sim: &mut Simulation, max_steps: u64) -> Option<Failure> {

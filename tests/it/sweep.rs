@@ -25,7 +25,7 @@ charts:
 "#;
 
 fn write_sweep(dir: &Path) -> std::path::PathBuf {
-    let base = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/static_csf_331.yaml");
+    let base = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/paper/static_csf_331.yaml");
     let path = dir.join("small.yaml");
     std::fs::write(&path, SWEEP.replace("BASE", base)).unwrap();
     path

@@ -1,14 +1,14 @@
 //! One short run per stabilisation technique of `numerics` (docs/theory.md section 9), on the default
 //! scene: each runs, stays bounded and is listed in summary.json's terms. How far each one
-//! carries an inviscid drop, and at what cost in damping, is measured in README (Liquids).
+//! carries an inviscid drop, and at what cost in damping, is measured in docs/liquids.md.
 
-use droplet::scene::{DEFAULT_SCENE, Scene};
+use droplet::scene::{PAPER_SCENE, Scene};
 
 /// Runs the default scene for `end_time` with `overrides`; returns the summary.
 fn run(end_time: f64, overrides: &[&str]) -> droplet::run::Summary {
     let mut all: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
     all.push(format!("run={{end_time: {end_time}}}"));
-    let scene = Scene::parse(DEFAULT_SCENE, &all).unwrap();
+    let scene = Scene::parse(PAPER_SCENE, &all).unwrap();
     let out = tempfile::tempdir().unwrap();
     droplet::run::run(&scene, out.path()).unwrap().summary
 }
@@ -17,9 +17,9 @@ fn assert_bounded(overrides: &[&str], term: &str) {
     // 5 ms: a sixth of the mode-2 period, ~1000 steps, through three searches of the grid.
     let summary = run(0.005, overrides);
     assert!(summary.completed(), "{overrides:?}: {:?}", summary.ending);
-    // The first period's deviation of the paper's drop is 0.3-0.6% (README).
+    // The first period's deviation of the paper's drop is 0.3-0.6% (docs/validation.md).
     assert!(summary.max_density_deviation < 0.01, "{overrides:?}: {}", summary.max_density_deviation);
-    assert!(summary.terms.contains(&term), "{overrides:?}: {:?}", summary.terms);
+    assert!(summary.terms.iter().any(|t| t == term), "{overrides:?}: {:?}", summary.terms);
 }
 
 #[test]
@@ -52,7 +52,7 @@ fn monaghan_cleary_at_100_times_water_viscosity_runs_with_the_default_time_step(
 }
 
 /// The consistent viscous operator damps a very viscous drop (Oh = 0.26) as the exact theory
-/// says, where Morris's gives -37% (README, Liquids); 60 ms, about 40 s.
+/// says, where Morris's gives -37% (docs/liquids.md); 60 ms, about 40 s.
 #[test]
 #[ignore = "a 60 ms run at 0.75 us steps: run with --ignored"]
 fn monaghan_cleary_damps_a_very_viscous_drop_as_the_exact_theory() {
@@ -69,7 +69,7 @@ fn monaghan_cleary_damps_a_very_viscous_drop_as_the_exact_theory() {
 
 /// The tangent form of the surface force with the consistent viscous operator damps
 /// glycerol-water (Oh = 0.027) as the exact theory says: Morris with the surface-spacing
-/// delta gives -33% (README, Liquids); 0.4 s, about 40 s.
+/// delta gives -33% (docs/liquids.md); 0.4 s, about 40 s.
 #[test]
 #[ignore = "a 0.4 s run: run with --ignored"]
 fn tangent_force_and_monaghan_cleary_damp_glycerol_water_as_the_exact_theory() {
@@ -110,8 +110,9 @@ fn shifting_carries_the_inviscid_drop_past_where_the_kernel_sum_shifting_failed(
 
 /// A fifth of the Laplace pressure in the particles (the default) carries the inviscid drop at
 /// N = 4921 past where all of it on the polygon clumped it (42.7 ms; a tenth failed the density
-/// limit at 0.18 s, README, Liquids): 60 ms, about 2 periods, 24000 steps.
+/// limit at 0.18 s, docs/liquids.md): 60 ms, about 2 periods, 24000 steps.
 #[test]
+#[ignore = "a 60 ms run at N = 4921, two minutes: run with --ignored"]
 fn a_fifth_of_the_laplace_pressure_in_the_particles_carries_the_inviscid_drop_at_n_4921() {
     let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/liquids/water_inviscid.yaml");
     let overrides = ["geometry.spacing=0.00005".into(), "run.end_time=0.06".into()];
@@ -120,7 +121,7 @@ fn a_fifth_of_the_laplace_pressure_in_the_particles_carries_the_inviscid_drop_at
     let out = tempfile::tempdir().unwrap();
     let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
     assert!(summary.completed(), "{:?}", summary.ending);
-    // The first period's deviation of the paper's drop is 0.3-0.6% (README).
+    // The first period's deviation of the paper's drop is 0.3-0.6% (docs/validation.md).
     assert!(summary.max_density_deviation < 0.01, "{}", summary.max_density_deviation);
 }
 
@@ -136,12 +137,12 @@ fn large_deformation(end_time: f64) -> droplet::run::RunRecord {
 /// A large release's defaults (the Laplace pressure's share from the flattest side, density
 /// diffusion) carry the drop through its first extreme without particle noise: with a fifth
 /// of the Laplace pressure in the particles and no diffusion its kinetic energy there stayed
-/// at 3.0e-5 J/m of noise, with the defaults 2.4e-6 (README, Liquids); 21 ms, 8000 steps.
+/// at 3.0e-5 J/m of noise, with the defaults 2.4e-6 (docs/liquids.md); 21 ms, 8000 steps.
 #[test]
 fn the_large_release_passes_its_first_extreme_without_particle_noise() {
     let record = large_deformation(0.021);
     assert!(record.summary.completed(), "{:?}", record.summary.ending);
-    assert!(record.summary.terms.contains(&"density_diffusion"), "{:?}", record.summary.terms);
+    assert!(record.summary.terms.iter().any(|t| t == "density_diffusion"), "{:?}", record.summary.terms);
     // The first extreme falls at about 15.5 ms (half the lengthened period).
     let extreme = record.samples.iter().filter(|s| s.time > 0.007).map(|s| s.kinetic_energy);
     let least = extreme.fold(f64::INFINITY, f64::min);

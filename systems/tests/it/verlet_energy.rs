@@ -3,7 +3,7 @@
 //! the only forces are the pressure pairs of Eq. 15. Velocity Verlet on the summed density
 //! conserves it to its time step's bounded error; the leapfrog on continuity does not.
 
-mod common;
+use crate::common;
 
 use droplet_systems::Simulation;
 use droplet_systems::components::{PreviousVelocity, Velocity};

@@ -5,7 +5,7 @@
 
 use droplet::analysis::theory;
 use droplet::report::liquids::{Claimed, LIQUIDS, LiquidKind, Technique};
-use droplet::report::plan::{Plan, Role};
+use droplet::report::plan::{Depth, Plan, Role};
 use droplet::report::{self, Report};
 use droplet::targets;
 use std::sync::OnceLock;
@@ -18,7 +18,7 @@ fn quick() -> &'static (tempfile::TempDir, Report) {
     static QUICK: OnceLock<(tempfile::TempDir, Report)> = OnceLock::new();
     QUICK.get_or_init(|| {
         let out = tempfile::tempdir().unwrap();
-        let report = report::report(true, JOBS, out.path()).unwrap();
+        let report = report::report(Depth::Quick, JOBS, out.path(), false).unwrap();
         (out, report)
     })
 }
@@ -82,21 +82,45 @@ fn quick_report_writes_every_figure_it_names() {
     let mut figures = 0;
     for line in md.lines().filter(|l| l.starts_with("![")) {
         let stem = line.split("](").nth(1).and_then(|r| r.strip_suffix(".png)")).expect("an image line");
-        for ext in ["png", "svg"] {
-            let f = out.join(format!("{stem}.{ext}"));
-            let len = std::fs::metadata(&f).map(|m| m.len()).unwrap_or(0);
-            assert!(len > 2000, "{} missing or empty", f.display());
-        }
+        let (width, height, marks) = svg_figure(&out.join(format!("{stem}.svg")));
+        // Data, not just axes: lines, points or filled cells beyond the background.
+        assert!(marks > 0, "{stem}.svg draws no data");
+        let png = image::open(out.join(format!("{stem}.png"))).unwrap_or_else(|e| panic!("{stem}.png: {e}"));
+        assert_eq!(
+            (png.width(), png.height()),
+            (width, height),
+            "{stem}: the PNG and the SVG differ in size"
+        );
+        let pixels = png.to_rgb8();
+        let background = pixels.get_pixel(0, 0);
+        let drawn = pixels.pixels().filter(|p| *p != background).count();
+        assert!(drawn * 100 > pixels.len() / 3, "{stem}.png is nearly blank: {drawn} pixels drawn");
         figures += 1;
     }
     assert!(figures >= 10, "{figures} figures");
+}
+
+/// The width and height an SVG figure declares, and its data marks: polylines, circles and the
+/// rectangles beyond the background's.
+fn svg_figure(path: &std::path::Path) -> (u32, u32, usize) {
+    let svg = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let attribute = |name: &str| -> u32 {
+        let start = svg.find(&format!("{name}=\"")).expect("a size attribute") + name.len() + 2;
+        svg[start..].split('"').next().and_then(|v| v.parse().ok()).expect("a size in pixels")
+    };
+    let count = |tag: &str| svg.matches(tag).count();
+    (
+        attribute("width"),
+        attribute("height"),
+        count("<polyline") + count("<circle") + count("<rect").saturating_sub(1),
+    )
 }
 
 #[test]
 fn quick_report_results_do_not_depend_on_the_jobs() {
     // The static cases and the paper's IIF strength again, one job at a time (the IIF
     // oscillation would double the test's time): the same numbers as the report's.
-    let cases: Vec<_> = Plan::new(true)
+    let cases: Vec<_> = Plan::new(Depth::Quick)
         .independent_cases()
         .unwrap()
         .into_iter()
@@ -104,7 +128,8 @@ fn quick_report_results_do_not_depend_on_the_jobs() {
         .collect();
     assert_eq!(cases.len(), 2);
     let dir = tempfile::tempdir().unwrap();
-    let (runner, runs) = report::run_cases(&cases, 1, dir.path()).unwrap();
+    let progress = report::Progress::new(0.0);
+    let (runner, runs) = report::run_cases(&cases, 1, dir.path(), false, &progress).unwrap();
     assert_eq!(runner.jobs, 1);
     let results = &quick().1.results;
     assert_eq!(quick().1.runner.jobs, JOBS);
@@ -120,7 +145,7 @@ fn quick_report_states_the_liquids_against_the_issue_targets() {
     let l = &report.results.liquids;
     let md = std::fs::read_to_string(out.path().join("report.md")).unwrap();
     // Every liquid of the matrix ran, against the exact mode 2 the engine's summary states.
-    assert_eq!(l.matrix.len(), LIQUIDS.len() * Plan::new(true).liquids.divisions.len());
+    assert_eq!(l.matrix.len(), LIQUIDS.len() * Plan::new(Depth::Quick).liquids.divisions.len());
     for r in &l.matrix {
         let exact =
             theory::viscous_mode(2, &r.result.scene.fluid, r.result.scene.geometry.equivalent_radius());
@@ -181,4 +206,14 @@ fn quick_report_states_the_liquids_against_the_issue_targets() {
     }
     // Every cell of the map has its outcome in the table.
     assert_eq!(l.map.len(), l.map_ohnesorge.len() * l.map_theta.len());
+}
+
+#[test]
+fn a_second_report_into_the_same_directory_reads_every_case_back() {
+    let (out, first) = quick();
+    let again = report::report(Depth::Quick, JOBS, out.path(), false).unwrap();
+    assert_eq!((again.cached, again.cases), (first.cases, first.cases), "every case from the cache");
+    assert_eq!(again.results.statics, first.results.statics);
+    assert_eq!(again.results.oscillating, first.results.oscillating);
+    assert_eq!(again.results.liquids, first.results.liquids);
 }

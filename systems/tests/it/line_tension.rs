@@ -5,7 +5,7 @@
 //! joins it with a jump in length below the sagitta bound; and an inviscid drop keeps kinetic +
 //! internal + surface energy.
 
-mod common;
+use crate::common;
 
 use droplet_systems::Simulation;
 use droplet_systems::components::{Acceleration, Density, Position, PositionDivergence, Velocity};

@@ -4,7 +4,7 @@
 //! it runs again; a plain rerun merges the tasks' rows and runs only the rest; bad input
 //! exits with code 2 and says why.
 
-mod common;
+use crate::common;
 
 use common::{POINTS, assert_same_rows, droplet, fixture, stdout_of, task_cpus};
 use std::fs;

@@ -6,7 +6,7 @@
 use std::path::Path;
 use std::process::{Command, Output};
 
-const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/static_csf_331.yaml");
+const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/paper/static_csf_331.yaml");
 
 /// Runs the static N = 331 droplet with extra arguments, writing its outputs to `out`.
 fn droplet(out: &Path, extra: &[std::ffi::OsString]) -> Output {

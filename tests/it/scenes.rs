@@ -1,26 +1,14 @@
 //! Scene files: every shipped scenario runs, bad input is rejected with a named field, and an
 //! unstable run fails with its reason and a non-zero exit code.
 
+use crate::common;
 use droplet::scene::Scene;
 use std::process::Command;
 
-/// The paper's scenes in scenarios/ and the liquids matrix in scenarios/liquids/.
-fn scenario_files() -> Vec<std::path::PathBuf> {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
-    let mut files: Vec<_> = [dir.to_string(), format!("{dir}/liquids")]
-        .iter()
-        .flat_map(|d| std::fs::read_dir(d).unwrap())
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
-        .collect();
-    files.sort();
-    files
-}
-
 #[test]
 fn every_scenario_runs_a_few_steps() {
-    let files = scenario_files();
-    assert!(files.len() >= 19, "scenarios: {files:?}");
+    let files = common::scene_files();
+    assert!(files.len() >= 20, "scenarios: {files:?}");
     for path in files {
         // Shortened, as TrixiParticles re-runs its examples: the full runs are the report's.
         let (scene, text) = Scene::load(&path, &["run={steps: 20}".into()]).unwrap();
@@ -55,20 +43,20 @@ fn every_scenario_runs_a_few_steps() {
 
 #[test]
 fn unknown_key_is_rejected_with_its_name() {
-    let text = droplet::scene::DEFAULT_SCENE.replace("  radius: 2.0e-3", "  radius: 2.0e-3\n  radiu: 1.0");
+    let text = droplet::scene::PAPER_SCENE.replace("  radius: 2.0e-3", "  radius: 2.0e-3\n  radiu: 1.0");
     let err = format!("{:#}", Scene::parse(&text, &[]).unwrap_err());
     assert!(err.contains("radiu"), "{err}");
     assert!(err.contains("line"), "the message should give the line: {err}");
     let err = format!(
         "{:#}",
-        Scene::parse(droplet::scene::DEFAULT_SCENE, &["numerics.h_over_dxx=1".into()]).unwrap_err()
+        Scene::parse(droplet::scene::PAPER_SCENE, &["numerics.h_over_dxx=1".into()]).unwrap_err()
     );
     assert!(err.contains("h_over_dxx"), "{err}");
 }
 
 #[test]
 fn unknown_model_is_rejected_with_the_choices() {
-    let text = droplet::scene::DEFAULT_SCENE.replace("model: csf", "model: vof");
+    let text = droplet::scene::PAPER_SCENE.replace("model: csf", "model: vof");
     let err = format!("{:#}", Scene::parse(&text, &[]).unwrap_err());
     assert!(err.contains("vof") && err.contains("csf") && err.contains("iif"), "{err}");
 }
@@ -76,7 +64,7 @@ fn unknown_model_is_rejected_with_the_choices() {
 #[test]
 fn unstable_run_stops_with_its_reason_and_exit_code_one() {
     let out = tempfile::tempdir().unwrap();
-    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/static_csf_331.yaml");
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/paper/static_csf_331.yaml");
     // A fixed step 20 times the acoustic limit h/(4 c_s) = 5e-6 s, allowed explicitly.
     let status = Command::new(env!("CARGO_BIN_EXE_droplet"))
         .args(["run", scene, "--set", "numerics.fixed_dt=1.0e-4", "--set", "numerics.allow_unstable_dt=true"])

@@ -255,7 +255,7 @@ fn mode_two_is_an_eigenmode_of_the_discrete_forces_whose_period_the_step_keeps()
 /// 10 m/s: T +0.247% and +0.209%, overlap 0.956 and 0.974, release -9.9e-4 and -1.4e-3; with
 /// p_b on the polygon's area alone T was -0.736%, -0.769%, -0.755%; the release's bound is
 /// doubled for the larger drop's longer drift). About 100 s:
-/// `cargo test --release -p droplet-systems --test linear_modes -- --ignored --nocapture`.
+/// `cargo test --release -p droplet-systems --test it linear_modes:: -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn mode_two_at_n_1261_and_three_sound_speeds() {

@@ -7,7 +7,7 @@
 use droplet::analysis::Sample;
 use droplet::scene::Scene;
 
-const SCENE: &str = include_str!("../scenarios/liquids/water_paper_drop.yaml");
+const SCENE: &str = include_str!("../../scenarios/liquids/water_paper_drop.yaml");
 
 /// The paper's drop at N = 331 for 600 steps, with `fluid` (rho, mu, sigma) and radius `r`,
 /// sampled every 0.0123 R/U_c; returns the samples and the units (R, U_c, rho0).
