@@ -15,7 +15,7 @@
 //! or any later run of the sweep, appends those rows to sweep.csv before it runs anything.
 
 pub(crate) mod charts;
-mod file;
+pub mod file;
 mod results;
 pub mod slurm;
 

@@ -12,6 +12,7 @@ mod report;
 mod rerun_recording;
 mod scene_checks;
 mod scene_fuzz;
+mod scene_reference;
 mod scenes;
 mod similarity;
 mod slurm_sweep;
