@@ -29,9 +29,9 @@ mod with_sdk {
     use anyhow::{Context, Result};
     use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
     use droplet_systems::Simulation;
-    use droplet_systems::components::{Curvature, Density, Normal, Position, SurfaceFlag};
     use droplet_systems::diagnostics::Diagnostics;
     use droplet_systems::integrate::SimClock;
+    use droplet_systems::particles::components::{Curvature, Density, Normal, Position, SurfaceFlag};
     use glam::DVec2;
     use plotters::style::colors::colormaps::ViridisRGB;
     use rerun::{

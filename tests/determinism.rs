@@ -5,7 +5,7 @@
 
 use droplet::run::build;
 use droplet::scene::Scene;
-use droplet_systems::components::{
+use droplet_systems::particles::components::{
     Acceleration, Curvature, Density, DensityRate, Normal, Position, PositionDivergence, PressureTerm,
     PreviousDensity, PreviousVelocity, Velocity, Volume,
 };

@@ -5,9 +5,9 @@
 use droplet::run::build;
 use droplet::scene::Scene;
 use droplet_systems::Simulation;
-use droplet_systems::components::Velocity;
 use droplet_systems::diagnostics::{Failure, FailureReason};
 use droplet_systems::params::Discretisation;
+use droplet_systems::particles::components::Velocity;
 
 const STATIC_CSF_331: &str = include_str!("../scenarios/static_csf_331.yaml");
 const STATIC_IIF_331: &str = include_str!("../scenarios/static_iif_331.yaml");

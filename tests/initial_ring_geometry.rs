@@ -2,7 +2,7 @@
 
 use droplet::run::build;
 use droplet::scene::Scene;
-use droplet_systems::components::{Curvature, Normal, Position, PositionDivergence, SurfaceFlag};
+use droplet_systems::particles::components::{Curvature, Normal, Position, PositionDivergence, SurfaceFlag};
 
 const STATIC: &str = include_str!("../scenarios/static_csf_331.yaml");
 

@@ -7,8 +7,8 @@
 //! comparison matches particles by their initial position.
 
 use droplet::scene::{DEFAULT_SCENE, Scene};
-use droplet_systems::components::{Density, Position, Velocity};
-use droplet_systems::packing::{ring_packing, stretch};
+use droplet_systems::particles::components::{Density, Position, Velocity};
+use droplet_systems::particles::packing::{ring_packing, stretch};
 use std::fmt::Write as _;
 
 const STEPS: usize = 100;

@@ -46,7 +46,7 @@ fn every_scenario_runs_a_few_steps() {
         let model = &scene.surface_tension;
         // The curvature only where the force reads it: the line tension does not.
         let curvature_force = matches!(model, droplet_systems::params::SurfaceTension::Csf(csf)
-            if csf.delta != droplet_systems::csf::CsfDelta::Tangents);
+            if csf.delta != droplet_systems::surface_tension::csf::CsfDelta::Tangents);
         assert_eq!(terms.contains(&"curvature"), curvature_force, "{}: {terms:?}", path.display());
         let viscous = terms.iter().any(|t| t.ends_with("_viscosity"));
         assert_eq!(viscous, scene.fluid.viscosity > 0.0, "{}: {terms:?}", path.display());

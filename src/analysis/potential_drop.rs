@@ -16,7 +16,7 @@
 
 use super::theory::C;
 use super::{maxima, period};
-use droplet_systems::packing::stretch;
+use droplet_systems::particles::packing::stretch;
 use glam::DVec2;
 use std::f64::consts::{PI, TAU};
 

@@ -13,7 +13,7 @@ use crate::scene::{DEFAULT_SCENE, Scene};
 use crate::tables::{header_of, line_of, record_line};
 use anyhow::{Context, Result};
 use droplet_systems::SphSystems;
-use droplet_systems::components::Position;
+use droplet_systems::particles::components::Position;
 use serde::Serialize;
 use std::fs;
 use std::io::{self, Write as _};

@@ -4,10 +4,10 @@
 use crate::analysis::{self, Sample};
 use bevy_ecs::world::World;
 use droplet_systems::Simulation;
-use droplet_systems::components::{
+use droplet_systems::pairs::neighbours::Neighbours;
+use droplet_systems::particles::components::{
     Curvature, Density, Normal, Position, PositionDivergence, SurfaceFlag, Velocity,
 };
-use droplet_systems::neighbours::Neighbours;
 use glam::DVec2;
 
 /// Measures the state now, probing the free surface for every model; the application's

@@ -17,13 +17,13 @@ pub use limits::{MAX_BYTES, MAX_DEPTH, check_text};
 use crate::analysis::theory::{ohnesorge, stretch_amplitude};
 use anyhow::{Context, Result};
 use checks::Checker;
-use droplet_systems::csf::CsfDelta;
 use droplet_systems::integrate::time_step;
-use droplet_systems::packing::{ring_area_per_particle, stretch};
 use droplet_systems::params::{
     Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE, LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics,
     SurfaceTension, capillary_sound_speed, laplace_pressure_in_particles, shifting_for,
 };
+use droplet_systems::particles::packing::{ring_area_per_particle, stretch};
+use droplet_systems::surface_tension::csf::CsfDelta;
 use glam::DVec2;
 use overrides::apply_overrides;
 use positions::Sources;

@@ -1,35 +1,30 @@
 //! The SPH engine: a 2D weakly compressible droplet with CSF or IIF surface tension
 //! (Ehigiamusoe, Maxutov & Lee 2018), on `bevy_ecs`.
 //!
-//! Particles are entities (see [`components`]); a step is one run of the schedule that
+//! Particles are entities (see [`particles::components`]); a step is one run of the schedule that
 //! [`build_schedule`] assembles from the stages of [`SphSystems`], chained in one place.
 //! The engine knows no file format, command line or viewer.
 
-pub mod components;
-pub mod csf;
-pub mod density;
 pub mod diagnostics;
-pub mod iif;
 pub mod integrate;
-pub mod kernel;
-pub mod lanes;
-pub mod model;
-pub mod neighbours;
-pub mod packing;
+pub mod pairs;
 pub mod params;
-pub mod surface_polygon;
+pub mod particles;
+pub mod surface_tension;
 pub mod terms;
 
 use bevy_ecs::prelude::*;
 use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, SingleThreadedExecutor};
 use bevy_ecs::system::ScheduleSystem;
-use components::ParticleBundle;
 use diagnostics::{Diagnostics, StageTimings, lap, start_stage_clock};
 use glam::DVec2;
 use integrate::SimClock;
-use model::{Model, ModelTerms, NoSurfaceTension};
-use neighbours::Neighbours;
+use integrate::density;
+use pairs::neighbours::{self, Neighbours};
 use params::{Discretisation, Integrator, SurfaceTension, ViscousOperator};
+use particles::components::ParticleBundle;
+use particles::packing;
+use surface_tension::{Model, ModelTerms, NoSurfaceTension, surface_polygon};
 use terms::continuity::Continuity;
 use terms::curvature::CurvatureTerm;
 use terms::density_diffusion::DensityDiffusion;
@@ -318,8 +313,8 @@ impl Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::components::Curvature;
     use crate::params::{Fluid, Layout, Numerics};
+    use crate::particles::components::Curvature;
 
     #[derive(Resource, Default)]
     struct Seen(Vec<(u64, usize)>);
@@ -359,7 +354,7 @@ mod tests {
     /// first step's shift, from the same positions, is the same under both and not zero.
     #[test]
     fn shifting_reads_the_same_free_surface_under_every_model() {
-        use crate::components::ShiftDirection;
+        use crate::particles::components::ShiftDirection;
         let shifted = Numerics { shifting: Some(1.0), ..Default::default() };
         let first_shift = |model: &SurfaceTension| {
             let mut sim = small_droplet(model, shifted.clone());
@@ -367,8 +362,11 @@ mod tests {
             let w = &mut sim.world;
             w.query::<&ShiftDirection>().iter(w).map(|d| d.0).collect::<Vec<_>>()
         };
-        let csf = first_shift(&SurfaceTension::Csf(crate::csf::CsfParams { delta: Default::default() }));
-        let iif = first_shift(&SurfaceTension::Iif(crate::iif::IifParams { strength: 1e-3 }));
+        let csf = first_shift(&SurfaceTension::Csf(crate::surface_tension::csf::CsfParams {
+            delta: Default::default(),
+        }));
+        let iif =
+            first_shift(&SurfaceTension::Iif(crate::surface_tension::iif::IifParams { strength: 1e-3 }));
         assert!(csf.iter().any(|d| *d != DVec2::ZERO));
         assert_eq!(csf, iif);
     }
@@ -377,9 +375,12 @@ mod tests {
     /// leapfrog's, which has a density rate).
     #[test]
     fn the_probe_writes_no_rate() {
-        use crate::components::{Acceleration, DensityRate};
+        use crate::particles::components::{Acceleration, DensityRate};
         let leapfrog = Numerics { integrator: Integrator::Leapfrog, ..Default::default() };
-        let mut sim = small_droplet(&SurfaceTension::Iif(crate::iif::IifParams { strength: 1e-3 }), leapfrog);
+        let mut sim = small_droplet(
+            &SurfaceTension::Iif(crate::surface_tension::iif::IifParams { strength: 1e-3 }),
+            leapfrog,
+        );
         // From rest the first step has no density rate; the second has.
         sim.step();
         sim.step();

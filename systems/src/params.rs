@@ -3,7 +3,7 @@
 //! The types deserialize (serde) so that a scene can embed them, but the engine knows no
 //! file format. Every field is SI.
 
-use crate::kernel::Wendland2D;
+use crate::pairs::kernel::Wendland2D;
 use bevy_ecs::prelude::Resource;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -107,7 +107,7 @@ pub struct Numerics {
     pub tensile_control: bool,
     /// The share of a drop's Laplace pressure p_b = sigma / R_eq that every particle's pressure
     /// carries with the tangent CSF delta; the boundary polygon's area carries the rest
-    /// ([`crate::surface_polygon`]). 1 is Eq. 3 as the paper has it, and what every other
+    /// ([`crate::surface_tension::surface_polygon`]). 1 is Eq. 3 as the paper has it, and what every other
     /// surface force does (a scene may set the share only with the tangent delta). In the
     /// particles p_b is the lattice's stiffness against pairing, but also a shear elasticity
     /// of d2/3 of mode 2's capillary stiffness, damped as the lattice relaxes. Unset:
@@ -178,7 +178,7 @@ pub enum Integrator {
     /// The paper's leapfrog-style Verlet on the continuity equation (Eqs. 14, 16-20).
     Leapfrog,
     /// Kick-drift-kick velocity Verlet with the density summed from the positions
-    /// ([`crate::density`]): symplectic for the conservative forces, one evaluation a step.
+    /// ([`crate::integrate::density`]): symplectic for the conservative forces, one evaluation a step.
     /// The default: it keeps the energy the leapfrog pumps into the particles (IIF's kinetic
     /// energy grows tenfold under the leapfrog) and has no leapfrog viscous limit (4.2 times
     /// fewer steps at 100 times water's viscosity), at 1.26 times the leapfrog's cost a step.
@@ -250,9 +250,9 @@ pub enum SurfaceTension {
     /// another model given with it is an unknown field, not silently dropped.
     None {},
     /// The paper's modified continuum surface force (Eqs. 25-29).
-    Csf(crate::csf::CsfParams),
+    Csf(crate::surface_tension::csf::CsfParams),
     /// Tartakovsky & Meakin's inter-particle interaction force (Eq. 35).
-    Iif(crate::iif::IifParams),
+    Iif(crate::surface_tension::iif::IifParams),
 }
 
 impl SurfaceTension {
@@ -260,7 +260,12 @@ impl SurfaceTension {
     /// carries all of the Laplace pressure but the particles' share
     /// ([`Numerics::laplace_pressure_in_particles`]); every other force leaves it all in them.
     pub fn has_boundary_polygon(&self) -> bool {
-        matches!(self, Self::Csf(crate::csf::CsfParams { delta: crate::csf::CsfDelta::Tangents }))
+        matches!(
+            self,
+            Self::Csf(crate::surface_tension::csf::CsfParams {
+                delta: crate::surface_tension::csf::CsfDelta::Tangents
+            })
+        )
     }
 }
 
@@ -281,7 +286,7 @@ pub struct Discretisation {
     pub initial_density: f64,
     pub kernel: Wendland2D,
     /// p_b (Pa): the part of the Laplace pressure taken out of every particle's pressure term
-    /// and put on the area of the free-surface polygon instead ([`crate::surface_polygon`]);
+    /// and put on the area of the free-surface polygon instead ([`crate::surface_tension::surface_polygon`]);
     /// zero without that polygon.
     pub background_pressure: f64,
 }

@@ -7,13 +7,13 @@
 //! checked up to the step where the run would stop.
 
 use droplet_systems::Simulation;
-use droplet_systems::components::{Position, PreviousVelocity, Velocity};
-use droplet_systems::csf::{CsfDelta, CsfParams};
-use droplet_systems::iif::IifParams;
-use droplet_systems::packing::{ring_area_per_particle, ring_packing};
 use droplet_systems::params::{
     Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension, ViscousOperator,
 };
+use droplet_systems::particles::components::{Position, PreviousVelocity, Velocity};
+use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
+use droplet_systems::surface_tension::csf::{CsfDelta, CsfParams};
+use droplet_systems::surface_tension::iif::IifParams;
 use glam::DVec2;
 use proptest::prelude::*;
 

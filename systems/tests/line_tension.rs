@@ -8,12 +8,12 @@
 mod common;
 
 use droplet_systems::Simulation;
-use droplet_systems::components::{Acceleration, Density, Position, PositionDivergence, Velocity};
-use droplet_systems::csf::{CsfDelta, CsfParams};
-use droplet_systems::neighbours::Neighbours;
-use droplet_systems::packing::{ring_area_per_particle, ring_packing, stretch};
+use droplet_systems::pairs::neighbours::Neighbours;
 use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension};
-use droplet_systems::surface_polygon::{Boundary, boundary};
+use droplet_systems::particles::components::{Acceleration, Density, Position, PositionDivergence, Velocity};
+use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
+use droplet_systems::surface_tension::csf::{CsfDelta, CsfParams};
+use droplet_systems::surface_tension::surface_polygon::{Boundary, boundary};
 use glam::DVec2;
 
 const RINGS: usize = 11;
@@ -156,7 +156,7 @@ fn a_particle_joins_the_boundary_with_a_jump_of_at_most_the_sagitta_bound() {
     let outward = x[k].0.normalize();
     let outer: Vec<DVec2> = x.iter().map(|p| p.0).filter(|p| p.length() > radius - 0.5 * SPACING).collect();
     let l = 2.0 * radius * (std::f64::consts::PI / outer.len() as f64).sin();
-    let alpha = droplet_systems::surface_polygon::ALPHA_OVER_H * h;
+    let alpha = droplet_systems::surface_tension::surface_polygon::ALPHA_OVER_H * h;
     let sagitta = alpha - (alpha * alpha - 0.25 * l * l).sqrt();
     let step = 1e-3 * SPACING;
     let mut before = start;

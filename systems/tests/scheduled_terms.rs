@@ -6,12 +6,12 @@
 
 use droplet_systems::Simulation;
 use droplet_systems::SphSystems;
-use droplet_systems::csf::{CsfDelta, CsfParams};
-use droplet_systems::iif::IifParams;
-use droplet_systems::packing::{ring_area_per_particle, ring_packing};
 use droplet_systems::params::{
     Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension, ViscousOperator,
 };
+use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
+use droplet_systems::surface_tension::csf::{CsfDelta, CsfParams};
+use droplet_systems::surface_tension::iif::IifParams;
 
 /// The model's and the viscosity's terms: the defaults with shifting off.
 fn terms(model: SurfaceTension, viscosity: f64) -> Vec<&'static str> {

@@ -6,9 +6,9 @@
 mod common;
 
 use droplet_systems::Simulation;
-use droplet_systems::components::{PreviousVelocity, Velocity};
-use droplet_systems::packing::{ring_area_per_particle, ring_packing};
 use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension};
+use droplet_systems::particles::components::{PreviousVelocity, Velocity};
+use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
 
 const RINGS: usize = 11;
 const SPACING: f64 = 1e-4;
@@ -30,7 +30,8 @@ fn simulation(integrator: Integrator) -> Simulation {
     let mut sim =
         Simulation::new(&x, Discretisation::new(fluid(), numerics, layout), &SurfaceTension::None {});
     let w = &mut sim.world;
-    let mut q = w.query::<(&droplet_systems::components::Position, &mut Velocity, &mut PreviousVelocity)>();
+    let mut q = w
+        .query::<(&droplet_systems::particles::components::Position, &mut Velocity, &mut PreviousVelocity)>();
     for (x, mut v, mut v_prev) in q.iter_mut(w) {
         v.0 = STRAIN * glam::DVec2::new(x.0.x, -x.0.y);
         v_prev.0 = v.0;

@@ -5,7 +5,7 @@
 
 use super::surface::{Surface, SurfaceInput, SurfacePair, SurfaceResults};
 use super::{Needs, PairTerm, Scalar};
-use crate::components::Curvature;
+use crate::particles::components::Curvature;
 
 /// epsilon * d of Eq. 29 (epsilon = 0.5, d = 2): the reading of docs/theory.md section 2, under which
 /// points on a circle with radial normals give kappa = 1/R exactly.

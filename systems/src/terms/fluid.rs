@@ -4,13 +4,13 @@
 //! [`Acceleration`] (the surface-tension group adds to the acceleration after it).
 
 use super::{Compiled, Needs, PairTerm, Scalar, Then, Vector, names, run_pass};
-use crate::components::{
+use crate::pairs::kernel::Wendland2D;
+use crate::pairs::lanes::LANES;
+use crate::pairs::neighbours::Neighbours;
+use crate::params::Discretisation;
+use crate::particles::components::{
     Acceleration, Density, DensityRate, Position, PressureTerm, ShiftSums, Velocity, Volume, single_table,
 };
-use crate::kernel::Wendland2D;
-use crate::lanes::LANES;
-use crate::neighbours::Neighbours;
-use crate::params::Discretisation;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 use rayon::prelude::*;

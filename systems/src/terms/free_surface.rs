@@ -4,7 +4,7 @@
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar, Vector};
-use crate::components::{Normal, PositionDivergence, SurfaceFlag};
+use crate::particles::components::{Normal, PositionDivergence, SurfaceFlag};
 use glam::DVec2;
 
 /// div r below which a particle is in the free-surface region: half-way from the surface

@@ -3,7 +3,7 @@
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar};
-use crate::components::NearestNeighbour;
+use crate::particles::components::NearestNeighbour;
 
 /// Stores [`NearestNeighbour`]: infinite with no neighbour within the support.
 pub struct NearestPair {

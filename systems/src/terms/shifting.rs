@@ -22,9 +22,9 @@
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar, Vector};
-use crate::components::{Position, ShiftDirection, ShiftSums, Velocity, single_table};
 use crate::integrate::SimClock;
 use crate::params::Discretisation;
+use crate::particles::components::{Position, ShiftDirection, ShiftSums, Velocity, single_table};
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 use rayon::prelude::*;
@@ -60,7 +60,7 @@ impl PositionLanes {
     }
 
     /// The sums with c and 1/W(Δs)^4, for `kernel` at spacing `dx`.
-    pub fn total(&self, kernel: crate::kernel::Wendland2D, dx: f64) -> ShiftSums {
+    pub fn total(&self, kernel: crate::pairs::kernel::Wendland2D, dx: f64) -> ShiftSums {
         let (c, inv_w_dx) = (kernel.factor_constants().0, 1.0 / kernel.w(dx));
         ShiftSums { grad_w: c * self.grad_w.total(), tensile: c * inv_w_dx.powi(4) * self.tensile.total() }
     }

@@ -3,11 +3,11 @@
 //! only where j is on the surface too).
 
 use super::{Compiled, Needs, PairTerm, Scalar, Then, Vector, names, run_pass};
-use crate::components::{Density, Normal, Position, SurfaceFlag, Volume, single_table};
-use crate::kernel::Wendland2D;
-use crate::lanes::LANES;
-use crate::neighbours::Neighbours;
+use crate::pairs::kernel::Wendland2D;
+use crate::pairs::lanes::LANES;
+use crate::pairs::neighbours::Neighbours;
 use crate::params::Discretisation;
+use crate::particles::components::{Density, Normal, Position, SurfaceFlag, Volume, single_table};
 use bevy_ecs::prelude::*;
 
 /// Group 2 of the pair terms.

@@ -1,8 +1,8 @@
 //! What more than one test file needs.
 
 use droplet_systems::Simulation;
-use droplet_systems::components::{Acceleration, Density, Velocity};
 use droplet_systems::params::Integrator;
+use droplet_systems::particles::components::{Acceleration, Density, Velocity};
 
 /// Kinetic plus internal energy (J per metre of depth) at the step the density holds, for a
 /// step `dt`: for Verlet, Velocity is v at the half step after it, so v_n = v_(n+1/2) - dt/2 a_n.

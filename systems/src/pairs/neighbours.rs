@@ -7,9 +7,9 @@
 //! parallel with no locks. A row that would overflow grows the stride and the search is
 //! redone: no neighbour is ever dropped.
 
-use crate::components::{Position, single_table};
-use crate::kernel::Wendland2D;
+use crate::pairs::kernel::Wendland2D;
 use crate::params::Discretisation;
+use crate::particles::components::{Position, single_table};
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 use rayon::prelude::*;

@@ -8,11 +8,11 @@
 //! sums that read positions only, from the same kernel values, so that the fluid pass carries no
 //! pair work of shifting (measured: 0.31-0.37 of its 1.43 ms a step at N = 4921 on one thread).
 
-use crate::components::{Density, DensityOffset, Position, ShiftSums, Volume, single_table};
-use crate::kernel::Wendland2D;
-use crate::lanes::{LANES, Scalar, Vector};
-use crate::neighbours::Neighbours;
+use crate::pairs::kernel::Wendland2D;
+use crate::pairs::lanes::{LANES, Scalar, Vector};
+use crate::pairs::neighbours::Neighbours;
 use crate::params::Discretisation;
+use crate::particles::components::{Density, DensityOffset, Position, ShiftSums, Volume, single_table};
 use crate::terms::shifting::PositionLanes;
 use crate::terms::{kernel_w_and_t_lanes, kernel_w_lanes};
 use bevy_ecs::prelude::*;
@@ -154,7 +154,7 @@ pub fn initial_offsets(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kernel::Wendland2D;
+    use crate::pairs::kernel::Wendland2D;
     use glam::DVec2;
 
     /// An inviscid liquid on a lattice of spacing `dx` (h = Δs, a particle per dx^2).
@@ -229,13 +229,13 @@ mod tests {
     /// inside (h = Δs, N = 1261; summed in Python). With p_b in every particle's pressure that
     /// is the work p_b sum_i V_i d2_i e^2 / 2 of a shear that a liquid does freely: d2/3 of the
     /// mode-2 capillary stiffness 3 pi sigma R e^2 / 2 at p_b = sigma / R, which the
-    /// polygon's area of [`crate::surface_polygon`] does not have.
+    /// polygon's area of [`crate::surface_tension::surface_polygon`] does not have.
     #[test]
     fn the_kernel_sum_of_a_ring_packing_moves_with_its_shear() {
         let (dx, rings) = (1e-4, 21);
         let radius = dx * (rings - 1) as f64;
-        let x = crate::packing::ring_packing(radius, rings);
-        let area = crate::packing::ring_area_per_particle(radius, dx, x.len());
+        let x = crate::particles::packing::ring_packing(radius, rings);
+        let area = crate::particles::packing::ring_area_per_particle(radius, dx, x.len());
         let kernel = Wendland2D::new(dx);
         let sum = |i: usize, e: f64| {
             let shear = DVec2::new(1.0 + e, 1.0 / (1.0 + e));

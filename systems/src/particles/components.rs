@@ -37,7 +37,7 @@ pub struct PreviousDensity(pub f64);
 
 /// c_i of the summed density rho_i = c_i + m sum_j W_ij (kg/m^3): the initial density less
 /// the initial sum, so that the sum is Eq. 14 integrated exactly along the particle paths
-/// (see [`crate::density`]); changed only by rates outside Eq. 14 (density diffusion).
+/// (see [`crate::integrate::density`]); changed only by rates outside Eq. 14 (density diffusion).
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct DensityOffset(pub f64);
 

@@ -3,9 +3,9 @@
 //! attractive between h and 3h; the acceleration of i is sum_j F_ij / m_i. The model adds this
 //! one pair term to the fluid pass and needs no free surface.
 
-use crate::lanes;
-use crate::model::Model;
+use crate::pairs::lanes;
 use crate::params::Discretisation;
+use crate::surface_tension::Model;
 use crate::terms::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use crate::terms::{Compiled, Needs, PairTerm, Then, Vector};
 use serde::{Deserialize, Serialize};
@@ -55,7 +55,7 @@ impl PairTerm<Fluid> for IifForce {
     #[inline(always)]
     fn add(&self, sum: &mut Vector, pair: &FluidPair) {
         let r = pair.r;
-        // The lane-wise cosine of crate::lanes: the library's is a call per pair.
+        // The lane-wise cosine of crate::pairs::lanes: the library's is a call per pair.
         let f = self.s_over_m * lanes::cos(self.phase * r) / r;
         // The cosine does not vanish at the support: beyond it a pair adds nothing.
         let f = r.below_or_zero(self.support, f);

@@ -8,11 +8,11 @@
 //! tangent form needs no curvature and runs its line tension alone (the samples' curvature
 //! comes from the probe, [`crate::Simulation::probe_surface`]).
 
-use crate::components::Acceleration;
-use crate::lanes::LANES;
-use crate::model::Model;
+use crate::pairs::lanes::LANES;
 use crate::params::Discretisation;
-use crate::surface_polygon;
+use crate::particles::components::Acceleration;
+use crate::surface_tension::Model;
+use crate::surface_tension::surface_polygon;
 use crate::terms::curvature::CurvatureTerm;
 use crate::terms::fluid::Fluid;
 use crate::terms::free_surface::FreeSurface;
@@ -35,7 +35,7 @@ pub enum CsfDelta {
     /// Eq. 25 integrated over the free surface as a line tension: minus the gradient of sigma
     /// times the length of the boundary of the particles' alpha shape, sigma (t_ahead +
     /// t_behind) on each vertex from the unit vectors along its edges
-    /// ([`crate::surface_polygon`]): conservative, with forces in equal and opposite pairs;
+    /// ([`crate::surface_tension::surface_polygon`]): conservative, with forces in equal and opposite pairs;
     /// the liquid's area, the boundary's polygon and the half row outside it, also carries the
     /// drop's Laplace pressure, all but the share `numerics.laplace_pressure_in_particles`,
     /// E = sigma L - p_b (A + L Δs/2).

@@ -1,13 +1,15 @@
 //! Time step (Eqs. 21-24 with the capillary and viscous limits) and the two updates: the
 //! paper's leapfrog-style Verlet (Eqs. 16-18) with a forward Euler step every M steps
-//! (Eqs. 19, 20), and kick-drift-kick velocity Verlet on the summed density.
+//! (Eqs. 19, 20), and kick-drift-kick velocity Verlet on the summed density ([`density`]).
 
-use crate::components::single_table;
-use crate::components::{
+pub mod density;
+
+use crate::params::{Discretisation, Integrator};
+use crate::particles::components::single_table;
+use crate::particles::components::{
     Acceleration, Density, DensityOffset, DensityRate, Position, PreviousDensity, PreviousVelocity, Velocity,
     Volume,
 };
-use crate::params::{Discretisation, Integrator};
 use bevy_ecs::prelude::*;
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -145,7 +147,7 @@ type VerletQuery<'w, 's> = Query<
 /// Stage `Integrate` with [`Integrator::Verlet`]: Velocity holds v at the half step, so the
 /// kick and drift of velocity Verlet merge into v^(n+1/2) = v^(n-1/2) + (dt_(n-1) + dt_n)/2 a^n
 /// (from rest: v^(1/2) = dt_0/2 a^0) and x^(n+1) = x^n + dt_n v^(n+1/2). The density follows
-/// from the new positions ([`crate::density`]); a rate outside Eq. 14 (density diffusion)
+/// from the new positions ([`crate::integrate::density`]); a rate outside Eq. 14 (density diffusion)
 /// moves its offset.
 pub fn verlet(mut query: VerletQuery, disc: Res<Discretisation>, mut clock: ResMut<SimClock>) {
     let Some((mut x, mut v, mut offset, a, drho)) = single_table(query.contiguous_iter_mut().expect("dense"))

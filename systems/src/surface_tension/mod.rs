@@ -2,6 +2,10 @@
 //! (group 1) and which surface pass (group 2) it runs in the `SurfaceTension` stage; its
 //! parameters live in its terms, so it inserts no resource of its own.
 
+pub mod csf;
+pub mod iif;
+pub mod surface_polygon;
+
 use crate::params::Discretisation;
 use crate::terms::fluid::Fluid;
 use crate::terms::{Compiled, PairTerm, Then};

@@ -30,9 +30,9 @@
 //! lattice relaxes it. The polygon's area has no such part; the share left in the particles
 //! keeps the pair forces repulsive.
 
-use crate::components::{Acceleration, Position, PositionDivergence, single_table};
-use crate::neighbours::Neighbours;
+use crate::pairs::neighbours::Neighbours;
 use crate::params::Discretisation;
+use crate::particles::components::{Acceleration, Position, PositionDivergence, single_table};
 use crate::terms::free_surface::SURFACE_REGION_DIV_R;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
