@@ -24,7 +24,6 @@ pub use without_sdk::{Logger, finish, take_error};
 
 #[cfg(feature = "rerun")]
 mod with_sdk {
-    use crate::run::Summary;
     use crate::scene::{RerunSink, Scene};
     use anyhow::{Context, Result};
     use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
@@ -203,7 +202,7 @@ mod with_sdk {
 
     /// Logs the summary and waits until everything has reached the file or the viewer;
     /// nothing when no logger is attached.
-    pub fn finish(sim: &mut Simulation, summary: &Summary) -> Result<()> {
+    pub fn finish(sim: &mut Simulation, summary: &impl serde::Serialize) -> Result<()> {
         let Some(logger) = sim.world.remove_resource::<Logger>() else { return Ok(()) };
         let json = serde_json::to_string_pretty(summary)?;
         logger.rec.log_static(SUMMARY, &TextDocument::new(json))?;
@@ -237,7 +236,6 @@ mod with_sdk {
 /// Without the SDK: the logger cannot be made, and asking for one says how to get it.
 #[cfg(not(feature = "rerun"))]
 mod without_sdk {
-    use crate::run::Summary;
     use crate::scene::{RerunSink, Scene};
     use anyhow::Result;
     use droplet_systems::Simulation;
@@ -261,7 +259,7 @@ mod without_sdk {
     }
 
     /// No logger, nothing to finish.
-    pub fn finish(_: &mut Simulation, _: &Summary) -> Result<()> {
+    pub fn finish(_: &mut Simulation, _: &impl serde::Serialize) -> Result<()> {
         Ok(())
     }
 }

@@ -3,7 +3,7 @@
 //! of the text, or the `--set` that gave it), the value and what is allowed.
 
 use droplet::scene::{DEFAULT_SCENE, MAX_BYTES, Origin, Problem, Scene, SceneError, check_text};
-use droplet_systems::params::SurfaceTension;
+use droplet_systems::surface_tension::SurfaceTension;
 use droplet_systems::surface_tension::csf::CsfDelta;
 
 /// The default scene (oscillating, CSF): it has every section, numerics included.

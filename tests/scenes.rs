@@ -45,7 +45,7 @@ fn every_scenario_runs_a_few_steps() {
         assert_eq!(terms[..first.len()], *first, "{}", path.display());
         let model = &scene.surface_tension;
         // The curvature only where the force reads it: the line tension does not.
-        let curvature_force = matches!(model, droplet_systems::params::SurfaceTension::Csf(csf)
+        let curvature_force = matches!(model, droplet_systems::surface_tension::SurfaceTension::Csf(csf)
             if csf.delta != droplet_systems::surface_tension::csf::CsfDelta::Tangents);
         assert_eq!(terms.contains(&"curvature"), curvature_force, "{}: {terms:?}", path.display());
         let viscous = terms.iter().any(|t| t.ends_with("_viscosity"));

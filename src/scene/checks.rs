@@ -1,9 +1,10 @@
 //! Value checks of a parsed scene ([`Scene::check`]) and the error that names a rejected
 //! field, where its value came from and what is allowed.
 
+use super::error::{Problem, SceneError};
 use super::positions::Sources;
 use super::{RerunSink, Scene};
-use droplet_systems::params::SurfaceTension;
+use droplet_systems::surface_tension::SurfaceTension;
 use std::f64::consts::PI;
 use std::fmt;
 
@@ -147,62 +148,6 @@ pub const MAX_PARTICLES: f64 = 1.0e7;
 const MAX_RINGS: usize = 1825;
 /// Largest escape box (in R): the neighbour grid may span it, in cells of about 3h.
 const MAX_ESCAPE_RADII: f64 = 10.0;
-
-/// Where a scene value came from.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Origin {
-    /// Line and column (from 1) of the value in the scene text.
-    Text { line: usize, column: usize },
-    /// A `--set KEY=VALUE` override, as given.
-    Set(String),
-    /// Not written in the scene: the field's default.
-    Default,
-    /// The parser gave no position.
-    Unplaced,
-}
-
-impl fmt::Display for Origin {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Text { line, column } => write!(f, "at line {line}, column {column}"),
-            Self::Set(assignment) => write!(f, "from --set {assignment}"),
-            Self::Default => write!(f, "(its default: not in the scene)"),
-            Self::Unplaced => write!(f, "(no position)"),
-        }
-    }
-}
-
-/// What is wrong with a field.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Problem {
-    /// A value outside what is allowed.
-    Value { value: String, allowed: String },
-    /// Anything else: a syntax error, a wrong type, an unknown or missing key.
-    Message(String),
-}
-
-/// A scene rejected before anything runs.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct SceneError {
-    /// Dotted path of the field, e.g. `fluid.surface_tension`; empty for the whole scene.
-    pub field: String,
-    pub origin: Origin,
-    pub problem: Problem,
-}
-
-impl fmt::Display for SceneError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let field = if self.field.is_empty() { "scene" } else { &self.field };
-        match &self.problem {
-            Problem::Value { value, allowed } => {
-                write!(f, "{field} = {value} {}: must be {allowed}", self.origin)
-            }
-            Problem::Message(message) => write!(f, "{field} {}: {message}", self.origin),
-        }
-    }
-}
-
-impl std::error::Error for SceneError {}
 
 /// The allowed values of a number: a finite number in an interval, each end open or closed.
 #[derive(Clone, Copy, Debug)]

@@ -2,7 +2,7 @@
 //! parser reads it: its size, and how deeply it nests. The parser's time grows with the
 //! square of the depth (100 kB of `[` took 25 s), so the depth is found by a linear scan.
 
-use super::checks::{Origin, Problem, SceneError};
+use super::error::{Origin, Problem, SceneError};
 
 /// The largest scene file (bytes): the shipped scenes and sweeps are under 4 kB.
 pub const MAX_BYTES: u64 = 1 << 20;

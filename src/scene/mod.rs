@@ -7,11 +7,13 @@
 //! that gave it), the value and what is allowed.
 
 mod checks;
+mod error;
 mod limits;
 mod overrides;
 mod positions;
 
-pub use checks::{MAX_PARTICLES, Origin, Problem, SceneError};
+pub use checks::MAX_PARTICLES;
+pub use error::{Origin, Problem, SceneError};
 pub use limits::{MAX_BYTES, MAX_DEPTH, check_text};
 
 use crate::analysis::theory::{ohnesorge, stretch_amplitude};
@@ -20,9 +22,10 @@ use checks::Checker;
 use droplet_systems::integrate::time_step;
 use droplet_systems::params::{
     Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE, LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics,
-    SurfaceTension, capillary_sound_speed, laplace_pressure_in_particles, shifting_for,
+    capillary_sound_speed, laplace_pressure_in_particles, shifting_for,
 };
 use droplet_systems::particles::packing::{ring_area_per_particle, stretch};
+use droplet_systems::surface_tension::SurfaceTension;
 use droplet_systems::surface_tension::csf::CsfDelta;
 use glam::DVec2;
 use overrides::apply_overrides;

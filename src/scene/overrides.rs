@@ -1,6 +1,6 @@
 //! `--set a.b.c=value` overrides, applied to the YAML tree of a scene before it is read.
 
-use super::checks::{Origin, Problem, SceneError};
+use super::error::{Origin, Problem, SceneError};
 use super::limits::{MAX_DEPTH, depth_message, too_deep};
 use serde_yaml::Value;
 
@@ -86,7 +86,7 @@ fn apply_override(root: &mut Value, assignment: &str) -> Result<(), SceneError> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use droplet_systems::params::SurfaceTension;
+    use droplet_systems::surface_tension::SurfaceTension;
 
     #[test]
     fn model_fields_are_the_engines() {

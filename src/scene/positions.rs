@@ -1,7 +1,7 @@
 //! Where a scene value came from: its line and column in the YAML text, or the `--set`
 //! override that gave it.
 
-use super::checks::{Origin, Problem, SceneError};
+use super::error::{Origin, Problem, SceneError};
 use serde::Deserialize;
 use serde::de::{self, DeserializeSeed, IgnoredAny, MapAccess, SeqAccess, Visitor};
 use std::cell::Cell;

@@ -1,9 +1,9 @@
 //! Per-step diagnostics and the failure checks of docs/theory.md section 5, plus wall time per stage.
 
-use crate::SphSystems;
 use crate::integrate::SimClock;
 use crate::params::Discretisation;
 use crate::particles::components::{Density, NearestNeighbour, Position, Velocity, Volume, single_table};
+use crate::stages::SphSystems;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 use rayon::prelude::*;

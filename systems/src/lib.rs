@@ -7,11 +7,15 @@
 
 pub mod diagnostics;
 pub mod integrate;
+pub mod kernel;
 pub mod pairs;
 pub mod params;
 pub mod particles;
+pub mod stages;
 pub mod surface_tension;
 pub mod terms;
+
+pub use stages::SphSystems;
 
 use bevy_ecs::prelude::*;
 use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, SingleThreadedExecutor};
@@ -21,10 +25,10 @@ use glam::DVec2;
 use integrate::SimClock;
 use integrate::density;
 use pairs::neighbours::{self, Neighbours};
-use params::{Discretisation, Integrator, SurfaceTension, ViscousOperator};
+use params::{Discretisation, Integrator, ViscousOperator};
 use particles::components::ParticleBundle;
 use particles::packing;
-use surface_tension::{Model, ModelTerms, NoSurfaceTension, surface_polygon};
+use surface_tension::{Model, ModelTerms, NoSurfaceTension, SurfaceTension, surface_polygon};
 use terms::continuity::Continuity;
 use terms::curvature::CurvatureTerm;
 use terms::density_diffusion::DensityDiffusion;
@@ -34,56 +38,9 @@ use terms::monaghan_cleary_viscosity::{self, MonaghanClearyViscosity};
 use terms::morris_viscosity::MorrisViscosity;
 use terms::nearest_pair::NearestPair;
 use terms::pressure_gradient::PressureGradient;
-use terms::shifting::{self, Shifting};
+use terms::shifting::Shifting;
 use terms::tensile_control::TensileControl;
 use terms::{Compiled, Optional, Then, surface};
-
-/// Declares the stages once: the enum, their order (the chain) and their names.
-macro_rules! stages {
-    ($($(#[$doc:meta])* $stage:ident => $name:literal,)*) => {
-        /// The stages of one step, in order. Each names what it reads and writes.
-        #[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
-        pub enum SphSystems {
-            $($(#[$doc])* $stage,)*
-        }
-
-        impl SphSystems {
-            /// Every stage, in the order a step runs them.
-            pub const ALL: [SphSystems; [$(Self::$stage),*].len()] = [$(Self::$stage),*];
-
-            pub fn name(self) -> &'static str {
-                match self {
-                    $(Self::$stage => $name,)*
-                }
-            }
-        }
-    };
-}
-
-stages! {
-    /// Reads Position; writes the [`Neighbours`] resource (searched again when stale).
-    NeighbourGrid => "neighbour_grid",
-    /// The sums that read positions only ([`density`]): reads Position, DensityOffset; writes,
-    /// for Verlet, Density and Volume, and with shifting ShiftSums.
-    Density => "density",
-    /// The fluid pass (group 1, [`terms::fluid`]): reads Position, Velocity, Density, Volume,
-    /// ShiftSums; writes PressureTerm (Eq. 3), DensityRate (Eq. 14 for the leapfrog), Acceleration without the surface
-    /// force (Eq. 15 and for IIF Eq. 35), NearestNeighbour, for CSF or shifting
-    /// PositionDivergence, SurfaceFlag and Normal (Eqs. 27, 28), and with shifting ShiftDirection.
-    Interactions => "interactions",
-    /// The model's surface pass (group 2, [`terms::surface`]): reads Position, Volume,
-    /// Density, SurfaceFlag, Normal; writes Curvature (Eq. 29) and adds the CSF force to
-    /// Acceleration (Eq. 25); for the tangent delta, the line tension alone
-    /// ([`surface_polygon`]), from Position and PositionDivergence.
-    SurfaceTension => "surface_tension",
-    /// Reads Acceleration, DensityRate; writes Position, Velocity and the [`SimClock`], and
-    /// for the leapfrog Density, the previous values and Volume (Eqs. 16-24), for Verlet
-    /// DensityOffset; with shifting, then moves Position by ShiftDirection
-    /// ([`terms::shifting`]).
-    Integrate => "integrate",
-    /// Reads Position, Velocity, Density, NearestNeighbour; writes [`Diagnostics`].
-    Diagnostics => "diagnostics",
-}
 
 /// A deterministic schedule: one thread for the ECS (parallelism lives inside systems),
 /// and any ambiguity in system order is an error.
@@ -182,7 +139,7 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
     let integrate =
         if verlet { integrate::verlet.into_configs() } else { integrate::integrate.into_configs() };
     if shifting {
-        add_stage(&mut schedule, SphSystems::Integrate, (integrate, shifting::shift).chain());
+        add_stage(&mut schedule, SphSystems::Integrate, (integrate, integrate::shift::shift).chain());
     } else {
         add_stage(&mut schedule, SphSystems::Integrate, integrate);
     }

@@ -3,7 +3,7 @@
 //! The types deserialize (serde) so that a scene can embed them, but the engine knows no
 //! file format. Every field is SI.
 
-use crate::pairs::kernel::Wendland2D;
+use crate::kernel::Wendland2D;
 use bevy_ecs::prelude::Resource;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -239,33 +239,6 @@ impl Default for Numerics {
             tensile_control: false,
             laplace_pressure_in_particles: None,
         }
-    }
-}
-
-/// The surface tension model: exactly one, chosen by name; `none` is explicit.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "model", rename_all = "snake_case", deny_unknown_fields)]
-pub enum SurfaceTension {
-    /// No surface tension force. A struct variant with no field, so that a field of
-    /// another model given with it is an unknown field, not silently dropped.
-    None {},
-    /// The paper's modified continuum surface force (Eqs. 25-29).
-    Csf(crate::surface_tension::csf::CsfParams),
-    /// Tartakovsky & Meakin's inter-particle interaction force (Eq. 35).
-    Iif(crate::surface_tension::iif::IifParams),
-}
-
-impl SurfaceTension {
-    /// Whether the force is the tangent CSF delta's line tension, whose boundary polygon
-    /// carries all of the Laplace pressure but the particles' share
-    /// ([`Numerics::laplace_pressure_in_particles`]); every other force leaves it all in them.
-    pub fn has_boundary_polygon(&self) -> bool {
-        matches!(
-            self,
-            Self::Csf(crate::surface_tension::csf::CsfParams {
-                delta: crate::surface_tension::csf::CsfDelta::Tangents
-            })
-        )
     }
 }
 

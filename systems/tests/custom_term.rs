@@ -5,9 +5,10 @@
 use bevy_ecs::prelude::*;
 use droplet_systems::Simulation;
 use droplet_systems::pairs::neighbours::build_neighbours;
-use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension};
+use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics};
 use droplet_systems::particles::components::Position;
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
+use droplet_systems::surface_tension::SurfaceTension;
 use droplet_systems::terms::fluid::{self, Fluid as FluidGroup, FluidInput, FluidPair, FluidRates};
 use droplet_systems::terms::{Needs, PairTerm, Scalar, Then};
 

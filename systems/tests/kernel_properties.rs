@@ -2,7 +2,7 @@
 //! distances: unit integral, symmetry, positivity, monotone decay, compact support, and a
 //! gradient that is the derivative of W.
 
-use droplet_systems::pairs::kernel::Wendland2D;
+use droplet_systems::kernel::Wendland2D;
 use glam::DVec2;
 use proptest::prelude::*;
 use std::f64::consts::PI;

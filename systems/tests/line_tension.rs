@@ -9,9 +9,10 @@ mod common;
 
 use droplet_systems::Simulation;
 use droplet_systems::pairs::neighbours::Neighbours;
-use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension};
+use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics};
 use droplet_systems::particles::components::{Acceleration, Density, Position, PositionDivergence, Velocity};
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
+use droplet_systems::surface_tension::SurfaceTension;
 use droplet_systems::surface_tension::csf::{CsfDelta, CsfParams};
 use droplet_systems::surface_tension::surface_polygon::{Boundary, boundary};
 use glam::DVec2;

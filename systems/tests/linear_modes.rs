@@ -6,9 +6,10 @@
 //! shifting: the eigenvalue says how far the discretisation puts it from the exact theory.
 
 use droplet_systems::Simulation;
-use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension};
+use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics};
 use droplet_systems::particles::components::{Acceleration, DensityOffset, Position, Velocity};
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
+use droplet_systems::surface_tension::SurfaceTension;
 use droplet_systems::surface_tension::csf::{CsfDelta, CsfParams};
 use glam::DVec2;
 use std::collections::HashMap;

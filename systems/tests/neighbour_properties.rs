@@ -3,7 +3,7 @@
 //! support is among the candidates, before and after the particles move, and no candidate is
 //! farther than the search radius plus what the two particles may have moved since.
 
-use droplet_systems::pairs::kernel::Wendland2D;
+use droplet_systems::kernel::Wendland2D;
 use droplet_systems::pairs::neighbours::{Neighbours, SKIN};
 use droplet_systems::particles::components::Position;
 use glam::DVec2;

@@ -6,10 +6,9 @@
 
 use droplet_systems::Simulation;
 use droplet_systems::SphSystems;
-use droplet_systems::params::{
-    Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension, ViscousOperator,
-};
+use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, ViscousOperator};
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
+use droplet_systems::surface_tension::SurfaceTension;
 use droplet_systems::surface_tension::csf::{CsfDelta, CsfParams};
 use droplet_systems::surface_tension::iif::IifParams;
 

@@ -6,9 +6,10 @@
 mod common;
 
 use droplet_systems::Simulation;
-use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension};
+use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics};
 use droplet_systems::particles::components::{PreviousVelocity, Velocity};
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
+use droplet_systems::surface_tension::SurfaceTension;
 
 const RINGS: usize = 11;
 const SPACING: f64 = 1e-4;

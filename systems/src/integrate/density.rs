@@ -8,7 +8,7 @@
 //! sums that read positions only, from the same kernel values, so that the fluid pass carries no
 //! pair work of shifting (measured: 0.31-0.37 of its 1.43 ms a step at N = 4921 on one thread).
 
-use crate::pairs::kernel::Wendland2D;
+use crate::kernel::Wendland2D;
 use crate::pairs::lanes::{LANES, Scalar, Vector};
 use crate::pairs::neighbours::Neighbours;
 use crate::params::Discretisation;
@@ -154,7 +154,7 @@ pub fn initial_offsets(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pairs::kernel::Wendland2D;
+    use crate::kernel::Wendland2D;
     use glam::DVec2;
 
     /// An inviscid liquid on a lattice of spacing `dx` (h = Δs, a particle per dx^2).

@@ -3,6 +3,7 @@
 //! (Eqs. 19, 20), and kick-drift-kick velocity Verlet on the summed density ([`density`]).
 
 pub mod density;
+pub mod shift;
 
 use crate::params::{Discretisation, Integrator};
 use crate::particles::components::single_table;

@@ -7,7 +7,7 @@
 //! parallel with no locks. A row that would overflow grows the stride and the search is
 //! redone: no neighbour is ever dropped.
 
-use crate::pairs::kernel::Wendland2D;
+use crate::kernel::Wendland2D;
 use crate::params::Discretisation;
 use crate::particles::components::{Position, single_table};
 use bevy_ecs::prelude::*;

@@ -8,10 +8,10 @@
 //! tangent form needs no curvature and runs its line tension alone (the samples' curvature
 //! comes from the probe, [`crate::Simulation::probe_surface`]).
 
+use super::model::Model;
 use crate::pairs::lanes::LANES;
 use crate::params::Discretisation;
 use crate::particles::components::Acceleration;
-use crate::surface_tension::Model;
 use crate::surface_tension::surface_polygon;
 use crate::terms::curvature::CurvatureTerm;
 use crate::terms::fluid::Fluid;

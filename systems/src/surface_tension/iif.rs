@@ -3,9 +3,9 @@
 //! attractive between h and 3h; the acceleration of i is sum_j F_ij / m_i. The model adds this
 //! one pair term to the fluid pass and needs no free surface.
 
+use super::model::Model;
 use crate::pairs::lanes;
 use crate::params::Discretisation;
-use crate::surface_tension::Model;
 use crate::terms::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use crate::terms::{Compiled, Needs, PairTerm, Then, Vector};
 use serde::{Deserialize, Serialize};

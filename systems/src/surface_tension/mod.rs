@@ -1,59 +1,33 @@
-//! Surface tension models. Each model says which pair terms it adds to the fluid pass
-//! (group 1) and which surface pass (group 2) it runs in the `SurfaceTension` stage; its
-//! parameters live in its terms, so it inserts no resource of its own.
+//! Surface tension: the models ([`csf`], [`iif`]) and the choice of one ([`SurfaceTension`]);
+//! what a model tells the schedule is the [`Model`] trait.
 
 pub mod csf;
 pub mod iif;
+mod model;
 pub mod surface_polygon;
 
-use crate::params::Discretisation;
-use crate::terms::fluid::Fluid;
-use crate::terms::{Compiled, PairTerm, Then};
+pub use model::{Model, ModelTerms, NoSurfaceTension};
 
-/// A surface tension model.
-pub trait Model {
-    /// Appends the model's terms of the fluid pass to `terms` and goes on with `next`.
-    fn fluid_terms<T: PairTerm<Fluid>>(
-        &self,
-        disc: &Discretisation,
-        terms: T,
-        next: impl Then<Fluid>,
-    ) -> Compiled;
-    /// The model's pass over the free surface, if it has one.
-    fn surface_pass(&self, disc: &Discretisation) -> Option<Compiled>;
-    /// Whether the model's fluid terms include free_surface (the sums shifting reads).
-    fn finds_free_surface(&self) -> bool {
-        false
-    }
+use serde::{Deserialize, Serialize};
+
+/// The surface tension model: exactly one, chosen by name; `none` is explicit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "model", rename_all = "snake_case", deny_unknown_fields)]
+pub enum SurfaceTension {
+    /// No surface tension force. A struct variant with no field, so that a field of
+    /// another model given with it is an unknown field, not silently dropped.
+    None {},
+    /// The paper's modified continuum surface force (Eqs. 25-29).
+    Csf(csf::CsfParams),
+    /// Tartakovsky & Meakin's inter-particle interaction force (Eq. 35).
+    Iif(iif::IifParams),
 }
 
-/// No surface tension: no term of its own.
-pub struct NoSurfaceTension;
-
-impl Model for NoSurfaceTension {
-    fn fluid_terms<T: PairTerm<Fluid>>(
-        &self,
-        _: &Discretisation,
-        terms: T,
-        next: impl Then<Fluid>,
-    ) -> Compiled {
-        next.then(terms)
-    }
-
-    fn surface_pass(&self, _: &Discretisation) -> Option<Compiled> {
-        None
-    }
-}
-
-/// Hands the terms chosen so far to `model`, which appends its own and goes on with `next`.
-pub struct ModelTerms<'a, M, K> {
-    pub model: &'a M,
-    pub disc: &'a Discretisation,
-    pub next: K,
-}
-
-impl<M: Model, K: Then<Fluid>> Then<Fluid> for ModelTerms<'_, M, K> {
-    fn then<T: PairTerm<Fluid>>(self, terms: T) -> Compiled {
-        self.model.fluid_terms(self.disc, terms, self.next)
+impl SurfaceTension {
+    /// Whether the force is the tangent CSF delta's line tension, whose boundary polygon
+    /// carries all of the Laplace pressure but the particles' share
+    /// ([`crate::params::Numerics::laplace_pressure_in_particles`]); every other force leaves it all in them.
+    pub fn has_boundary_polygon(&self) -> bool {
+        matches!(self, Self::Csf(csf::CsfParams { delta: csf::CsfDelta::Tangents }))
     }
 }

@@ -4,7 +4,7 @@
 //! [`Acceleration`] (the surface-tension group adds to the acceleration after it).
 
 use super::{Compiled, Needs, PairTerm, Scalar, Then, Vector, names, run_pass};
-use crate::pairs::kernel::Wendland2D;
+use crate::kernel::Wendland2D;
 use crate::pairs::lanes::LANES;
 use crate::pairs::neighbours::Neighbours;
 use crate::params::Discretisation;

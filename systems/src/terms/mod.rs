@@ -241,15 +241,15 @@ impl<G: Group, P: PairTerm<G>, K: Then<G>> Then<G> for Optional<P, K> {
     }
 }
 
-/// W(r_ij) of the lanes `r_ij`, as [`crate::pairs::kernel::Wendland2D::w`] (Eq. 13).
+/// W(r_ij) of the lanes `r_ij`, as [`crate::kernel::Wendland2D::w`] (Eq. 13).
 #[inline(always)]
-pub fn kernel_w_lanes(r_ij: &Vector, kernel: crate::pairs::kernel::Wendland2D) -> Scalar {
+pub fn kernel_w_lanes(r_ij: &Vector, kernel: crate::kernel::Wendland2D) -> Scalar {
     kernel_w_and_t_lanes(r_ij, kernel).0
 }
 
 /// W(r_ij) of the lanes `r_ij` and the t = max(1 - r/(3h), 0) it is made of (F_ij = c t^3).
 #[inline(always)]
-pub fn kernel_w_and_t_lanes(r_ij: &Vector, kernel: crate::pairs::kernel::Wendland2D) -> (Scalar, Scalar) {
+pub fn kernel_w_and_t_lanes(r_ij: &Vector, kernel: crate::kernel::Wendland2D) -> (Scalar, Scalar) {
     let (w0, inv_support) = kernel.w_constants();
     let s = r_ij.dot(*r_ij).sqrt() * inv_support;
     let t = (1.0 - s).max(Scalar::ZERO);
@@ -258,9 +258,9 @@ pub fn kernel_w_and_t_lanes(r_ij: &Vector, kernel: crate::pairs::kernel::Wendlan
 }
 
 /// r_ij^2, r_ij and F_ij = (1/r) dW/dr of the lanes `r_ij`: F = c max(1 - r/(3h), 0)^3, as
-/// [`crate::pairs::kernel::Wendland2D::dw_dr_over_r`].
+/// [`crate::kernel::Wendland2D::dw_dr_over_r`].
 #[inline(always)]
-pub fn kernel_lanes(r_ij: &Vector, kernel: crate::pairs::kernel::Wendland2D) -> (Scalar, Scalar, Scalar) {
+pub fn kernel_lanes(r_ij: &Vector, kernel: crate::kernel::Wendland2D) -> (Scalar, Scalar, Scalar) {
     let r2 = r_ij.dot(*r_ij);
     let r = r2.sqrt();
     let (c, inv_support) = kernel.factor_constants();
@@ -271,7 +271,7 @@ pub fn kernel_lanes(r_ij: &Vector, kernel: crate::pairs::kernel::Wendland2D) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pairs::kernel::Wendland2D;
+    use crate::kernel::Wendland2D;
 
     /// The lanes give the scalar kernel lane by lane, beyond the support too.
     #[test]

@@ -22,12 +22,8 @@
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar, Vector};
-use crate::integrate::SimClock;
-use crate::params::Discretisation;
-use crate::particles::components::{Position, ShiftDirection, ShiftSums, Velocity, single_table};
-use bevy_ecs::prelude::*;
+use crate::particles::components::{ShiftDirection, ShiftSums};
 use glam::DVec2;
-use rayon::prelude::*;
 
 /// Sun et al.'s R and n.
 const TENSILE_R: f64 = 0.2;
@@ -60,7 +56,7 @@ impl PositionLanes {
     }
 
     /// The sums with c and 1/W(Δs)^4, for `kernel` at spacing `dx`.
-    pub fn total(&self, kernel: crate::pairs::kernel::Wendland2D, dx: f64) -> ShiftSums {
+    pub fn total(&self, kernel: crate::kernel::Wendland2D, dx: f64) -> ShiftSums {
         let (c, inv_w_dx) = (kernel.factor_constants().0, 1.0 / kernel.w(dx));
         ShiftSums { grad_w: c * self.grad_w.total(), tensile: c * inv_w_dx.powi(4) * self.tensile.total() }
     }
@@ -115,25 +111,4 @@ impl PairTerm<Fluid> for Shifting {
     fn names(&self, names: &mut Vec<&'static str>) {
         names.push("shifting");
     }
-}
-
-/// Stage `Integrate`, after the update: x_i += C (U_max dt / h) ShiftDirection_i, capped at
-/// [`MAX_SHIFT`] Δs.
-pub fn shift(
-    mut query: Query<(&mut Position, &Velocity, &ShiftDirection)>,
-    disc: Res<Discretisation>,
-    clock: Res<SimClock>,
-) {
-    let Some((x, v, direction)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
-        return;
-    };
-    let u_max = v.par_iter().map(|v| v.0.length()).reduce(|| 0.0, f64::max);
-    let scale = disc.numerics.shifting_factor() * u_max * clock.dt / disc.h();
-    let cap = MAX_SHIFT * disc.spacing;
-    ContiguousMut::bypass_change_detection_split(x).0.par_iter_mut().zip(direction.par_iter()).for_each(
-        |(x, d)| {
-            let dr = scale * d.0;
-            x.0 += dr.clamp_length_max(cap);
-        },
-    );
 }

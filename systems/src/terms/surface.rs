@@ -3,7 +3,7 @@
 //! only where j is on the surface too).
 
 use super::{Compiled, Needs, PairTerm, Scalar, Then, Vector, names, run_pass};
-use crate::pairs::kernel::Wendland2D;
+use crate::kernel::Wendland2D;
 use crate::pairs::lanes::LANES;
 use crate::pairs::neighbours::Neighbours;
 use crate::params::Discretisation;
