@@ -4,7 +4,6 @@
 use super::error::{Problem, SceneError};
 use super::positions::Sources;
 use super::{RerunSink, Scene};
-use droplet_systems::surface_tension::SurfaceTension;
 use std::f64::consts::PI;
 use std::fmt;
 
@@ -112,12 +111,8 @@ impl Scene {
                 ));
             }
         }
-        match &self.surface_tension {
-            SurfaceTension::Iif(p) => {
-                // `model: none` is the way to no surface force; a negative s_ij pushes apart.
-                c.number("surface_tension.strength", p.strength, Allowed::positive("N/m"))?
-            }
-            SurfaceTension::None {} | SurfaceTension::Csf(_) => {}
+        for (name, value, unit) in self.surface_tension.model().positive_parameters() {
+            c.number(&format!("surface_tension.{name}"), value, Allowed::positive(unit))?;
         }
         match (self.run.end_time, self.run.steps) {
             (Some(t), None) => c.number("run.end_time", t, Allowed::positive("s"))?,

@@ -26,7 +26,6 @@ use droplet_systems::params::{
 };
 use droplet_systems::particles::packing::{ring_area_per_particle, stretch};
 use droplet_systems::surface_tension::SurfaceTension;
-use droplet_systems::surface_tension::csf::CsfDelta;
 use glam::DVec2;
 use overrides::apply_overrides;
 use positions::Sources;
@@ -169,16 +168,6 @@ pub fn ring_particles(rings: usize) -> usize {
     rings.saturating_mul(rings.saturating_sub(1)).saturating_mul(3).saturating_add(1)
 }
 
-/// The name of a surface tension model in tables, charts and CSV rows.
-pub fn model_label(model: &SurfaceTension) -> &'static str {
-    match model {
-        SurfaceTension::None {} => "none",
-        SurfaceTension::Csf(p) if p.delta == CsfDelta::Literal => "CSF literal",
-        SurfaceTension::Csf(_) => "CSF",
-        SurfaceTension::Iif(_) => "IIF",
-    }
-}
-
 /// How long to run: exactly one of the two.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -302,9 +291,9 @@ impl Scene {
         Ok((scene, text))
     }
 
-    /// The model's label ([`model_label`]).
+    /// The model's label in tables, charts and CSV rows ([`SurfaceTension::label`]).
     pub fn model(&self) -> &'static str {
-        model_label(&self.surface_tension)
+        self.surface_tension.label()
     }
 
     /// The engine's constants for this scene.

@@ -28,7 +28,7 @@ use pairs::neighbours::{self, Neighbours};
 use params::{Discretisation, Integrator, ViscousOperator};
 use particles::components::ParticleBundle;
 use particles::packing;
-use surface_tension::{Model, ModelTerms, NoSurfaceTension, SurfaceTension, surface_polygon};
+use surface_tension::{Model, ModelTerms, SurfaceTension, WithModel};
 use terms::continuity::Continuity;
 use terms::curvature::CurvatureTerm;
 use terms::density_diffusion::DensityDiffusion;
@@ -149,10 +149,18 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
 
 /// The step schedule for the scene's model and the terms it runs.
 pub fn build_schedule(model: &SurfaceTension, disc: &Discretisation) -> (Schedule, Vec<&'static str>) {
-    match model {
-        SurfaceTension::None {} => step_schedule(&NoSurfaceTension, disc),
-        SurfaceTension::Csf(params) => step_schedule(params, disc),
-        SurfaceTension::Iif(params) => step_schedule(params, disc),
+    model.apply(StepSchedule { disc })
+}
+
+/// [`step_schedule`] for the chosen model.
+struct StepSchedule<'d> {
+    disc: &'d Discretisation,
+}
+
+impl<'a> WithModel<'a> for StepSchedule<'_> {
+    type Output = (Schedule, Vec<&'static str>);
+    fn with<M: Model + 'a>(self, model: &'a M) -> Self::Output {
+        step_schedule(model, self.disc)
     }
 }
 
@@ -194,12 +202,7 @@ impl Simulation {
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho) = (disc.mass, disc.initial_density);
-        if model.has_boundary_polygon() {
-            let share =
-                disc.numerics.laplace_pressure_in_particles.unwrap_or(params::LAPLACE_PRESSURE_IN_PARTICLES);
-            disc.background_pressure =
-                (1.0 - share) * surface_polygon::laplace_pressure(&disc, positions.len());
-        }
+        disc.background_pressure = model.model().background_pressure(&disc, positions.len());
         let order = packing::spatial_order(positions, disc.kernel.support());
         world.spawn_batch(order.into_iter().map(|i| ParticleBundle::at_rest(positions[i], m, rho)));
         let (step, terms) = build_schedule(model, &disc);

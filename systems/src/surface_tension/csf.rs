@@ -10,7 +10,7 @@
 
 use super::model::Model;
 use crate::pairs::lanes::LANES;
-use crate::params::Discretisation;
+use crate::params::{Discretisation, LAPLACE_PRESSURE_IN_PARTICLES};
 use crate::particles::components::Acceleration;
 use crate::surface_tension::surface_polygon;
 use crate::terms::curvature::CurvatureTerm;
@@ -55,7 +55,28 @@ pub struct CsfParams {
 #[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct CsfSystems;
 
+/// The label of the CSF model ([`Model::label`]), but for the literal delta's.
+pub const LABEL: &str = "CSF";
+/// The label of the CSF model with the literal delta.
+pub const LITERAL_LABEL: &str = "CSF literal";
+
 impl Model for CsfParams {
+    fn label(&self) -> &'static str {
+        if self.delta == CsfDelta::Literal { LITERAL_LABEL } else { LABEL }
+    }
+
+    fn has_boundary_polygon(&self) -> bool {
+        self.delta == CsfDelta::Tangents
+    }
+
+    fn background_pressure(&self, disc: &Discretisation, particles: usize) -> f64 {
+        if !self.has_boundary_polygon() {
+            return 0.0;
+        }
+        let share = disc.numerics.laplace_pressure_in_particles.unwrap_or(LAPLACE_PRESSURE_IN_PARTICLES);
+        (1.0 - share) * surface_polygon::laplace_pressure(disc, particles)
+    }
+
     fn fluid_terms<T: PairTerm<Fluid>>(
         &self,
         disc: &Discretisation,

@@ -20,7 +20,19 @@ pub struct IifParams {
     pub strength: f64,
 }
 
+/// The label of the IIF model ([`Model::label`]).
+pub const LABEL: &str = "IIF";
+
 impl Model for IifParams {
+    fn label(&self) -> &'static str {
+        LABEL
+    }
+
+    fn positive_parameters(&self) -> Vec<(&'static str, f64, &'static str)> {
+        // `model: none` is the way to no surface force; a negative s_ij pushes apart.
+        vec![("strength", self.strength, "N/m")]
+    }
+
     fn fluid_terms<T: PairTerm<Fluid>>(
         &self,
         disc: &Discretisation,

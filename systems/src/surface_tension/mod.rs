@@ -6,7 +6,9 @@ pub mod iif;
 mod model;
 pub mod surface_polygon;
 
-pub use model::{Model, ModelTerms, NoSurfaceTension};
+pub use model::{Model, ModelTerms, NoSurfaceTension, WithModel};
+
+use model::AsDyn;
 
 use serde::{Deserialize, Serialize};
 
@@ -24,10 +26,27 @@ pub enum SurfaceTension {
 }
 
 impl SurfaceTension {
-    /// Whether the force is the tangent CSF delta's line tension, whose boundary polygon
-    /// carries all of the Laplace pressure but the particles' share
-    /// ([`crate::params::Numerics::laplace_pressure_in_particles`]); every other force leaves it all in them.
+    /// Calls `what` with the chosen model: the one match over the models.
+    pub fn apply<'a, W: WithModel<'a>>(&'a self, what: W) -> W::Output {
+        match self {
+            Self::None {} => what.with(&NoSurfaceTension),
+            Self::Csf(params) => what.with(params),
+            Self::Iif(params) => what.with(params),
+        }
+    }
+
+    /// The chosen model: its label, checks and what it adds to a step ([`Model`]).
+    pub fn model(&self) -> &dyn Model {
+        self.apply(AsDyn)
+    }
+
+    /// The model's name in tables, charts and CSV rows ([`Model::label`]).
+    pub fn label(&self) -> &'static str {
+        self.model().label()
+    }
+
+    /// Whether the force is the tangent CSF delta's line tension ([`Model::has_boundary_polygon`]).
     pub fn has_boundary_polygon(&self) -> bool {
-        matches!(self, Self::Csf(csf::CsfParams { delta: csf::CsfDelta::Tangents }))
+        self.model().has_boundary_polygon()
     }
 }

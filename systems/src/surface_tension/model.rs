@@ -6,15 +6,36 @@ use crate::params::Discretisation;
 use crate::terms::fluid::Fluid;
 use crate::terms::{Compiled, PairTerm, Then};
 
-/// A surface tension model.
+/// A surface tension model: its name, its parameters' checks, the terms and passes it adds
+/// to a step. [`super::SurfaceTension`] is the one place that lists the models.
 pub trait Model {
+    /// The model's name in tables, charts and CSV rows: "CSF", "IIF", ...
+    fn label(&self) -> &'static str;
+    /// The model's parameters that must be positive, for a scene loader to check: the field
+    /// under `surface_tension`, its value and its unit.
+    fn positive_parameters(&self) -> Vec<(&'static str, f64, &'static str)> {
+        Vec::new()
+    }
+    /// Whether the model's boundary polygon carries the drop's Laplace pressure but the
+    /// particles' share ([`crate::params::Numerics::laplace_pressure_in_particles`]); every
+    /// other model leaves it all in the particles.
+    fn has_boundary_polygon(&self) -> bool {
+        false
+    }
+    /// p_b (Pa) taken out of every particle's pressure term for a drop of `particles`
+    /// particles ([`Discretisation::background_pressure`]); zero unless the model carries it.
+    fn background_pressure(&self, _disc: &Discretisation, _particles: usize) -> f64 {
+        0.0
+    }
     /// Appends the model's terms of the fluid pass to `terms` and goes on with `next`.
     fn fluid_terms<T: PairTerm<Fluid>>(
         &self,
         disc: &Discretisation,
         terms: T,
         next: impl Then<Fluid>,
-    ) -> Compiled;
+    ) -> Compiled
+    where
+        Self: Sized;
     /// The model's pass over the free surface, if it has one.
     fn surface_pass(&self, disc: &Discretisation) -> Option<Compiled>;
     /// Whether the model's fluid terms include free_surface (the sums shifting reads).
@@ -27,6 +48,10 @@ pub trait Model {
 pub struct NoSurfaceTension;
 
 impl Model for NoSurfaceTension {
+    fn label(&self) -> &'static str {
+        "none"
+    }
+
     fn fluid_terms<T: PairTerm<Fluid>>(
         &self,
         _: &Discretisation,
@@ -38,6 +63,23 @@ impl Model for NoSurfaceTension {
 
     fn surface_pass(&self, _: &Discretisation) -> Option<Compiled> {
         None
+    }
+}
+
+/// Something done with the chosen model, whichever it is: [`super::SurfaceTension::apply`]
+/// calls [`WithModel::with`] with it (building its step schedule, say).
+pub trait WithModel<'a> {
+    type Output;
+    fn with<M: Model + 'a>(self, model: &'a M) -> Self::Output;
+}
+
+/// The chosen model as a trait object: what [`super::SurfaceTension::model`] returns.
+pub(super) struct AsDyn;
+
+impl<'a> WithModel<'a> for AsDyn {
+    type Output = &'a dyn Model;
+    fn with<M: Model + 'a>(self, model: &'a M) -> &'a dyn Model {
+        model
     }
 }
 
