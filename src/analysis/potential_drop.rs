@@ -25,10 +25,6 @@ const MARKERS: usize = 32;
 /// Time step in units of sqrt(rho R^3/sigma): 320 a period (half of it gives the same period).
 const DT: f64 = 8e-3;
 
-fn conj(c: C) -> C {
-    C::new(c.re, -c.im)
-}
-
 /// Spectral operations on the markers' periodic data.
 struct Boundary {
     /// e^{-2 pi i m/N}
@@ -58,7 +54,7 @@ impl Boundary {
                 sum(k, &|j| f[j]) * factor(wavenumber)
             })
             .collect();
-        (0..n).map(|j| conj(sum(j, &|k| conj(coefficients[k]))) * (1.0 / n as f64)).collect()
+        (0..n).map(|j| sum(j, &|k| coefficients[k].conj()).conj() * (1.0 / n as f64)).collect()
     }
 
     /// d/dalpha, the Nyquist wavenumber dropped.
@@ -90,7 +86,7 @@ impl Boundary {
             let mut r = C::new(-phi[j], 0.0);
             for k in 0..n {
                 let kjk = kernel(j, k);
-                r = r + kjk * phi[k];
+                r += kjk * phi[k];
                 let delta = if j == k { 1.0 } else { 0.0 };
                 let entry = C::new(0.0, 1.0) * (C::new(delta, 0.0) - kjk);
                 a[j * width + k] = entry.re;
@@ -103,11 +99,11 @@ impl Boundary {
         let psi = least_squares(&mut a, rows, n);
         let w: Vec<C> = phi.iter().zip(&psi).map(|(&p, &q)| C::new(p, q)).collect();
         let wa = self.derivative(&w);
-        let u: Vec<C> = wa.iter().zip(&za).map(|(&wa, &za)| conj(wa / za)).collect();
+        let u: Vec<C> = wa.iter().zip(&za).map(|(&wa, &za)| (wa / za).conj()).collect();
         let dphi = (0..n)
             .map(|j| {
-                let kappa = (conj(za[j]) * zaa[j]).im / za[j].abs().powi(3);
-                0.5 * u[j].abs().powi(2) - kappa
+                let kappa = (za[j].conj() * zaa[j]).im / za[j].norm().powi(3);
+                0.5 * u[j].norm().powi(2) - kappa
             })
             .collect();
         (u, dphi)
@@ -117,7 +113,10 @@ impl Boundary {
     fn mode2(&self, z: &[C]) -> f64 {
         let za = self.derivative(z);
         let h = TAU / MARKERS as f64;
-        z.iter().zip(&za).map(|(&z, &za)| z.abs() * (2.0 * z.im.atan2(z.re)).cos() * (za / z).im).sum::<f64>()
+        z.iter()
+            .zip(&za)
+            .map(|(&z, &za)| z.norm() * (2.0 * z.im.atan2(z.re)).cos() * (za / z).im)
+            .sum::<f64>()
             * h
             / PI
     }

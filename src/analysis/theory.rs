@@ -9,7 +9,6 @@
 //! SI units throughout: rad/s, 1/s, s, m.
 
 use droplet_systems::params::Fluid;
-use std::ops::{Add, Div, Mul, Sub};
 
 /// The least-damped linear mode n of a viscous 2D drop: the capillary one (the other roots
 /// of G, vortical modes, decay faster: for n = 2, Oh 0.01 to 0.84, none has Re S > -20).
@@ -69,12 +68,12 @@ pub fn release_shift(n: u32, fluid: &Fluid, radius: f64) -> Option<f64> {
     let (c, p) = (2.0 * nf * (nf - 1.0), (nf * nf - 1.0) / (oh * oh));
     let q = q_of(n, s);
     let (w, dw) = (s * q, q + s * dq_of(n, s, q));
-    let a = (C::real(c) + s - w * 2.0) * (-1.0 / c);
+    let a = (C::from(c) + s - w * 2.0) * (-1.0 / c);
     let da = (C::ONE - dw * 2.0) * (-1.0 / c);
-    let inv_s = s.recip();
+    let inv_s = s.finv();
     let dd =
-        a + (s + C::real(c)) * da + dw * (2.0 * nf) + (da * inv_s - (a + C::ONE) * inv_s * inv_s) * (p * nf);
-    let residue = inv_s * (a + C::ONE) * (inv_s * (-p * nf)) / dd;
+        a + (s + C::from(c)) * da + dw * (2.0 * nf) + (da * inv_s - (a + C::ONE) * inv_s * inv_s) * (p * nf);
+    let residue = (inv_s * (a + C::ONE) * (inv_s * (-p * nf))).fdiv(dd);
     let arg = |z: C| z.im.atan2(z.re);
     let unit = radius * radius / fluid.kinematic_viscosity();
     Some((std::f64::consts::FRAC_PI_2 - arg(residue) - arg(s)) / s.im * unit)
@@ -212,7 +211,7 @@ const ASYMPTOTIC_MIN_ABS_X: f64 = 100.0;
 /// in S, so no branch of k = sqrt(s/nu) has to be chosen.
 fn q_of(n: u32, s: C) -> C {
     let x = s.sqrt();
-    if x.abs() >= ASYMPTOTIC_MIN_ABS_X && x.re >= 0.5 * x.abs() {
+    if x.norm() >= ASYMPTOTIC_MIN_ABS_X && x.re >= 0.5 * x.norm() {
         q_asymptotic(n, x)
     } else {
         q_continued_fraction(n, s).0
@@ -223,18 +222,18 @@ fn q_of(n: u32, s: C) -> C {
 fn q_continued_fraction(n: u32, s: C) -> (C, usize) {
     // Stands in for an exact zero of a partial denominator (Lentz's device).
     const TINY: f64 = 1e-300;
-    let nonzero = |z: C| if z.abs() == 0.0 { C::real(TINY) } else { z };
-    let b = |j: usize| C::real(2.0 * (f64::from(n) + 1.0 + j as f64));
+    let nonzero = |z: C| if z.norm() == 0.0 { C::from(TINY) } else { z };
+    let b = |j: usize| C::from(2.0 * (f64::from(n) + 1.0 + j as f64));
     // f = b_0 + S/(b_1 + S/(b_2 + ...)), b_j = 2(n+1+j), and q = 1/f.
     let mut f = b(0);
     let (mut c, mut d) = (f, C::ZERO);
     for j in 1..=CF_MAX_TERMS {
-        d = nonzero(b(j) + s * d).recip();
-        c = nonzero(b(j) + s / c);
+        d = nonzero(b(j) + s * d).finv();
+        c = nonzero(b(j) + s.fdiv(c));
         let delta = c * d;
-        f = f * delta;
-        if (delta - C::ONE).abs() < CF_TOL {
-            return (f.recip(), j);
+        f *= delta;
+        if (delta - C::ONE).norm() < CF_TOL {
+            return (f.finv(), j);
         }
     }
     panic!("continued fraction for q(S) did not converge in {CF_MAX_TERMS} terms at S = {s:?}");
@@ -247,17 +246,17 @@ fn q_asymptotic(n: u32, x: C) -> C {
     let series = |nu: f64| {
         let mut term = C::ONE;
         let mut sum = C::ONE;
-        let inv_x = x.recip();
+        let inv_x = x.finv();
         for k in 1..200 {
             let odd = f64::from(2 * k - 1);
-            let prev = term.abs();
+            let prev = term.norm();
             term = term * inv_x * (-(4.0 * nu * nu - odd * odd) / (8.0 * f64::from(k)));
             // An asymptotic series: stop at its smallest term, long before it would grow.
-            if term.abs() > prev {
+            if term.norm() > prev {
                 break;
             }
-            sum = sum + term;
-            if term.abs() < 0.25 * f64::EPSILON * sum.abs() {
+            sum += term;
+            if term.norm() < 0.25 * f64::EPSILON * sum.norm() {
                 break;
             }
         }
@@ -265,13 +264,13 @@ fn q_asymptotic(n: u32, x: C) -> C {
     };
     let nu = f64::from(n);
     // q = w/S = x (I_{n+1}/I_n)/x^2.
-    series(nu + 1.0) / (series(nu) * x)
+    series(nu + 1.0).fdiv(series(nu) * x)
 }
 
 /// dq/dS = (1 - S q^2 - 2(n+1) q)/(2S), from w'(S) = (S - w^2 - 2n w)/(2S), itself from the
 /// recurrences I_n' = I_{n+1} + (n/x) I_n and I_{n+1}' = I_n - ((n+1)/x) I_{n+1}.
 fn dq_of(n: u32, s: C, q: C) -> C {
-    (C::ONE - s * q * q - q * (2.0 * (f64::from(n) + 1.0))) / (s * 2.0)
+    (C::ONE - s * q * q - q * (2.0 * (f64::from(n) + 1.0))).fdiv(s * 2.0)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -290,14 +289,14 @@ fn dispersion(n: u32, omega: f64, delta: C) -> (C, C) {
     let q = q_of(n, s);
     let dq = dq_of(n, s, q);
     let g = a - q * b * 2.0;
-    let dg = s * 2.0 + C::real(a_lin) - (dq * b + q * (s * 2.0 + C::real(b_lin))) * 2.0;
+    let dg = s * 2.0 + C::from(a_lin) - (dq * b + q * (s * 2.0 + C::from(b_lin))) * 2.0;
     (g, dg)
 }
 
 /// G(S) for a real S, given Omega^2: G = A - 2 q B as in `dispersion`, real on the real axis.
 fn dispersion_real(n: u32, omega2: f64, s: f64) -> f64 {
     let nf = f64::from(n);
-    let q = q_of(n, C::real(s)).re;
+    let q = q_of(n, C::from(s)).re;
     s * s + 4.0 * nf * (nf - 1.0) * s + omega2 - 2.0 * q * (s * s + 2.0 * capillary(n) * s + omega2)
 }
 
@@ -305,7 +304,7 @@ fn dispersion_real(n: u32, omega2: f64, s: f64) -> f64 {
 /// root, Omega^2(S) = [2q (S^2 + 2n(n^2-1) S) - S^2 - 4n(n-1) S]/(1 - 2q).
 fn omega2_of_real_root(n: u32, s: f64) -> f64 {
     let nf = f64::from(n);
-    let q = q_of(n, C::real(s)).re;
+    let q = q_of(n, C::from(s)).re;
     (2.0 * q * (s * s + 2.0 * capillary(n) * s) - s * s - 4.0 * nf * (nf - 1.0) * s) / (1.0 - 2.0 * q)
 }
 
@@ -336,7 +335,7 @@ fn critical_point(n: u32) -> CriticalPoint {
     loop {
         let next = here - step;
         // Past q = 1/2 the curve has crossed its pole: the maximum was missed.
-        assert!(q_of(n, C::real(next)).re < 0.5, "no maximum of Omega^2(S) for mode {n}");
+        assert!(q_of(n, C::from(next)).re < 0.5, "no maximum of Omega^2(S) for mode {n}");
         let f_next = omega2_of_real_root(n, next);
         if f_next < f_here {
             break;
@@ -401,7 +400,7 @@ fn start(n: u32, omega: f64, crit: &CriticalPoint) -> C {
     let omega2 = omega * omega;
     if omega2 > NEAR_CRITICAL * crit.omega2 {
         let nf = f64::from(n);
-        C::real(-2.0 * nf * (nf - 1.0))
+        C::from(-2.0 * nf * (nf - 1.0))
     } else {
         let im = (2.0 * (omega2 - crit.omega2) / -crit.curvature).sqrt();
         C::new(crit.s, im - omega)
@@ -423,16 +422,16 @@ fn newton(n: u32, omega: f64, mut delta: C) -> C {
     let mut last = f64::INFINITY;
     for _ in 0..100 {
         let (g, dg) = dispersion(n, omega, delta);
-        let mut step = g / dg;
-        let limit = 0.5 * C::new(delta.re, delta.im + omega).abs().max(1.0);
-        if step.abs() > limit {
-            step = step * (limit / step.abs());
+        let mut step = g.fdiv(dg);
+        let limit = 0.5 * C::new(delta.re, delta.im + omega).norm().max(1.0);
+        if step.norm() > limit {
+            step = step * (limit / step.norm());
         }
-        let (size, scale) = (step.abs(), delta.abs().max(1.0));
+        let (size, scale) = (step.norm(), delta.norm().max(1.0));
         if size < FLOOR * scale && size >= 0.5 * last {
             break;
         }
-        delta = delta - step;
+        delta -= step;
         assert!(size.is_finite(), "Newton diverged for mode {n} at Omega = {omega}");
         last = size;
         if size <= 4.0 * f64::EPSILON * scale {
@@ -440,7 +439,7 @@ fn newton(n: u32, omega: f64, mut delta: C) -> C {
         }
     }
     assert!(
-        last < FLOOR * delta.abs().max(1.0),
+        last < FLOOR * delta.norm().max(1.0),
         "Newton did not converge for mode {n} at Omega = {omega}: delta = {delta:?}"
     );
     // G is real on the real axis, so roots come in conjugate pairs: take the upper one.
@@ -448,93 +447,11 @@ fn newton(n: u32, omega: f64, mut delta: C) -> C {
     if s.im < 0.0 { C::new(s.re, -s.im - omega) } else { delta }
 }
 
-// ---------------------------------------------------------------------------------------------
-// A minimal complex number: the few operations the dispersion function needs.
-
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct C {
-    pub(super) re: f64,
-    pub(super) im: f64,
-}
-
-impl C {
-    const ZERO: C = C::new(0.0, 0.0);
-    const ONE: C = C::new(1.0, 0.0);
-
-    pub(super) const fn new(re: f64, im: f64) -> C {
-        C { re, im }
-    }
-
-    const fn real(re: f64) -> C {
-        C::new(re, 0.0)
-    }
-
-    pub(super) fn abs(self) -> f64 {
-        self.re.hypot(self.im)
-    }
-
-    fn recip(self) -> C {
-        C::ONE / self
-    }
-
-    /// The principal square root (Re >= 0), without cancellation for either sign of re.
-    fn sqrt(self) -> C {
-        let m = self.abs();
-        if m == 0.0 {
-            return C::ZERO;
-        }
-        let t = ((m + self.re.abs()) / 2.0).sqrt();
-        if self.re >= 0.0 {
-            C::new(t, self.im / (2.0 * t))
-        } else {
-            C::new(self.im.abs() / (2.0 * t), t.copysign(self.im))
-        }
-    }
-}
-
-impl Add for C {
-    type Output = C;
-    fn add(self, o: C) -> C {
-        C::new(self.re + o.re, self.im + o.im)
-    }
-}
-
-impl Sub for C {
-    type Output = C;
-    fn sub(self, o: C) -> C {
-        C::new(self.re - o.re, self.im - o.im)
-    }
-}
-
-impl Mul for C {
-    type Output = C;
-    fn mul(self, o: C) -> C {
-        C::new(self.re * o.re - self.im * o.im, self.re * o.im + self.im * o.re)
-    }
-}
-
-impl Mul<f64> for C {
-    type Output = C;
-    fn mul(self, k: f64) -> C {
-        C::new(self.re * k, self.im * k)
-    }
-}
-
-impl Div for C {
-    type Output = C;
-    /// Smith's method: no overflow or underflow in re^2 + im^2 of the divisor.
-    fn div(self, o: C) -> C {
-        if o.re.abs() >= o.im.abs() {
-            let r = o.im / o.re;
-            let d = o.re + o.im * r;
-            C::new((self.re + self.im * r) / d, (self.im - self.re * r) / d)
-        } else {
-            let r = o.re / o.im;
-            let d = o.re * r + o.im;
-            C::new((self.re * r + self.im) / d, (self.im * r - self.re) / d)
-        }
-    }
-}
+/// The complex numbers of the dispersion function.
+///
+/// Quotients go through `finv` and `fdiv` (conj z / |z| / |z|), not `/` and `inv`, which
+/// square |z| and overflow or underflow where the continued fraction's 1e-300 is.
+pub(super) type C = num_complex::Complex64;
 
 #[cfg(test)]
 mod tests {
@@ -555,7 +472,7 @@ mod tests {
     }
 
     fn rel(a: C, b: C) -> f64 {
-        (a - b).abs() / b.abs()
+        (a - b).norm() / b.norm()
     }
 
     /// Against the release's Laplace transform inverted on Talbot's contour (mpmath, 30
@@ -597,11 +514,11 @@ mod tests {
         // -j_{2,1}^2 = -26.37 (not nearer: there q's condition number |S|/|S - pole| grows),
         // S = 10i and 100 + 50i are off the axis.
         let cases = [
-            (2, C::real(1.0), C::real(0.16330611761053414)),
-            (2, C::real(-1.0), C::real(0.17025901341689473)),
+            (2, C::from(1.0), C::from(0.16330611761053414)),
+            (2, C::from(-1.0), C::from(0.17025901341689473)),
             (2, C::new(0.0, 10.0), C::new(0.15647420906498735, -0.031023585635045458)),
-            (3, C::real(-20.0), C::real(0.1809992093086189)),
-            (2, C::real(-28.0), C::real(-1.114572397587384)),
+            (3, C::from(-20.0), C::from(0.1809992093086189)),
+            (2, C::from(-28.0), C::from(-1.114572397587384)),
             (3, C::new(100.0, 50.0), C::new(0.06708335836071984, -0.010337210072301449)),
             // |x| = 1e4, Hankel's expansion (the fraction, after 763 terms, is 1.1e-14 off).
             (
@@ -615,7 +532,7 @@ mod tests {
             assert!(rel(q, expected) < Q_VS_BESSEL, "n {n}, S {s:?}: {q:?} vs {expected:?}");
         }
         // S = 0 is removable: q = 1/(2(n+1)) exactly, after one term.
-        assert_eq!(q_continued_fraction(2, C::ZERO), (C::real(1.0 / 6.0), 1));
+        assert_eq!(q_continued_fraction(2, C::ZERO), (C::from(1.0 / 6.0), 1));
     }
 
     #[test]
@@ -673,7 +590,7 @@ mod tests {
             let oh: f64 = line.split(',').nth(5).unwrap().parse().unwrap();
             let Root::Complex(delta) = dimensionless_root(2, oh) else { panic!("Oh {oh} overdamped") };
             let s = C::new(delta.re, delta.im + capillary(2).sqrt() / oh);
-            assert!(s.sqrt().abs() < ASYMPTOTIC_MIN_ABS_X, "the table is the fraction's, not Hankel's");
+            assert!(s.sqrt().norm() < ASYMPTOTIC_MIN_ABS_X, "the table is the fraction's, not Hankel's");
             let (_, terms) = q_continued_fraction(2, s);
             if terms > worst.0 {
                 worst = (terms, oh);
@@ -712,12 +629,12 @@ mod tests {
             let nf = f64::from(n);
             for frac in [0.1, 0.3, 0.5, 0.7, 0.9, 0.99] {
                 let omega = capillary(n).sqrt() / (frac * oh_c);
-                let from_s0 = newton(n, omega, C::real(-2.0 * nf * (nf - 1.0)));
+                let from_s0 = newton(n, omega, C::from(-2.0 * nf * (nf - 1.0)));
                 let im = (2.0 * (omega * omega - crit.omega2) / -crit.curvature).sqrt();
                 let from_quadratic = newton(n, omega, C::new(crit.s, im - omega));
                 let s = C::new(from_s0.re, from_s0.im + omega);
                 assert!(
-                    (from_s0 - from_quadratic).abs() < 1e-9 * s.abs(),
+                    (from_s0 - from_quadratic).norm() < 1e-9 * s.norm(),
                     "n {n}, Oh/Oh_c {frac}: {from_s0:?} vs {from_quadratic:?}"
                 );
             }
@@ -744,13 +661,15 @@ mod tests {
 
     #[test]
     fn complex_square_root_and_reciprocal() {
-        assert_eq!(C::real(-4.0).sqrt(), C::new(0.0, 2.0));
+        assert_eq!(C::from(-4.0).sqrt(), C::new(0.0, 2.0));
         assert_eq!(C::new(-4.0, -0.0).sqrt(), C::new(0.0, -2.0));
         assert_eq!(C::new(0.0, 2.0).sqrt(), C::new(1.0, 1.0));
         let z = C::new(3.0, -4.0);
         assert!(rel(z.sqrt() * z.sqrt(), z) < 4.0 * f64::EPSILON);
-        assert!(rel(z * z.recip(), C::ONE) < 4.0 * f64::EPSILON);
-        // Smith's division does not overflow where re^2 + im^2 would.
-        assert!(rel(C::new(1e200, 1e200).recip(), C::new(0.5e-200, -0.5e-200)) < 4.0 * f64::EPSILON);
+        assert!(rel(z * z.finv(), C::ONE) < 4.0 * f64::EPSILON);
+        // finv (conj z / |z| / |z|) does not overflow where re^2 + im^2 would, nor underflow for
+        // the continued fraction's 1e-300.
+        assert!(rel(C::from(1e-300).finv(), C::from(1e300)) < 4.0 * f64::EPSILON);
+        assert!(rel(C::new(1e200, 1e200).finv(), C::new(0.5e-200, -0.5e-200)) < 4.0 * f64::EPSILON);
     }
 }

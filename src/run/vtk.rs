@@ -10,6 +10,8 @@
 use super::sampling::{ParticleState, Snapshot};
 use crate::output::{AtomicFile, write_atomic};
 use anyhow::{Context, Result};
+// Standard base64 (RFC 4648, with padding), as VTK's reader decodes it.
+use base64::{Engine as _, engine::general_purpose::STANDARD as BASE64};
 use glam::DVec2;
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -114,49 +116,13 @@ fn data_array(xml: &mut String, kind: &str, name: Option<&str>, components: usiz
     let _ = writeln!(
         xml,
         "        <DataArray type=\"{kind}\"{name} NumberOfComponents=\"{components}\" format=\"binary\">{}</DataArray>",
-        base64(&payload)
+        BASE64.encode(&payload)
     );
-}
-
-/// Standard base64 (RFC 4648, with padding), as VTK's reader decodes it.
-fn base64(bytes: &[u8]) -> String {
-    const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for chunk in bytes.chunks(3) {
-        let b = |k: usize| u32::from(chunk.get(k).copied().unwrap_or(0));
-        let word = (b(0) << 16) | (b(1) << 8) | b(2);
-        for k in 0..4 {
-            // A chunk of c bytes gives c + 1 characters, then padding.
-            out.push(if k <= chunk.len() {
-                char::from(ALPHABET[(word >> (18 - 6 * k) & 63) as usize])
-            } else {
-                '='
-            });
-        }
-    }
-    out
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn base64_matches_the_rfc_4648_test_vectors() {
-        let cases = [
-            ("", ""),
-            ("f", "Zg=="),
-            ("fo", "Zm8="),
-            ("foo", "Zm9v"),
-            ("foob", "Zm9vYg=="),
-            ("fooba", "Zm9vYmE="),
-            ("foobar", "Zm9vYmFy"),
-        ];
-        for (plain, encoded) in cases {
-            assert_eq!(base64(plain.as_bytes()), encoded, "{plain:?}");
-        }
-        assert_eq!(base64(&[0xfb, 0xff, 0xfe]), "+//+");
-    }
 
     #[test]
     fn collection_lists_each_file_once_with_its_simulated_time() {
