@@ -130,7 +130,7 @@ pub const LARGE_RELEASE_AMPLITUDE: f64 = 0.2;
 /// The Ohnesorge number mu / sqrt(rho0 sigma R_eq) from which a drop gets no stabilisation of
 /// its lattice, neither a share of its Laplace pressure in its particles nor shifting:
 /// viscosity holds the lattice, and the share's shear elasticity (d2/3 of mode 2's stiffness
-/// per unit share, `density.rs`) only shortens the period. Measured at N = 4921: with the share
+/// per unit share, `integrate/density.rs`) only shortens the period. Measured at N = 4921: with the share
 /// 0.2 the period is -0.07% at Oh = 0.1 and -0.40% at 0.26, with none +0.07% and -0.25%. With
 /// none the paper's release completes from Oh = 2.6e-3 up at N = 1261, and every release tried
 /// from Oh = 0.1 up at N = 1261 and 4921, with shifting and without (README, Liquids).
