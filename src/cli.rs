@@ -277,7 +277,7 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
     writeln!(
         w,
         "scene      {}, N = {}, R_eq {:.4} mm, Oh {:.2e}",
-        crate::scene::model_label(&s.scene.surface_tension),
+        s.scene.model(),
         s.particles,
         1e3 * g.equivalent_radius(),
         f.viscosity / (f.density * f.surface_tension * g.equivalent_radius()).sqrt()
@@ -331,6 +331,9 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
                 percent(m.damping_error_vs_exact_req)
             )?;
         }
+    }
+    if let Some(e) = &s.theory_error {
+        writeln!(w, "theory     not evaluated: {e}")?;
     }
     if let (None, Some(t)) = (&s.oscillation, &s.mode2_trough_period) {
         // No rate where the trough does not fall below zero.

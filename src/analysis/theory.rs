@@ -8,8 +8,8 @@
 //! lead on kT) and `MODE2_PERIOD_AMPLITUDE` (the finite amplitude's lengthening).
 //! SI units throughout: rad/s, 1/s, s, m.
 
+use anyhow::{Result, bail, ensure};
 use droplet_systems::params::Fluid;
-use std::ops::{Add, Div, Mul, Sub};
 
 /// The least-damped linear mode n of a viscous 2D drop: the capillary one (the other roots
 /// of G, vortical modes, decay faster: for n = 2, Oh 0.01 to 0.84, none has Re S > -20).
@@ -54,30 +54,30 @@ impl Mode {
 /// has the residue r at the capillary root s, so eta -> 2 eta0 Re[r e^{st}], whose maxima
 /// fall where omega t + arg r + arg s = pi/2 (mod 2 pi): at kT + (pi/2 - arg r - arg s)/omega.
 /// -0.43% of T at Oh = 0.26, -3.1e-4 T for glycerol-water, -8e-6 T for water; 0 with no
-/// viscosity; None when overdamped.
-pub fn release_shift(n: u32, fluid: &Fluid, radius: f64) -> Option<f64> {
+/// viscosity; None when overdamped; an error where `viscous_mode` gives one.
+pub fn release_shift(n: u32, fluid: &Fluid, radius: f64) -> Result<Option<f64>> {
     if fluid.viscosity == 0.0 {
-        return Some(0.0);
+        return Ok(Some(0.0));
     }
     let oh = ohnesorge(fluid, radius);
-    let Root::Complex(delta) = dimensionless_root(n, oh) else { return None };
+    let Root::Complex(delta) = dimensionless_root(n, oh)? else { return Ok(None) };
     let (nf, omega) = (f64::from(n), capillary(n).sqrt() / oh);
     let s = C::new(delta.re, omega + delta.im);
     // In units R = nu = rho = 1: eta0/S [1 - n (a + 1) (P/S)/D], w = x I_{n+1}/I_n = S q, the
     // stream function's amplitude B' = B I_n from the tangential condition, A = a B', and D the
     // normal condition's factor of B' (D = 0 is G = 0), P = (n^2 - 1)/Oh^2.
     let (c, p) = (2.0 * nf * (nf - 1.0), (nf * nf - 1.0) / (oh * oh));
-    let q = q_of(n, s);
+    let q = q_of(n, s)?;
     let (w, dw) = (s * q, q + s * dq_of(n, s, q));
-    let a = (C::real(c) + s - w * 2.0) * (-1.0 / c);
+    let a = (C::from(c) + s - w * 2.0) * (-1.0 / c);
     let da = (C::ONE - dw * 2.0) * (-1.0 / c);
-    let inv_s = s.recip();
+    let inv_s = s.finv();
     let dd =
-        a + (s + C::real(c)) * da + dw * (2.0 * nf) + (da * inv_s - (a + C::ONE) * inv_s * inv_s) * (p * nf);
-    let residue = inv_s * (a + C::ONE) * (inv_s * (-p * nf)) / dd;
+        a + (s + C::from(c)) * da + dw * (2.0 * nf) + (da * inv_s - (a + C::ONE) * inv_s * inv_s) * (p * nf);
+    let residue = (inv_s * (a + C::ONE) * (inv_s * (-p * nf))).fdiv(dd);
     let arg = |z: C| z.im.atan2(z.re);
     let unit = radius * radius / fluid.kinematic_viscosity();
-    Some((std::f64::consts::FRAC_PI_2 - arg(residue) - arg(s)) / s.im * unit)
+    Ok(Some((std::f64::consts::FRAC_PI_2 - arg(residue) - arg(s)) / s.im * unit))
 }
 
 /// The mode-2 period of a drop released from rest at the Eq. 33 ellipse lengthens with its
@@ -133,40 +133,39 @@ pub fn weak_damping(n: u32, fluid: &Fluid, radius: f64) -> f64 {
 
 /// Oh_c(n): mode n is overdamped for Oh >= Oh_c (0.845093 for n = 2).
 ///
-/// # Panics
-/// If n < 2.
-pub fn critical_ohnesorge(n: u32) -> f64 {
-    assert!(n >= 2, "mode {n}: only n >= 2 is a capillary oscillation");
-    (capillary(n) / critical_point(n).omega2).sqrt()
+/// An error if n < 2, or where `viscous_mode` gives one.
+pub fn critical_ohnesorge(n: u32) -> Result<f64> {
+    ensure!(n >= 2, "mode {n}: only n >= 2 is a capillary oscillation");
+    Ok((capillary(n) / critical_point(n)?.omega2).sqrt())
 }
 
 /// The exact least-damped mode n (docs/theory.md section 8): the root of G(S) = 0 that continues
 /// s0 = -2n(n-1) nu/R^2 + i omega0, or, for Oh >= Oh_c(n), the slower real root. An
 /// inviscid liquid (mu = 0) gives omega0 and gamma = 0.
 ///
-/// # Panics
-/// If n < 2, or unless rho, sigma and R are positive and finite and mu >= 0 is finite.
-pub fn viscous_mode(n: u32, fluid: &Fluid, radius: f64) -> Mode {
-    assert!(n >= 2, "mode {n}: only n >= 2 is a capillary oscillation");
+/// An error if n < 2, unless rho, sigma and R are positive and finite and mu >= 0 is finite,
+/// or if the root is not found (a continued fraction or Newton's method that does not converge).
+pub fn viscous_mode(n: u32, fluid: &Fluid, radius: f64) -> Result<Mode> {
+    ensure!(n >= 2, "mode {n}: only n >= 2 is a capillary oscillation");
     let positive = |v: f64| v.is_finite() && v > 0.0;
-    assert!(
+    ensure!(
         positive(fluid.density) && positive(fluid.surface_tension) && positive(radius),
         "density, surface tension and radius must be positive: {fluid:?}, R = {radius}"
     );
-    assert!(fluid.viscosity.is_finite() && fluid.viscosity >= 0.0, "viscosity {}", fluid.viscosity);
+    ensure!(fluid.viscosity.is_finite() && fluid.viscosity >= 0.0, "viscosity {}", fluid.viscosity);
     let omega0 = inviscid_frequency(n, fluid, radius);
     if fluid.viscosity == 0.0 {
-        return Mode::Oscillatory { angular_frequency: omega0, damping_rate: 0.0 };
+        return Ok(Mode::Oscillatory { angular_frequency: omega0, damping_rate: 0.0 });
     }
     // s = S nu/R^2: the unit of S in 1/s.
     let unit = fluid.kinematic_viscosity() / (radius * radius);
-    match dimensionless_root(n, ohnesorge(fluid, radius)) {
+    Ok(match dimensionless_root(n, ohnesorge(fluid, radius))? {
         // omega0 + Im(delta) unit rather than Im(S) unit: no digits lost as Oh -> 0 (huge Omega).
         Root::Complex(delta) => {
             Mode::Oscillatory { angular_frequency: omega0 + delta.im * unit, damping_rate: -delta.re * unit }
         }
         Root::Real(s) => Mode::Overdamped { decay_rate: -s * unit },
-    }
+    })
 }
 
 /// n(n^2 - 1), the capillary stiffness of mode n: Omega^2 = n(n^2-1)/Oh^2.
@@ -185,14 +184,14 @@ enum Root {
 }
 
 /// The least-damped root of mode n at Ohnesorge number oh > 0.
-fn dimensionless_root(n: u32, oh: f64) -> Root {
-    let crit = critical_point(n);
+fn dimensionless_root(n: u32, oh: f64) -> Result<Root> {
+    let crit = critical_point(n)?;
     let omega2 = capillary(n) / (oh * oh);
     if omega2 <= crit.omega2 {
-        return Root::Real(slow_real_root(n, omega2, crit.s));
+        return Ok(Root::Real(slow_real_root(n, omega2, crit.s)?));
     }
     let omega = capillary(n).sqrt() / oh;
-    Root::Complex(newton(n, omega, start(n, omega, &crit)))
+    Ok(Root::Complex(newton(n, omega, start(n, omega, &crit))?))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -210,34 +209,34 @@ const ASYMPTOTIC_MIN_ABS_X: f64 = 100.0;
 /// q(S) = w(S)/S = 1/(2(n+1) + S/(2(n+2) + S/(2(n+3) + ...))) (Gauss's continued fraction
 /// for the I_{n+1}/I_n recurrence): finite at S = 0, where q = 1/(2(n+1)), and single-valued
 /// in S, so no branch of k = sqrt(s/nu) has to be chosen.
-fn q_of(n: u32, s: C) -> C {
+fn q_of(n: u32, s: C) -> Result<C> {
     let x = s.sqrt();
-    if x.abs() >= ASYMPTOTIC_MIN_ABS_X && x.re >= 0.5 * x.abs() {
-        q_asymptotic(n, x)
+    if x.norm() >= ASYMPTOTIC_MIN_ABS_X && x.re >= 0.5 * x.norm() {
+        Ok(q_asymptotic(n, x))
     } else {
-        q_continued_fraction(n, s).0
+        Ok(q_continued_fraction(n, s)?.0)
     }
 }
 
 /// q(S) by the modified Lentz algorithm to `CF_TOL`, with the number of terms it took.
-fn q_continued_fraction(n: u32, s: C) -> (C, usize) {
+fn q_continued_fraction(n: u32, s: C) -> Result<(C, usize)> {
     // Stands in for an exact zero of a partial denominator (Lentz's device).
     const TINY: f64 = 1e-300;
-    let nonzero = |z: C| if z.abs() == 0.0 { C::real(TINY) } else { z };
-    let b = |j: usize| C::real(2.0 * (f64::from(n) + 1.0 + j as f64));
+    let nonzero = |z: C| if z.norm() == 0.0 { C::from(TINY) } else { z };
+    let b = |j: usize| C::from(2.0 * (f64::from(n) + 1.0 + j as f64));
     // f = b_0 + S/(b_1 + S/(b_2 + ...)), b_j = 2(n+1+j), and q = 1/f.
     let mut f = b(0);
     let (mut c, mut d) = (f, C::ZERO);
     for j in 1..=CF_MAX_TERMS {
-        d = nonzero(b(j) + s * d).recip();
-        c = nonzero(b(j) + s / c);
+        d = nonzero(b(j) + s * d).finv();
+        c = nonzero(b(j) + s.fdiv(c));
         let delta = c * d;
-        f = f * delta;
-        if (delta - C::ONE).abs() < CF_TOL {
-            return (f.recip(), j);
+        f *= delta;
+        if (delta - C::ONE).norm() < CF_TOL {
+            return Ok((f.finv(), j));
         }
     }
-    panic!("continued fraction for q(S) did not converge in {CF_MAX_TERMS} terms at S = {s:?}");
+    bail!("continued fraction for q(S) did not converge in {CF_MAX_TERMS} terms at S = {s:?}")
 }
 
 /// q(S) from Hankel's expansion I_nu(x) ~ e^x/sqrt(2 pi x) sum_k (-1)^k a_k(nu)/x^k,
@@ -247,17 +246,17 @@ fn q_asymptotic(n: u32, x: C) -> C {
     let series = |nu: f64| {
         let mut term = C::ONE;
         let mut sum = C::ONE;
-        let inv_x = x.recip();
+        let inv_x = x.finv();
         for k in 1..200 {
             let odd = f64::from(2 * k - 1);
-            let prev = term.abs();
+            let prev = term.norm();
             term = term * inv_x * (-(4.0 * nu * nu - odd * odd) / (8.0 * f64::from(k)));
             // An asymptotic series: stop at its smallest term, long before it would grow.
-            if term.abs() > prev {
+            if term.norm() > prev {
                 break;
             }
-            sum = sum + term;
-            if term.abs() < 0.25 * f64::EPSILON * sum.abs() {
+            sum += term;
+            if term.norm() < 0.25 * f64::EPSILON * sum.norm() {
                 break;
             }
         }
@@ -265,13 +264,13 @@ fn q_asymptotic(n: u32, x: C) -> C {
     };
     let nu = f64::from(n);
     // q = w/S = x (I_{n+1}/I_n)/x^2.
-    series(nu + 1.0) / (series(nu) * x)
+    series(nu + 1.0).fdiv(series(nu) * x)
 }
 
 /// dq/dS = (1 - S q^2 - 2(n+1) q)/(2S), from w'(S) = (S - w^2 - 2n w)/(2S), itself from the
 /// recurrences I_n' = I_{n+1} + (n/x) I_n and I_{n+1}' = I_n - ((n+1)/x) I_{n+1}.
 fn dq_of(n: u32, s: C, q: C) -> C {
-    (C::ONE - s * q * q - q * (2.0 * (f64::from(n) + 1.0))) / (s * 2.0)
+    (C::ONE - s * q * q - q * (2.0 * (f64::from(n) + 1.0))).fdiv(s * 2.0)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -281,32 +280,32 @@ fn dq_of(n: u32, s: C, q: C) -> C {
 /// G = A - 2 q B with A = S^2 + 4n(n-1) S + Omega^2, B = S^2 + 2n(n^2-1) S + Omega^2, and
 /// S^2 + Omega^2 = delta (delta + 2 i Omega) exactly, so that the cancellation of S^2 against
 /// Omega^2 at small Oh, where Omega is large, happens in exact algebra rather than rounding.
-fn dispersion(n: u32, omega: f64, delta: C) -> (C, C) {
+fn dispersion(n: u32, omega: f64, delta: C) -> Result<(C, C)> {
     let nf = f64::from(n);
     let (a_lin, b_lin) = (4.0 * nf * (nf - 1.0), 2.0 * capillary(n));
     let s = C::new(delta.re, delta.im + omega);
     let p = delta * C::new(delta.re, delta.im + 2.0 * omega);
     let (a, b) = (p + s * a_lin, p + s * b_lin);
-    let q = q_of(n, s);
+    let q = q_of(n, s)?;
     let dq = dq_of(n, s, q);
     let g = a - q * b * 2.0;
-    let dg = s * 2.0 + C::real(a_lin) - (dq * b + q * (s * 2.0 + C::real(b_lin))) * 2.0;
-    (g, dg)
+    let dg = s * 2.0 + C::from(a_lin) - (dq * b + q * (s * 2.0 + C::from(b_lin))) * 2.0;
+    Ok((g, dg))
 }
 
 /// G(S) for a real S, given Omega^2: G = A - 2 q B as in `dispersion`, real on the real axis.
-fn dispersion_real(n: u32, omega2: f64, s: f64) -> f64 {
+fn dispersion_real(n: u32, omega2: f64, s: f64) -> Result<f64> {
     let nf = f64::from(n);
-    let q = q_of(n, C::real(s)).re;
-    s * s + 4.0 * nf * (nf - 1.0) * s + omega2 - 2.0 * q * (s * s + 2.0 * capillary(n) * s + omega2)
+    let q = q_of(n, C::from(s))?.re;
+    Ok(s * s + 4.0 * nf * (nf - 1.0) * s + omega2 - 2.0 * q * (s * s + 2.0 * capillary(n) * s + omega2))
 }
 
 /// G(S) = 0 solved for Omega^2 at a real S in (S_pole, 0): the stiffness for which S is a
 /// root, Omega^2(S) = [2q (S^2 + 2n(n^2-1) S) - S^2 - 4n(n-1) S]/(1 - 2q).
-fn omega2_of_real_root(n: u32, s: f64) -> f64 {
+fn omega2_of_real_root(n: u32, s: f64) -> Result<f64> {
     let nf = f64::from(n);
-    let q = q_of(n, C::real(s)).re;
-    (2.0 * q * (s * s + 2.0 * capillary(n) * s) - s * s - 4.0 * nf * (nf - 1.0) * s) / (1.0 - 2.0 * q)
+    let q = q_of(n, C::from(s))?.re;
+    Ok((2.0 * q * (s * s + 2.0 * capillary(n) * s) - s * s - 4.0 * nf * (nf - 1.0) * s) / (1.0 - 2.0 * q))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -327,17 +326,17 @@ struct CriticalPoint {
 /// horizontal line Omega^2 meets the curve Omega^2(S), which rises from 0 at S = 0 to a
 /// maximum at S_c and falls again towards the pole of 1/(1 - 2q); above the maximum the
 /// pair is complex.
-fn critical_point(n: u32) -> CriticalPoint {
+fn critical_point(n: u32) -> Result<CriticalPoint> {
     // Omega^2(S) rises from 0 at S = 0 to its maximum; march out in steps of 1/4 until it
     // falls, which brackets the maximum in [S_{k+1}, S_{k-1}].
     let step = 0.25;
     let (mut prev, mut here) = (0.0_f64, -step);
-    let mut f_here = omega2_of_real_root(n, here);
+    let mut f_here = omega2_of_real_root(n, here)?;
     loop {
         let next = here - step;
         // Past q = 1/2 the curve has crossed its pole: the maximum was missed.
-        assert!(q_of(n, C::real(next)).re < 0.5, "no maximum of Omega^2(S) for mode {n}");
-        let f_next = omega2_of_real_root(n, next);
+        ensure!(q_of(n, C::from(next))?.re < 0.5, "no maximum of Omega^2(S) for mode {n}");
+        let f_next = omega2_of_real_root(n, next)?;
         if f_next < f_here {
             break;
         }
@@ -350,29 +349,30 @@ fn critical_point(n: u32) -> CriticalPoint {
     let (mut a, mut b) = (lo, hi_end);
     let mut x1 = b - invphi * (b - a);
     let mut x2 = a + invphi * (b - a);
-    let (mut f1, mut f2) = (omega2_of_real_root(n, x1), omega2_of_real_root(n, x2));
+    let (mut f1, mut f2) = (omega2_of_real_root(n, x1)?, omega2_of_real_root(n, x2)?);
     while b - a > 1e-9 {
         if f1 > f2 {
             b = x2;
             (x2, f2) = (x1, f1);
             x1 = b - invphi * (b - a);
-            f1 = omega2_of_real_root(n, x1);
+            f1 = omega2_of_real_root(n, x1)?;
         } else {
             a = x1;
             (x1, f1) = (x2, f2);
             x2 = a + invphi * (b - a);
-            f2 = omega2_of_real_root(n, x2);
+            f2 = omega2_of_real_root(n, x2)?;
         }
     }
     let (s, omega2) = if f1 > f2 { (x1, f1) } else { (x2, f2) };
     let h = 1e-3;
-    let curvature = (omega2_of_real_root(n, s + h) - 2.0 * omega2 + omega2_of_real_root(n, s - h)) / (h * h);
-    CriticalPoint { s, omega2, curvature }
+    let curvature =
+        (omega2_of_real_root(n, s + h)? - 2.0 * omega2 + omega2_of_real_root(n, s - h)?) / (h * h);
+    Ok(CriticalPoint { s, omega2, curvature })
 }
 
 /// The larger (slower-decaying) real root of G for Omega^2 <= Omega_c^2, by bisection on
 /// (S_c, 0): G(0) = Omega^2 n/(n+1) > 0 and G(S_c) = (1 - 2q)(Omega^2 - Omega_c^2) <= 0.
-fn slow_real_root(n: u32, omega2: f64, s_c: f64) -> f64 {
+fn slow_real_root(n: u32, omega2: f64, s_c: f64) -> Result<f64> {
     let (mut lo, mut hi) = (s_c, 0.0);
     // Until lo and hi are adjacent floats: at most ~1100 halvings, the root at large Oh
     // (-Omega^2/(2(n^2-1)), the Stokes limit) being as small as Omega^2 makes it.
@@ -381,13 +381,13 @@ fn slow_real_root(n: u32, omega2: f64, s_c: f64) -> f64 {
         if mid <= lo || mid >= hi {
             break;
         }
-        if dispersion_real(n, omega2, mid) > 0.0 {
+        if dispersion_real(n, omega2, mid)? > 0.0 {
             hi = mid;
         } else {
             lo = mid;
         }
     }
-    0.5 * (lo + hi)
+    Ok(0.5 * (lo + hi))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -401,7 +401,7 @@ fn start(n: u32, omega: f64, crit: &CriticalPoint) -> C {
     let omega2 = omega * omega;
     if omega2 > NEAR_CRITICAL * crit.omega2 {
         let nf = f64::from(n);
-        C::real(-2.0 * nf * (nf - 1.0))
+        C::from(-2.0 * nf * (nf - 1.0))
     } else {
         let im = (2.0 * (omega2 - crit.omega2) / -crit.curvature).sqrt();
         C::new(crit.s, im - omega)
@@ -417,129 +417,57 @@ const NEAR_CRITICAL: f64 = 4.0;
 /// stops at a relative step of 4 ulp, or, near the double root at Oh_c where rounding in G
 /// limits the attainable accuracy, when a small step no longer halves (quadratic
 /// convergence has reached the rounding floor). The root is returned with Im S > 0.
-fn newton(n: u32, omega: f64, mut delta: C) -> C {
+fn newton(n: u32, omega: f64, mut delta: C) -> Result<C> {
     // Relative step below which only rounding moves the iterate.
     const FLOOR: f64 = 1e-8;
     let mut last = f64::INFINITY;
     for _ in 0..100 {
-        let (g, dg) = dispersion(n, omega, delta);
-        let mut step = g / dg;
-        let limit = 0.5 * C::new(delta.re, delta.im + omega).abs().max(1.0);
-        if step.abs() > limit {
-            step = step * (limit / step.abs());
+        let (g, dg) = dispersion(n, omega, delta)?;
+        let mut step = g.fdiv(dg);
+        let limit = 0.5 * C::new(delta.re, delta.im + omega).norm().max(1.0);
+        if step.norm() > limit {
+            step = step * (limit / step.norm());
         }
-        let (size, scale) = (step.abs(), delta.abs().max(1.0));
+        let (size, scale) = (step.norm(), delta.norm().max(1.0));
         if size < FLOOR * scale && size >= 0.5 * last {
             break;
         }
-        delta = delta - step;
-        assert!(size.is_finite(), "Newton diverged for mode {n} at Omega = {omega}");
+        delta -= step;
+        ensure!(size.is_finite(), "Newton diverged for mode {n} at Omega = {omega}");
         last = size;
         if size <= 4.0 * f64::EPSILON * scale {
             break;
         }
     }
-    assert!(
-        last < FLOOR * delta.abs().max(1.0),
+    ensure!(
+        last < FLOOR * delta.norm().max(1.0),
         "Newton did not converge for mode {n} at Omega = {omega}: delta = {delta:?}"
     );
     // G is real on the real axis, so roots come in conjugate pairs: take the upper one.
     let s = C::new(delta.re, delta.im + omega);
-    if s.im < 0.0 { C::new(s.re, -s.im - omega) } else { delta }
+    Ok(if s.im < 0.0 { C::new(s.re, -s.im - omega) } else { delta })
 }
 
-// ---------------------------------------------------------------------------------------------
-// A minimal complex number: the few operations the dispersion function needs.
-
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct C {
-    pub(super) re: f64,
-    pub(super) im: f64,
-}
-
-impl C {
-    const ZERO: C = C::new(0.0, 0.0);
-    const ONE: C = C::new(1.0, 0.0);
-
-    pub(super) const fn new(re: f64, im: f64) -> C {
-        C { re, im }
-    }
-
-    const fn real(re: f64) -> C {
-        C::new(re, 0.0)
-    }
-
-    pub(super) fn abs(self) -> f64 {
-        self.re.hypot(self.im)
-    }
-
-    fn recip(self) -> C {
-        C::ONE / self
-    }
-
-    /// The principal square root (Re >= 0), without cancellation for either sign of re.
-    fn sqrt(self) -> C {
-        let m = self.abs();
-        if m == 0.0 {
-            return C::ZERO;
-        }
-        let t = ((m + self.re.abs()) / 2.0).sqrt();
-        if self.re >= 0.0 {
-            C::new(t, self.im / (2.0 * t))
-        } else {
-            C::new(self.im.abs() / (2.0 * t), t.copysign(self.im))
-        }
-    }
-}
-
-impl Add for C {
-    type Output = C;
-    fn add(self, o: C) -> C {
-        C::new(self.re + o.re, self.im + o.im)
-    }
-}
-
-impl Sub for C {
-    type Output = C;
-    fn sub(self, o: C) -> C {
-        C::new(self.re - o.re, self.im - o.im)
-    }
-}
-
-impl Mul for C {
-    type Output = C;
-    fn mul(self, o: C) -> C {
-        C::new(self.re * o.re - self.im * o.im, self.re * o.im + self.im * o.re)
-    }
-}
-
-impl Mul<f64> for C {
-    type Output = C;
-    fn mul(self, k: f64) -> C {
-        C::new(self.re * k, self.im * k)
-    }
-}
-
-impl Div for C {
-    type Output = C;
-    /// Smith's method: no overflow or underflow in re^2 + im^2 of the divisor.
-    fn div(self, o: C) -> C {
-        if o.re.abs() >= o.im.abs() {
-            let r = o.im / o.re;
-            let d = o.re + o.im * r;
-            C::new((self.re + self.im * r) / d, (self.im - self.re * r) / d)
-        } else {
-            let r = o.re / o.im;
-            let d = o.re * r + o.im;
-            C::new((self.re * r + self.im) / d, (self.im * r - self.re) / d)
-        }
-    }
-}
+/// The complex numbers of the dispersion function.
+///
+/// Quotients go through `finv` and `fdiv` (conj z / |z| / |z|), not `/` and `inv`, which
+/// square |z| and overflow or underflow where the continued fraction's 1e-300 is.
+pub(super) type C = num_complex::Complex64;
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+
+    #[test]
+    fn a_theory_that_cannot_be_evaluated_is_an_error_not_a_panic() {
+        let water = Fluid { density: 1000.0, viscosity: 1e-3, surface_tension: 0.0728, sound_speed: 5.0 };
+        assert!(viscous_mode(1, &water, 2e-3).is_err(), "mode 1 is no capillary oscillation");
+        assert!(viscous_mode(2, &water, -2e-3).is_err());
+        assert!(viscous_mode(2, &Fluid { viscosity: f64::NAN, ..water }, 2e-3).is_err());
+        let e = q_continued_fraction(2, C::new(f64::NAN, 0.0)).unwrap_err();
+        assert!(e.to_string().contains("did not converge"), "{e}");
+    }
 
     /// Relative agreement of the fraction and Hankel's expansion: ~100 ulp, as the fraction's
     /// rounding grows with its terms (385 at |x| = 3000; worst measured 6.1e-15).
@@ -555,7 +483,7 @@ mod tests {
     }
 
     fn rel(a: C, b: C) -> f64 {
-        (a - b).abs() / b.abs()
+        (a - b).norm() / b.norm()
     }
 
     /// Against the release's Laplace transform inverted on Talbot's contour (mpmath, 30
@@ -565,15 +493,15 @@ mod tests {
     #[test]
     fn a_release_from_rest_peaks_early_as_the_inverted_transform() {
         let fluid = Fluid { density: 1000.0, viscosity: 0.1, surface_tension: 0.0728, sound_speed: 5.0 };
-        let period = viscous_mode(2, &fluid, 2.025e-3).period().unwrap();
-        let shift = release_shift(2, &fluid, 2.025e-3).unwrap() / period;
+        let period = viscous_mode(2, &fluid, 2.025e-3).unwrap().period().unwrap();
+        let shift = release_shift(2, &fluid, 2.025e-3).unwrap().unwrap() / period;
         assert!((shift + 0.0042600279).abs() < 1e-6, "{shift:e}");
         let water = Fluid { viscosity: 1e-3, ..fluid };
-        let shift =
-            release_shift(2, &water, 2.025e-3).unwrap() / viscous_mode(2, &water, 2.025e-3).period().unwrap();
+        let shift = release_shift(2, &water, 2.025e-3).unwrap().unwrap()
+            / viscous_mode(2, &water, 2.025e-3).unwrap().period().unwrap();
         assert!(shift < 0.0 && shift > -2e-5, "{shift:e}");
-        assert_eq!(release_shift(2, &Fluid { viscosity: 0.0, ..fluid }, 2e-3), Some(0.0));
-        assert_eq!(release_shift(2, &Fluid { viscosity: 1.0, ..fluid }, 2e-3), None);
+        assert_eq!(release_shift(2, &Fluid { viscosity: 0.0, ..fluid }, 2e-3).unwrap(), Some(0.0));
+        assert_eq!(release_shift(2, &Fluid { viscosity: 1.0, ..fluid }, 2e-3).unwrap(), None);
     }
 
     #[test]
@@ -597,11 +525,11 @@ mod tests {
         // -j_{2,1}^2 = -26.37 (not nearer: there q's condition number |S|/|S - pole| grows),
         // S = 10i and 100 + 50i are off the axis.
         let cases = [
-            (2, C::real(1.0), C::real(0.16330611761053414)),
-            (2, C::real(-1.0), C::real(0.17025901341689473)),
+            (2, C::from(1.0), C::from(0.16330611761053414)),
+            (2, C::from(-1.0), C::from(0.17025901341689473)),
             (2, C::new(0.0, 10.0), C::new(0.15647420906498735, -0.031023585635045458)),
-            (3, C::real(-20.0), C::real(0.1809992093086189)),
-            (2, C::real(-28.0), C::real(-1.114572397587384)),
+            (3, C::from(-20.0), C::from(0.1809992093086189)),
+            (2, C::from(-28.0), C::from(-1.114572397587384)),
             (3, C::new(100.0, 50.0), C::new(0.06708335836071984, -0.010337210072301449)),
             // |x| = 1e4, Hankel's expansion (the fraction, after 763 terms, is 1.1e-14 off).
             (
@@ -611,11 +539,11 @@ mod tests {
             ),
         ];
         for (n, s, expected) in cases {
-            let q = q_of(n, s);
+            let q = q_of(n, s).unwrap();
             assert!(rel(q, expected) < Q_VS_BESSEL, "n {n}, S {s:?}: {q:?} vs {expected:?}");
         }
         // S = 0 is removable: q = 1/(2(n+1)) exactly, after one term.
-        assert_eq!(q_continued_fraction(2, C::ZERO), (C::real(1.0 / 6.0), 1));
+        assert_eq!(q_continued_fraction(2, C::ZERO).unwrap(), (C::from(1.0 / 6.0), 1));
     }
 
     #[test]
@@ -626,7 +554,7 @@ mod tests {
                 for k in 0..=20 {
                     // Up to arg S = 0.99 pi, just short of the poles on the negative axis.
                     let s = polar(modulus, 0.99 * PI * f64::from(k) / 20.0);
-                    worst = worst.max(q_continued_fraction(n, s).1);
+                    worst = worst.max(q_continued_fraction(n, s).unwrap().1);
                 }
             }
         }
@@ -643,7 +571,7 @@ mod tests {
             for abs_x in [40.0, 70.0, 100.0, 300.0, 1000.0, 3000.0] {
                 for k in 0..=8 {
                     let s = polar(abs_x * abs_x, 2.0 * PI / 3.0 * f64::from(k) / 8.0);
-                    let (cf, _) = q_continued_fraction(n, s);
+                    let (cf, _) = q_continued_fraction(n, s).unwrap();
                     worst = worst.max(rel(q_asymptotic(n, s.sqrt()), cf));
                 }
             }
@@ -657,8 +585,8 @@ mod tests {
         // h = 1e-5 |S|: truncation h^2 q''' ~ 1e-10 and rounding eps/h ~ 1e-11, relative.
         for (n, s) in [(2, C::new(-4.0, 24.0)), (3, C::new(-2.8, 0.5)), (2, C::new(-10.0, 2000.0))] {
             let h = s * 1e-5;
-            let fd = (q_of(n, s + h) - q_of(n, s - h)) / (h * 2.0);
-            let exact = dq_of(n, s, q_of(n, s));
+            let fd = (q_of(n, s + h).unwrap() - q_of(n, s - h).unwrap()) / (h * 2.0);
+            let exact = dq_of(n, s, q_of(n, s).unwrap());
             assert!(rel(exact, fd) < 1e-8, "n {n}, S {s:?}: {exact:?} vs {fd:?}");
         }
     }
@@ -671,10 +599,12 @@ mod tests {
         let mut worst = (0, 0.0);
         for line in table.lines().skip(1) {
             let oh: f64 = line.split(',').nth(5).unwrap().parse().unwrap();
-            let Root::Complex(delta) = dimensionless_root(2, oh) else { panic!("Oh {oh} overdamped") };
+            let Root::Complex(delta) = dimensionless_root(2, oh).unwrap() else {
+                panic!("Oh {oh} overdamped")
+            };
             let s = C::new(delta.re, delta.im + capillary(2).sqrt() / oh);
-            assert!(s.sqrt().abs() < ASYMPTOTIC_MIN_ABS_X, "the table is the fraction's, not Hankel's");
-            let (_, terms) = q_continued_fraction(2, s);
+            assert!(s.sqrt().norm() < ASYMPTOTIC_MIN_ABS_X, "the table is the fraction's, not Hankel's");
+            let (_, terms) = q_continued_fraction(2, s).unwrap();
             if terms > worst.0 {
                 worst = (terms, oh);
             }
@@ -692,7 +622,7 @@ mod tests {
             (5, -18.0164980139304, 445.7079394608388, -2.961931241),
         ];
         for (n, s, omega2, curvature) in cases {
-            let c = critical_point(n);
+            let c = critical_point(n).unwrap();
             // The maximum's value to rounding; its place only to sqrt(eps), the maximum is flat.
             assert!((c.omega2 / omega2 - 1.0).abs() < 1e-13, "n {n}: {c:?}");
             assert!((c.s - s).abs() < 1e-6, "n {n}: {c:?}");
@@ -707,17 +637,17 @@ mod tests {
         // used, so the switch at Oh = Oh_c/2 changes nothing. Tolerance 1e-9 |S|: the double
         // root's ill-conditioning at 0.99 Oh_c (measured 1e-14 there).
         for n in [2, 3] {
-            let crit = critical_point(n);
-            let oh_c = critical_ohnesorge(n);
+            let crit = critical_point(n).unwrap();
+            let oh_c = critical_ohnesorge(n).unwrap();
             let nf = f64::from(n);
             for frac in [0.1, 0.3, 0.5, 0.7, 0.9, 0.99] {
                 let omega = capillary(n).sqrt() / (frac * oh_c);
-                let from_s0 = newton(n, omega, C::real(-2.0 * nf * (nf - 1.0)));
+                let from_s0 = newton(n, omega, C::from(-2.0 * nf * (nf - 1.0))).unwrap();
                 let im = (2.0 * (omega * omega - crit.omega2) / -crit.curvature).sqrt();
-                let from_quadratic = newton(n, omega, C::new(crit.s, im - omega));
+                let from_quadratic = newton(n, omega, C::new(crit.s, im - omega)).unwrap();
                 let s = C::new(from_s0.re, from_s0.im + omega);
                 assert!(
-                    (from_s0 - from_quadratic).abs() < 1e-9 * s.abs(),
+                    (from_s0 - from_quadratic).norm() < 1e-9 * s.norm(),
                     "n {n}, Oh/Oh_c {frac}: {from_s0:?} vs {from_quadratic:?}"
                 );
             }
@@ -730,10 +660,12 @@ mod tests {
         // approaches S_c as the quadratic model says: Im S = sqrt(2 (Omega^2 - Omega_c^2)/|c|)
         // (5%: the model's own error, O(Im S), and the double root's rounding at 1e-12).
         for n in [2, 3] {
-            let crit = critical_point(n);
+            let crit = critical_point(n).unwrap();
             for eps in [1e-3, 1e-6, 1e-9, 1e-12] {
-                let oh = critical_ohnesorge(n) * (1.0 - eps);
-                let Root::Complex(delta) = dimensionless_root(n, oh) else { panic!("n {n}, eps {eps}") };
+                let oh = critical_ohnesorge(n).unwrap() * (1.0 - eps);
+                let Root::Complex(delta) = dimensionless_root(n, oh).unwrap() else {
+                    panic!("n {n}, eps {eps}")
+                };
                 let s = C::new(delta.re, delta.im + capillary(n).sqrt() / oh);
                 let model = (2.0 * (capillary(n) / (oh * oh) - crit.omega2) / -crit.curvature).sqrt();
                 assert!(s.im > 0.0 && (s.im / model - 1.0).abs() < 0.05, "n {n}, eps {eps}: {s:?}");
@@ -744,13 +676,15 @@ mod tests {
 
     #[test]
     fn complex_square_root_and_reciprocal() {
-        assert_eq!(C::real(-4.0).sqrt(), C::new(0.0, 2.0));
+        assert_eq!(C::from(-4.0).sqrt(), C::new(0.0, 2.0));
         assert_eq!(C::new(-4.0, -0.0).sqrt(), C::new(0.0, -2.0));
         assert_eq!(C::new(0.0, 2.0).sqrt(), C::new(1.0, 1.0));
         let z = C::new(3.0, -4.0);
         assert!(rel(z.sqrt() * z.sqrt(), z) < 4.0 * f64::EPSILON);
-        assert!(rel(z * z.recip(), C::ONE) < 4.0 * f64::EPSILON);
-        // Smith's division does not overflow where re^2 + im^2 would.
-        assert!(rel(C::new(1e200, 1e200).recip(), C::new(0.5e-200, -0.5e-200)) < 4.0 * f64::EPSILON);
+        assert!(rel(z * z.finv(), C::ONE) < 4.0 * f64::EPSILON);
+        // finv (conj z / |z| / |z|) does not overflow where re^2 + im^2 would, nor underflow for
+        // the continued fraction's 1e-300.
+        assert!(rel(C::from(1e-300).finv(), C::from(1e300)) < 4.0 * f64::EPSILON);
+        assert!(rel(C::new(1e200, 1e200).finv(), C::new(0.5e-200, -0.5e-200)) < 4.0 * f64::EPSILON);
     }
 }

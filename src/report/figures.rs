@@ -12,6 +12,7 @@ use crate::charts::{
 use crate::run::Snapshot;
 use crate::sweep::charts::{OUTCOMES, milliseconds, outcome_category};
 use anyhow::Result;
+use droplet_systems::surface_tension::{csf, iif};
 use std::path::Path;
 
 /// The markdown of each figure, for the section that shows it.
@@ -124,7 +125,7 @@ fn rx(out: &Path, oscillating: &[&CaseRun]) -> Result<String> {
 fn decay(out: &Path, oscillating: &[&CaseRun]) -> Result<String> {
     let mut series = Vec::new();
     let mut theory_rate = f64::NAN;
-    for c in oscillating.iter().filter(|c| c.result.model() == "CSF") {
+    for c in oscillating.iter().filter(|c| c.result.model() == csf::LABEL) {
         let Some(o) = c.result.oscillation.as_ref() else { continue };
         let Some(m) = o.mode2.as_ref() else { continue };
         let a0 = m.peaks[0].value;
@@ -272,7 +273,7 @@ fn density(out: &Path, oscillating: &[&CaseRun]) -> Result<String> {
 fn clumping(out: &Path, results: &Results) -> Result<String> {
     let mut series = Vec::new();
     for (kind, cases) in [("static", &results.statics), ("oscillating", &results.oscillating)] {
-        for model in ["CSF", "IIF"] {
+        for model in [csf::LABEL, iif::LABEL] {
             series.push(Series {
                 label: format!("{kind} {model}"),
                 points: cases

@@ -230,7 +230,7 @@ impl LiquidsPlan {
         overrides.extend(technique.map(|t| t.set().to_owned()));
         let scene = Scene::parse(l.text, &overrides).with_context(|| format!("liquid {}", l.name))?;
         let scene_end = scene.run.end_time.with_context(|| format!("liquid {} has no end time", l.name))?;
-        let end = length(&scene, &scene.fluid, scene_end, cap);
+        let end = length(&scene, &scene.fluid, scene_end, cap)?;
         if end != scene_end {
             overrides.push(format!("run.end_time={end}"));
         }
@@ -250,14 +250,14 @@ impl LiquidsPlan {
         let scene = Scene::parse(base.text, &overrides)?;
         let (g, mut fluid) = (&scene.geometry, scene.fluid.clone());
         fluid.viscosity = ohnesorge * (fluid.density * fluid.surface_tension * g.equivalent_radius()).sqrt();
-        let mode = theory::viscous_mode(2, &fluid, g.equivalent_radius());
+        let mode = theory::viscous_mode(2, &fluid, g.equivalent_radius())?;
         let period = mode.period().context("a map cell beyond the overdamped limit")?;
         let end = if theta >= LARGE_DEFORMATION_THETA {
             LARGE_DEFORMATION_PERIODS * period
         } else {
             (STABLE_PERIODS * period).min(FIVE_PERCENT_MARGIN * 20f64.ln() / mode.decay_rate())
         };
-        let end = length(&scene, &fluid, end, self.max_periods);
+        let end = length(&scene, &fluid, end, self.max_periods)?;
         overrides.extend([
             format!("fluid.viscosity={:e}", fluid.viscosity),
             format!("geometry.stretch_theta={}", theta * std::f64::consts::PI),
@@ -270,12 +270,12 @@ impl LiquidsPlan {
 
 /// `end` (s) lengthened to [`MEASURED_PERIODS`] of the exact mode 2 of `fluid` in the scene's
 /// geometry, then shortened to `cap` periods.
-fn length(scene: &Scene, fluid: &Fluid, end: f64, cap: Option<f64>) -> f64 {
-    let Some(period) = theory::viscous_mode(2, fluid, scene.geometry.equivalent_radius()).period() else {
-        return end;
+fn length(scene: &Scene, fluid: &Fluid, end: f64, cap: Option<f64>) -> Result<f64> {
+    let Some(period) = theory::viscous_mode(2, fluid, scene.geometry.equivalent_radius())?.period() else {
+        return Ok(end);
     };
     let end = end.max(MEASURED_PERIODS * period);
-    cap.map_or(end, |p| end.min(p * period))
+    Ok(cap.map_or(end, |p| end.min(p * period)))
 }
 
 /// The override that gives the scene `text` R/Δs = `div`.
@@ -285,7 +285,7 @@ fn spacing(text: &str, div: u32) -> Result<String> {
 }
 
 /// The exact linear mode 2 at the scene's R_eq.
-fn exact(scene: &Scene) -> Mode {
+fn exact(scene: &Scene) -> Result<Mode> {
     theory::viscous_mode(2, &scene.fluid, scene.geometry.equivalent_radius())
 }
 
@@ -307,15 +307,16 @@ pub struct LiquidRow {
 
 impl LiquidRow {
     fn new(l: &'static Liquid, technique: Option<Technique>, result: CaseResult) -> Self {
-        let mode = exact(&result.scene);
+        // NaN (printed "—") where the theory failed: the case's summary says why.
+        let mode = exact(&result.scene).ok();
         Self {
             case: l.name,
             label: l.label,
             kind: l.kind,
             technique,
             ohnesorge: theory::ohnesorge(&result.scene.fluid, result.scene.geometry.equivalent_radius()),
-            exact_period: mode.period().unwrap_or(f64::NAN),
-            exact_damping: mode.decay_rate(),
+            exact_period: mode.and_then(|m| m.period()).unwrap_or(f64::NAN),
+            exact_damping: mode.map_or(f64::NAN, |m| m.decay_rate()),
             result,
         }
     }

@@ -13,6 +13,7 @@ use super::results::{CaseResult, Results, Target};
 use crate::analysis::viscous_damping_rate;
 use crate::run::{Ending, Outcome};
 use crate::sweep::charts::milliseconds;
+use droplet_systems::surface_tension::{csf, iif};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
@@ -111,7 +112,7 @@ fn claims(md: &mut String, r: &Results) {
 
 fn static_section(md: &mut String, r: &Results, figures: &Figures) {
     let _ = writeln!(md, "## Static droplet (paper section 4.1)\n");
-    let about = r.statics.iter().find(|c| c.model() == "CSF").map_or_else(String::new, fluid);
+    let about = r.statics.iter().find(|c| c.model() == csf::LABEL).map_or_else(String::new, fluid);
     let _ = writeln!(
         md,
         "{about} (IIF: {IIF_SOUND_SPEED} m/s, calibrated strength), averaged over the \
@@ -151,7 +152,7 @@ fn static_section(md: &mut String, r: &Results, figures: &Figures) {
 
 fn oscillating_section(md: &mut String, r: &Results, figures: &Figures) {
     let _ = writeln!(md, "## Oscillating droplet (paper section 4.2)\n");
-    if let Some(c) = r.oscillating.iter().find(|c| c.model() == "CSF") {
+    if let Some(c) = r.oscillating.iter().find(|c| c.model() == csf::LABEL) {
         let (g, f) = (&c.scene.geometry, &c.scene.fluid);
         let _ = writeln!(
             md,
@@ -211,7 +212,7 @@ fn clumping_section(md: &mut String, r: &Results, figures: &Figures) {
     let _ = writeln!(md, "| case | model | N | close-pair fraction |");
     let _ = writeln!(md, "|---|---|---|---|");
     for (kind, cases) in [("static", &r.statics), ("oscillating", &r.oscillating)] {
-        for model in ["CSF", "IIF"] {
+        for model in [csf::LABEL, iif::LABEL] {
             for c in cases.iter().filter(|c| c.model() == model) {
                 let _ = writeln!(md, "| {kind} | {model} | {} | {:.4} |", c.particles, c.close_pair_fraction);
             }
@@ -255,7 +256,7 @@ fn calibration_section(md: &mut String, r: &Results) {
     let check: Vec<String> = r
         .oscillating
         .iter()
-        .filter(|c| c.model() == "IIF")
+        .filter(|c| c.model() == iif::LABEL)
         .map(|c| {
             let t = c.trough.as_ref();
             format!(
@@ -304,7 +305,7 @@ fn convergence_section(md: &mut String, r: &Results, figures: &Figures) {
 }
 
 fn budget_section(md: &mut String, r: &Results) {
-    let Some(base) = r.oscillating.iter().find(|c| c.model() == "CSF") else { return };
+    let Some(base) = r.oscillating.iter().find(|c| c.model() == csf::LABEL) else { return };
     let _ = writeln!(md, "## Error budget of the period (CSF, one factor at a time)\n");
     let _ = writeln!(md, "Each change is against the CSF case at the same N.\n");
     let _ = writeln!(

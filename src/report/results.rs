@@ -9,6 +9,7 @@ use crate::run::{Ending, ModeTwo, Oscillation, Outcome, RunRecord, TroughPeriod}
 use crate::scene::Scene;
 use crate::targets;
 use anyhow::{Result, ensure};
+use droplet_systems::surface_tension::{csf, iif};
 
 /// The physics of one case (its cost left out: it does not repeat).
 #[derive(Clone, Debug, PartialEq)]
@@ -165,8 +166,8 @@ impl Claims {
         let of = |cases: &[CaseResult], model: &str| -> Vec<CaseResult> {
             cases.iter().filter(|c| c.model() == model).cloned().collect()
         };
-        let (csf_static, iif_static) = (of(statics, "CSF"), of(statics, "IIF"));
-        let (csf_osc, iif_osc) = (of(oscillating, "CSF"), of(oscillating, "IIF"));
+        let (csf_static, iif_static) = (of(statics, csf::LABEL), of(statics, iif::LABEL));
+        let (csf_osc, iif_osc) = (of(oscillating, csf::LABEL), of(oscillating, iif::LABEL));
         let worst = |values: &mut dyn Iterator<Item = f64>| values.map(f64::abs).fold(0.0, f64::max);
         let kappa = |cases: &[CaseResult]| {
             worst(&mut cases.iter().filter_map(CaseResult::settled).map(|s| s.kappa_rc_mean - 1.0))
@@ -374,8 +375,10 @@ impl Results {
             })
             .chain(std::iter::once((literal.0, literal.1, &self.literal)))
             .filter_map(|(factor, value, c)| {
-                let base =
-                    self.oscillating.iter().find(|b| b.model() == "CSF" && b.spacing() == c.spacing())?;
+                let base = self
+                    .oscillating
+                    .iter()
+                    .find(|b| b.model() == csf::LABEL && b.spacing() == c.spacing())?;
                 let ((a2, rx), (b_a2, b_rx)) = (periods(c), periods(base));
                 Some(BudgetRow {
                     factor,
@@ -395,7 +398,7 @@ impl Results {
     /// period against T(R) and T(R_eq).
     pub fn convergence(&self) -> Vec<Convergence> {
         let csf = |cases: &[CaseResult]| -> Vec<CaseResult> {
-            cases.iter().filter(|c| c.model() == "CSF").cloned().collect()
+            cases.iter().filter(|c| c.model() == csf::LABEL).cloned().collect()
         };
         let (statics, oscillating) = (csf(&self.statics), csf(&self.oscillating));
         let at = |c: &CaseResult, e: f64| (c.spacing() / c.scene.geometry.radius, e.abs());

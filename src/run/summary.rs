@@ -157,14 +157,14 @@ pub struct ExactMode {
 }
 
 impl ExactMode {
-    fn of(fluid: &droplet_systems::params::Fluid, radius: f64) -> Self {
-        let mode = theory::viscous_mode(2, fluid, radius);
-        Self {
+    fn of(fluid: &droplet_systems::params::Fluid, radius: f64) -> anyhow::Result<Self> {
+        let mode = theory::viscous_mode(2, fluid, radius)?;
+        Ok(Self {
             radius,
             period: mode.period(),
             damping_rate: mode.decay_rate(),
-            release_shift: theory::release_shift(2, fluid, radius),
-        }
+            release_shift: theory::release_shift(2, fluid, radius)?,
+        })
     }
 
     /// (measured period / exact - 1, measured rate / exact - 1); a rate against an exact 0 has
@@ -221,6 +221,9 @@ pub struct Summary {
     pub mode2_trough_period: Option<TroughPeriod>,
     /// For a droplet started circular: the surface over the second half of the run.
     pub settled: Option<SettledSurface>,
+    /// Why the exact theory could not be evaluated, when it could not: then nothing is set
+    /// against it (no `oscillation`, no `mode2_trough_period`).
+    pub theory_error: Option<String>,
 }
 
 impl Summary {
@@ -256,67 +259,16 @@ pub(super) fn summarise(
     let peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &r_x) } else { Vec::new() };
     let a2: Vec<f64> = samples.iter().map(|s| s.mode2_amplitude).collect();
     let mode2_peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &a2) } else { Vec::new() };
-    let (exact_r, exact_req) = (ExactMode::of(fluid, g.radius), ExactMode::of(fluid, g.equivalent_radius()));
-    let mode2 = analysis::period(&mode2_peaks).map(|period| {
-        let damping_rate = analysis::damping_rate(&mode2_peaks, 0.0);
-        let (period_error_vs_exact_req, damping_error_vs_exact_req) =
-            exact_req.errors(Some(period), damping_rate);
-        let values: Vec<f64> = mode2_peaks.iter().map(|p| p.value).collect();
-        let amplitude_period_shift = g
-            .stretch_theta
-            .map_or(0.0, |theta| theory::amplitude_period_shift(theory::stretch_amplitude(theta), &values));
-        ModeTwo {
-            period,
-            period_error_vs_r: period / t_r - 1.0,
-            period_error_vs_req: period / t_req - 1.0,
-            damping_rate,
-            period_error_vs_exact_req,
-            damping_error_vs_exact_req,
-            amplitude_period_shift,
-            period_error_vs_exact_req_at_amplitude: exact_req.period.zip(exact_req.release_shift).map(
-                |(t, shift)| {
-                    // period() needs two maxima, so there is at least one spacing.
-                    let spacings = (mode2_peaks.len() - 1) as f64;
-                    period / ((t + shift / spacings) * (1.0 + amplitude_period_shift)) - 1.0
-                },
-            ),
-            peaks: mode2_peaks.clone(),
+    let exact =
+        ExactMode::of(fluid, g.radius).and_then(|r| Ok((r, ExactMode::of(fluid, g.equivalent_radius())?)));
+    // Without the exact mode nothing is compared with it; the run's files stand, and say why.
+    let theory_error = exact.as_ref().err().map(|e| format!("the exact mode 2: {e:#}"));
+    let (oscillation, mode2_trough_period) = match exact {
+        Ok((exact_r, exact_req)) => {
+            compare(g, &times, &a2, &peaks, mode2_peaks, (t_r, t_req), fluid, exact_r, exact_req)
         }
-    });
-    let oscillation = analysis::period(&peaks).map(|period| {
-        let gamma = analysis::damping_rate(&peaks, g.radius);
-        let (period_error_vs_exact_req, damping_error_vs_exact_req) = exact_req.errors(Some(period), gamma);
-        Oscillation {
-            period,
-            theory_period_r: t_r,
-            theory_period_req: t_req,
-            period_error_vs_r: period / t_r - 1.0,
-            period_error_vs_req: period / t_req - 1.0,
-            damping_rate: gamma,
-            theory_damping_rate: analysis::viscous_damping_rate(fluid.kinematic_viscosity(), g.radius),
-            exact_r,
-            exact_req,
-            period_error_vs_exact_req,
-            damping_error_vs_exact_req,
-            periods_to_5_percent: gamma.filter(|&g| g > 0.0).map(|g| 20f64.ln() / g / period),
-            peaks: peaks.clone(),
-            mode2,
-        }
-    });
-    let mode2_trough_period =
-        g.stretch_theta.and_then(|_| analysis::first_trough(&times, &a2)).map(|trough| {
-            let (period, damping_rate) = (2.0 * trough.time, analysis::trough_damping_rate(a2[0], trough));
-            let (period_error_vs_exact_req, damping_error_vs_exact_req) =
-                exact_req.errors(Some(period), damping_rate);
-            TroughPeriod {
-                trough,
-                period,
-                period_error_vs_req: period / t_req - 1.0,
-                damping_rate,
-                period_error_vs_exact_req,
-                damping_error_vs_exact_req,
-            }
-        });
+        Err(_) => (None, None),
+    };
     let first_period = oscillation.as_ref().map_or(t_req, |o| o.period);
     let max_over = |until: f64| {
         samples.iter().filter(|s| s.time <= until).map(|s| s.max_density_deviation).fold(0.0, f64::max)
@@ -357,5 +309,81 @@ pub(super) fn summarise(
         } else {
             None
         },
+        theory_error,
     }
+}
+
+/// The measured periods and damping of r_x and a_2 against Eq. 34 and the exact mode 2.
+#[allow(clippy::too_many_arguments)]
+fn compare(
+    g: &crate::scene::Geometry,
+    times: &[f64],
+    a2: &[f64],
+    peaks: &[Peak],
+    mode2_peaks: Vec<Peak>,
+    (t_r, t_req): (f64, f64),
+    fluid: &droplet_systems::params::Fluid,
+    exact_r: ExactMode,
+    exact_req: ExactMode,
+) -> (Option<Oscillation>, Option<TroughPeriod>) {
+    let mode2 = analysis::period(&mode2_peaks).map(|period| {
+        let damping_rate = analysis::damping_rate(&mode2_peaks, 0.0);
+        let (period_error_vs_exact_req, damping_error_vs_exact_req) =
+            exact_req.errors(Some(period), damping_rate);
+        let values: Vec<f64> = mode2_peaks.iter().map(|p| p.value).collect();
+        let amplitude_period_shift = g
+            .stretch_theta
+            .map_or(0.0, |theta| theory::amplitude_period_shift(theory::stretch_amplitude(theta), &values));
+        ModeTwo {
+            period,
+            period_error_vs_r: period / t_r - 1.0,
+            period_error_vs_req: period / t_req - 1.0,
+            damping_rate,
+            period_error_vs_exact_req,
+            damping_error_vs_exact_req,
+            amplitude_period_shift,
+            period_error_vs_exact_req_at_amplitude: exact_req.period.zip(exact_req.release_shift).map(
+                |(t, shift)| {
+                    // period() needs two maxima, so there is at least one spacing.
+                    let spacings = (mode2_peaks.len() - 1) as f64;
+                    period / ((t + shift / spacings) * (1.0 + amplitude_period_shift)) - 1.0
+                },
+            ),
+            peaks: mode2_peaks.clone(),
+        }
+    });
+    let oscillation = analysis::period(peaks).map(|period| {
+        let gamma = analysis::damping_rate(peaks, g.radius);
+        let (period_error_vs_exact_req, damping_error_vs_exact_req) = exact_req.errors(Some(period), gamma);
+        Oscillation {
+            period,
+            theory_period_r: t_r,
+            theory_period_req: t_req,
+            period_error_vs_r: period / t_r - 1.0,
+            period_error_vs_req: period / t_req - 1.0,
+            damping_rate: gamma,
+            theory_damping_rate: analysis::viscous_damping_rate(fluid.kinematic_viscosity(), g.radius),
+            exact_r,
+            exact_req,
+            period_error_vs_exact_req,
+            damping_error_vs_exact_req,
+            periods_to_5_percent: gamma.filter(|&g| g > 0.0).map(|g| 20f64.ln() / g / period),
+            peaks: peaks.to_vec(),
+            mode2,
+        }
+    });
+    let mode2_trough_period = g.stretch_theta.and_then(|_| analysis::first_trough(times, a2)).map(|trough| {
+        let (period, damping_rate) = (2.0 * trough.time, analysis::trough_damping_rate(a2[0], trough));
+        let (period_error_vs_exact_req, damping_error_vs_exact_req) =
+            exact_req.errors(Some(period), damping_rate);
+        TroughPeriod {
+            trough,
+            period,
+            period_error_vs_req: period / t_req - 1.0,
+            damping_rate,
+            period_error_vs_exact_req,
+            damping_error_vs_exact_req,
+        }
+    });
+    (oscillation, mode2_trough_period)
 }

@@ -7,23 +7,25 @@
 //! that gave it), the value and what is allowed.
 
 mod checks;
+mod error;
 mod limits;
 mod overrides;
 mod positions;
 
-pub use checks::{MAX_PARTICLES, Origin, Problem, SceneError};
+pub use checks::MAX_PARTICLES;
+pub use error::{Origin, Problem, SceneError};
 pub use limits::{MAX_BYTES, MAX_DEPTH, check_text};
 
 use crate::analysis::theory::{ohnesorge, stretch_amplitude};
 use anyhow::{Context, Result};
 use checks::Checker;
-use droplet_systems::csf::CsfDelta;
 use droplet_systems::integrate::time_step;
-use droplet_systems::packing::{ring_area_per_particle, stretch};
 use droplet_systems::params::{
     Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE, LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics,
-    SurfaceTension, capillary_sound_speed, laplace_pressure_in_particles, shifting_for,
+    capillary_sound_speed, laplace_pressure_in_particles, shifting_for,
 };
+use droplet_systems::particles::packing::{ring_area_per_particle, stretch};
+use droplet_systems::surface_tension::SurfaceTension;
 use glam::DVec2;
 use overrides::apply_overrides;
 use positions::Sources;
@@ -170,16 +172,6 @@ pub fn ring_particles(rings: usize) -> usize {
     rings.saturating_mul(rings.saturating_sub(1)).saturating_mul(3).saturating_add(1)
 }
 
-/// The name of a surface tension model in tables, charts and CSV rows.
-pub fn model_label(model: &SurfaceTension) -> &'static str {
-    match model {
-        SurfaceTension::None {} => "none",
-        SurfaceTension::Csf(p) if p.delta == CsfDelta::Literal => "CSF literal",
-        SurfaceTension::Csf(_) => "CSF",
-        SurfaceTension::Iif(_) => "IIF",
-    }
-}
-
 /// How long to run: exactly one of the two.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -303,9 +295,9 @@ impl Scene {
         Ok((scene, text))
     }
 
-    /// The model's label ([`model_label`]).
+    /// The model's label in tables, charts and CSV rows ([`SurfaceTension::label`]).
     pub fn model(&self) -> &'static str {
-        model_label(&self.surface_tension)
+        self.surface_tension.label()
     }
 
     /// The engine's constants for this scene.

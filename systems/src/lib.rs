@@ -1,35 +1,34 @@
 //! The SPH engine: a 2D weakly compressible droplet with CSF or IIF surface tension
 //! (Ehigiamusoe, Maxutov & Lee 2018), on `bevy_ecs`.
 //!
-//! Particles are entities (see [`components`]); a step is one run of the schedule that
+//! Particles are entities (see [`particles::components`]); a step is one run of the schedule that
 //! [`build_schedule`] assembles from the stages of [`SphSystems`], chained in one place.
 //! The engine knows no file format, command line or viewer.
 
-pub mod components;
-pub mod csf;
-pub mod density;
 pub mod diagnostics;
-pub mod iif;
 pub mod integrate;
 pub mod kernel;
-pub mod lanes;
-pub mod model;
-pub mod neighbours;
-pub mod packing;
+pub mod pairs;
 pub mod params;
-pub mod surface_polygon;
+pub mod particles;
+pub mod stages;
+pub mod surface_tension;
 pub mod terms;
+
+pub use stages::SphSystems;
 
 use bevy_ecs::prelude::*;
 use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, SingleThreadedExecutor};
 use bevy_ecs::system::ScheduleSystem;
-use components::ParticleBundle;
 use diagnostics::{Diagnostics, StageTimings, lap, start_stage_clock};
 use glam::DVec2;
 use integrate::SimClock;
-use model::{Model, ModelTerms, NoSurfaceTension};
-use neighbours::Neighbours;
-use params::{Discretisation, Integrator, SurfaceTension, ViscousOperator};
+use integrate::density;
+use pairs::neighbours::{self, Neighbours};
+use params::{Discretisation, Integrator, ViscousOperator};
+use particles::components::ParticleBundle;
+use particles::packing;
+use surface_tension::{Model, ModelTerms, SurfaceTension, WithModel};
 use terms::continuity::Continuity;
 use terms::curvature::CurvatureTerm;
 use terms::density_diffusion::DensityDiffusion;
@@ -39,56 +38,9 @@ use terms::monaghan_cleary_viscosity::{self, MonaghanClearyViscosity};
 use terms::morris_viscosity::MorrisViscosity;
 use terms::nearest_pair::NearestPair;
 use terms::pressure_gradient::PressureGradient;
-use terms::shifting::{self, Shifting};
+use terms::shifting::Shifting;
 use terms::tensile_control::TensileControl;
 use terms::{Compiled, Optional, Then, surface};
-
-/// Declares the stages once: the enum, their order (the chain) and their names.
-macro_rules! stages {
-    ($($(#[$doc:meta])* $stage:ident => $name:literal,)*) => {
-        /// The stages of one step, in order. Each names what it reads and writes.
-        #[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
-        pub enum SphSystems {
-            $($(#[$doc])* $stage,)*
-        }
-
-        impl SphSystems {
-            /// Every stage, in the order a step runs them.
-            pub const ALL: [SphSystems; [$(Self::$stage),*].len()] = [$(Self::$stage),*];
-
-            pub fn name(self) -> &'static str {
-                match self {
-                    $(Self::$stage => $name,)*
-                }
-            }
-        }
-    };
-}
-
-stages! {
-    /// Reads Position; writes the [`Neighbours`] resource (searched again when stale).
-    NeighbourGrid => "neighbour_grid",
-    /// The sums that read positions only ([`density`]): reads Position, DensityOffset; writes,
-    /// for Verlet, Density and Volume, and with shifting ShiftSums.
-    Density => "density",
-    /// The fluid pass (group 1, [`terms::fluid`]): reads Position, Velocity, Density, Volume,
-    /// ShiftSums; writes PressureTerm (Eq. 3), DensityRate (Eq. 14 for the leapfrog), Acceleration without the surface
-    /// force (Eq. 15 and for IIF Eq. 35), NearestNeighbour, for CSF or shifting
-    /// PositionDivergence, SurfaceFlag and Normal (Eqs. 27, 28), and with shifting ShiftDirection.
-    Interactions => "interactions",
-    /// The model's surface pass (group 2, [`terms::surface`]): reads Position, Volume,
-    /// Density, SurfaceFlag, Normal; writes Curvature (Eq. 29) and adds the CSF force to
-    /// Acceleration (Eq. 25); for the tangent delta, the line tension alone
-    /// ([`surface_polygon`]), from Position and PositionDivergence.
-    SurfaceTension => "surface_tension",
-    /// Reads Acceleration, DensityRate; writes Position, Velocity and the [`SimClock`], and
-    /// for the leapfrog Density, the previous values and Volume (Eqs. 16-24), for Verlet
-    /// DensityOffset; with shifting, then moves Position by ShiftDirection
-    /// ([`terms::shifting`]).
-    Integrate => "integrate",
-    /// Reads Position, Velocity, Density, NearestNeighbour; writes [`Diagnostics`].
-    Diagnostics => "diagnostics",
-}
 
 /// A deterministic schedule: one thread for the ECS (parallelism lives inside systems),
 /// and any ambiguity in system order is an error.
@@ -187,7 +139,7 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
     let integrate =
         if verlet { integrate::verlet.into_configs() } else { integrate::integrate.into_configs() };
     if shifting {
-        add_stage(&mut schedule, SphSystems::Integrate, (integrate, shifting::shift).chain());
+        add_stage(&mut schedule, SphSystems::Integrate, (integrate, integrate::shift::shift).chain());
     } else {
         add_stage(&mut schedule, SphSystems::Integrate, integrate);
     }
@@ -197,10 +149,18 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
 
 /// The step schedule for the scene's model and the terms it runs.
 pub fn build_schedule(model: &SurfaceTension, disc: &Discretisation) -> (Schedule, Vec<&'static str>) {
-    match model {
-        SurfaceTension::None {} => step_schedule(&NoSurfaceTension, disc),
-        SurfaceTension::Csf(params) => step_schedule(params, disc),
-        SurfaceTension::Iif(params) => step_schedule(params, disc),
+    model.apply(StepSchedule { disc })
+}
+
+/// [`step_schedule`] for the chosen model.
+struct StepSchedule<'d> {
+    disc: &'d Discretisation,
+}
+
+impl<'a> WithModel<'a> for StepSchedule<'_> {
+    type Output = (Schedule, Vec<&'static str>);
+    fn with<M: Model + 'a>(self, model: &'a M) -> Self::Output {
+        step_schedule(model, self.disc)
     }
 }
 
@@ -242,12 +202,7 @@ impl Simulation {
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho) = (disc.mass, disc.initial_density);
-        if model.has_boundary_polygon() {
-            let share =
-                disc.numerics.laplace_pressure_in_particles.unwrap_or(params::LAPLACE_PRESSURE_IN_PARTICLES);
-            disc.background_pressure =
-                (1.0 - share) * surface_polygon::laplace_pressure(&disc, positions.len());
-        }
+        disc.background_pressure = model.model().background_pressure(&disc, positions.len());
         let order = packing::spatial_order(positions, disc.kernel.support());
         world.spawn_batch(order.into_iter().map(|i| ParticleBundle::at_rest(positions[i], m, rho)));
         let (step, terms) = build_schedule(model, &disc);
@@ -318,8 +273,8 @@ impl Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::components::Curvature;
     use crate::params::{Fluid, Layout, Numerics};
+    use crate::particles::components::Curvature;
 
     #[derive(Resource, Default)]
     struct Seen(Vec<(u64, usize)>);
@@ -359,7 +314,7 @@ mod tests {
     /// first step's shift, from the same positions, is the same under both and not zero.
     #[test]
     fn shifting_reads_the_same_free_surface_under_every_model() {
-        use crate::components::ShiftDirection;
+        use crate::particles::components::ShiftDirection;
         let shifted = Numerics { shifting: Some(1.0), ..Default::default() };
         let first_shift = |model: &SurfaceTension| {
             let mut sim = small_droplet(model, shifted.clone());
@@ -367,8 +322,11 @@ mod tests {
             let w = &mut sim.world;
             w.query::<&ShiftDirection>().iter(w).map(|d| d.0).collect::<Vec<_>>()
         };
-        let csf = first_shift(&SurfaceTension::Csf(crate::csf::CsfParams { delta: Default::default() }));
-        let iif = first_shift(&SurfaceTension::Iif(crate::iif::IifParams { strength: 1e-3 }));
+        let csf = first_shift(&SurfaceTension::Csf(crate::surface_tension::csf::CsfParams {
+            delta: Default::default(),
+        }));
+        let iif =
+            first_shift(&SurfaceTension::Iif(crate::surface_tension::iif::IifParams { strength: 1e-3 }));
         assert!(csf.iter().any(|d| *d != DVec2::ZERO));
         assert_eq!(csf, iif);
     }
@@ -377,9 +335,12 @@ mod tests {
     /// leapfrog's, which has a density rate).
     #[test]
     fn the_probe_writes_no_rate() {
-        use crate::components::{Acceleration, DensityRate};
+        use crate::particles::components::{Acceleration, DensityRate};
         let leapfrog = Numerics { integrator: Integrator::Leapfrog, ..Default::default() };
-        let mut sim = small_droplet(&SurfaceTension::Iif(crate::iif::IifParams { strength: 1e-3 }), leapfrog);
+        let mut sim = small_droplet(
+            &SurfaceTension::Iif(crate::surface_tension::iif::IifParams { strength: 1e-3 }),
+            leapfrog,
+        );
         // From rest the first step has no density rate; the second has.
         sim.step();
         sim.step();

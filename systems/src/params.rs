@@ -14,7 +14,7 @@ pub const TAIT_GAMMA: i32 = 7;
 /// The capillary Mach number U_c / c_s of the default sound speed, U_c = sqrt(sigma / (rho0 R)).
 /// Shifting moves particles down the density gradient, and the mode's own pressure gradient
 /// carries one of grad p / c_s^2, so it damps the mode at a rate of about 0.5 Ma_c^2 omega
-/// (Galinstan, N = 1261, c_s = 5 to 14 m/s: 0.018 + 8.1 / c_s^2 1/s; README, Liquids). At
+/// (Galinstan, N = 1261, c_s = 5 to 14 m/s: 0.018 + 8.1 / c_s^2 1/s; docs/liquids.md). At
 /// 0.02 that is 1.2e-4 / Oh of the weak viscous damping 1.63 Oh omega: 15% at Oh = 8e-4, the
 /// bottom of the liquids matrix's range, and 0.13% of the amplitude a period with no viscosity.
 pub const CAPILLARY_MACH: f64 = 0.02;
@@ -107,7 +107,7 @@ pub struct Numerics {
     pub tensile_control: bool,
     /// The share of a drop's Laplace pressure p_b = sigma / R_eq that every particle's pressure
     /// carries with the tangent CSF delta; the boundary polygon's area carries the rest
-    /// ([`crate::surface_polygon`]). 1 is Eq. 3 as the paper has it, and what every other
+    /// ([`crate::surface_tension::surface_polygon`]). 1 is Eq. 3 as the paper has it, and what every other
     /// surface force does (a scene may set the share only with the tangent delta). In the
     /// particles p_b is the lattice's stiffness against pairing, but also a shear elasticity
     /// of d2/3 of mode 2's capillary stiffness, damped as the lattice relaxes. Unset:
@@ -118,7 +118,7 @@ pub struct Numerics {
 
 /// The share of the Laplace pressure in the particles unless a scene sets it, measured: the
 /// inviscid drop at N = 4921 runs 20 periods with 0.2 and fails at 0.18 s with 0.1 and at
-/// 42.7 ms with 0 (README, Liquids).
+/// 42.7 ms with 0 (docs/liquids.md).
 pub const LAPLACE_PRESSURE_IN_PARTICLES: f64 = 0.2;
 
 /// The release amplitude eps = (a - b)/(a + b) of Eq. 33 from which a scene is a large release
@@ -130,15 +130,15 @@ pub const LARGE_RELEASE_AMPLITUDE: f64 = 0.2;
 /// The Ohnesorge number mu / sqrt(rho0 sigma R_eq) from which a drop gets no stabilisation of
 /// its lattice, neither a share of its Laplace pressure in its particles nor shifting:
 /// viscosity holds the lattice, and the share's shear elasticity (d2/3 of mode 2's stiffness
-/// per unit share, `density.rs`) only shortens the period. Measured at N = 4921: with the share
+/// per unit share, `integrate/density.rs`) only shortens the period. Measured at N = 4921: with the share
 /// 0.2 the period is -0.07% at Oh = 0.1 and -0.40% at 0.26, with none +0.07% and -0.25%. With
 /// none the paper's release completes from Oh = 2.6e-3 up at N = 1261, and every release tried
-/// from Oh = 0.1 up at N = 1261 and 4921, with shifting and without (README, Liquids).
+/// from Oh = 0.1 up at N = 1261 and 4921, with shifting and without (docs/liquids.md).
 pub const VISCOUS_OHNESORGE: f64 = 0.1;
 
 /// Sun et al. (2017)'s factor C of the shifting a drop gets unless its scene sets it: without
 /// shifting the paper's drop clumps at N = 4921, with it the inviscid drop runs 20 periods
-/// (README, Liquids).
+/// (docs/liquids.md).
 pub const SHIFTING: f64 = 1.0;
 
 /// The shifting factor C of a drop at Ohnesorge number `ohnesorge`: none from
@@ -155,7 +155,7 @@ pub fn shifting_for(ohnesorge: f64) -> f64 {
 /// pressure sigma kappa - p_b stays positive at the release's flattest side, where the pair
 /// forces would otherwise pull (the tensile instability). theta = 0.75 pi (0.73), N = 1261:
 /// the first extreme passes with 6e-6 J/m of kinetic energy with 0.73 to 1, and 3e-5 J/m of
-/// particle noise with 0.2 (README, Liquids). The paper's release gives 0.19.
+/// particle noise with 0.2 (docs/liquids.md). The paper's release gives 0.19.
 pub fn laplace_pressure_in_particles(least_curvature_times_req: f64, ohnesorge: f64) -> f64 {
     if ohnesorge >= VISCOUS_OHNESORGE {
         return 0.0;
@@ -166,7 +166,7 @@ pub fn laplace_pressure_in_particles(least_curvature_times_req: f64, ohnesorge: 
 /// The delta-SPH density diffusion of a large release: the offsets of particles that move
 /// between the surface and the interior follow their new neighbourhood, where without it
 /// the second swing turns to particle noise (theta = 0.75 pi: clumped at 41-54 ms with the
-/// share 0.73 to 1 alone; 5 periods at N = 1261 and 4921 with 0.03; README, Liquids). On the
+/// share 0.73 to 1 alone; 5 periods at N = 1261 and 4921 with 0.03; docs/liquids.md). On the
 /// paper's small release it would double the damping (+101% against the exact theory), and
 /// the inviscid drop fails the density limit at 0.19 s.
 pub const LARGE_RELEASE_DENSITY_DIFFUSION: f64 = 0.03;
@@ -178,7 +178,7 @@ pub enum Integrator {
     /// The paper's leapfrog-style Verlet on the continuity equation (Eqs. 14, 16-20).
     Leapfrog,
     /// Kick-drift-kick velocity Verlet with the density summed from the positions
-    /// ([`crate::density`]): symplectic for the conservative forces, one evaluation a step.
+    /// ([`crate::integrate::density`]): symplectic for the conservative forces, one evaluation a step.
     /// The default: it keeps the energy the leapfrog pumps into the particles (IIF's kinetic
     /// energy grows tenfold under the leapfrog) and has no leapfrog viscous limit (4.2 times
     /// fewer steps at 100 times water's viscosity), at 1.26 times the leapfrog's cost a step.
@@ -242,28 +242,6 @@ impl Default for Numerics {
     }
 }
 
-/// The surface tension model: exactly one, chosen by name; `none` is explicit.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "model", rename_all = "snake_case", deny_unknown_fields)]
-pub enum SurfaceTension {
-    /// No surface tension force. A struct variant with no field, so that a field of
-    /// another model given with it is an unknown field, not silently dropped.
-    None {},
-    /// The paper's modified continuum surface force (Eqs. 25-29).
-    Csf(crate::csf::CsfParams),
-    /// Tartakovsky & Meakin's inter-particle interaction force (Eq. 35).
-    Iif(crate::iif::IifParams),
-}
-
-impl SurfaceTension {
-    /// Whether the force is the tangent CSF delta's line tension, whose boundary polygon
-    /// carries all of the Laplace pressure but the particles' share
-    /// ([`Numerics::laplace_pressure_in_particles`]); every other force leaves it all in them.
-    pub fn has_boundary_polygon(&self) -> bool {
-        matches!(self, Self::Csf(crate::csf::CsfParams { delta: crate::csf::CsfDelta::Tangents }))
-    }
-}
-
 /// Constants of one run, derived once from the scene. Read by every system.
 #[derive(Resource, Clone, Debug)]
 pub struct Discretisation {
@@ -281,7 +259,7 @@ pub struct Discretisation {
     pub initial_density: f64,
     pub kernel: Wendland2D,
     /// p_b (Pa): the part of the Laplace pressure taken out of every particle's pressure term
-    /// and put on the area of the free-surface polygon instead ([`crate::surface_polygon`]);
+    /// and put on the area of the free-surface polygon instead ([`crate::surface_tension::surface_polygon`]);
     /// zero without that polygon.
     pub background_pressure: f64,
 }

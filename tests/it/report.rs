@@ -148,7 +148,8 @@ fn quick_report_states_the_liquids_against_the_issue_targets() {
     assert_eq!(l.matrix.len(), LIQUIDS.len() * Plan::new(Depth::Quick).liquids.divisions.len());
     for r in &l.matrix {
         let exact =
-            theory::viscous_mode(2, &r.result.scene.fluid, r.result.scene.geometry.equivalent_radius());
+            theory::viscous_mode(2, &r.result.scene.fluid, r.result.scene.geometry.equivalent_radius())
+                .unwrap();
         assert_eq!(r.exact_damping, exact.decay_rate(), "{}", r.case);
         if let Some(o) = &r.result.oscillation {
             assert_eq!(Some(r.exact_period), o.exact_req.period, "{}", r.case);

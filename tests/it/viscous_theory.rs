@@ -67,7 +67,7 @@ fn every_row_of_the_reference_table() {
             sound_speed: 0.0,
         };
         let radius = get("R");
-        let mode = viscous_mode(2, &fluid, radius);
+        let mode = viscous_mode(2, &fluid, radius).unwrap();
         let (omega, gamma) = oscillatory(mode);
         let period = mode.period().unwrap();
         let errors = [rel(omega, get("omega")), rel(gamma, get("gamma")), rel(period, get("T"))];
@@ -97,12 +97,12 @@ fn inviscid_limit() {
         let omega0 = inviscid_frequency(n, &fluid, radius);
         // mu = 0 exactly: omega0 and no damping, by construction, with nothing divided by mu.
         assert_eq!(
-            viscous_mode(n, &fluid, radius),
+            viscous_mode(n, &fluid, radius).unwrap(),
             Mode::Oscillatory { angular_frequency: omega0, damping_rate: 0.0 }
         );
         if n == 2 {
             // Eq. 34 is the same frequency.
-            let period = viscous_mode(n, &fluid, radius).period().unwrap();
+            let period = viscous_mode(n, &fluid, radius).unwrap().period().unwrap();
             assert!(rel(period, rayleigh_period(fluid.density, fluid.surface_tension, radius)) < 1e-15);
         }
         // mu -> 0 continuously, down to Oh = 3e-30 (Omega = 8e29): omega -> omega0 with the
@@ -112,7 +112,7 @@ fn inviscid_limit() {
         for viscosity in [1e-6, 1e-9, 1e-15, 1e-30] {
             fluid.viscosity = viscosity;
             let big_omega = (nf * (nf * nf - 1.0)).sqrt() / ohnesorge(&fluid, radius);
-            let (omega, gamma) = oscillatory(viscous_mode(n, &fluid, radius));
+            let (omega, gamma) = oscillatory(viscous_mode(n, &fluid, radius).unwrap());
             let freq_bound = 2.0 * 2f64.sqrt() * nf * (nf - 1.0).powi(2) * big_omega.powf(-1.5);
             let damp_bound = 2.0 * (nf - 1.0) / (2.0 * big_omega).sqrt();
             // The floors: a few ulp of rounding where the bounds fall below it.
@@ -147,7 +147,7 @@ fn weak_viscosity_expansion() {
         for oh in [1e-3, 1e-4, 1e-5] {
             let (fluid, radius) = water_like(oh);
             let big_omega = (nf * (nf * nf - 1.0)).sqrt() / ohnesorge(&fluid, radius);
-            let (omega, gamma) = oscillatory(viscous_mode(n, &fluid, radius));
+            let (omega, gamma) = oscillatory(viscous_mode(n, &fluid, radius).unwrap());
             let deficit = 1.0 - gamma / weak_damping(n, &fluid, radius);
             let lead = (nf - 1.0) / (2.0 * big_omega).sqrt();
             let residual = deficit - lead;
@@ -172,12 +172,12 @@ fn weak_viscosity_expansion() {
 fn mode_two_overdamped_above_oh_0_8451() {
     // docs/theory.md section 8 quotes 0.8451; mpmath gives 0.84509253951789 (the maximum of
     // Omega^2(S) on the real axis). The 1e-12 allows the last digits of the golden section.
-    let oh_c = critical_ohnesorge(2);
+    let oh_c = critical_ohnesorge(2).unwrap();
     assert!((oh_c - 0.84509253951789).abs() < 1e-12, "{oh_c}");
     assert!((oh_c - 0.8451).abs() < 5e-5, "{oh_c}");
     for (oh, overdamped) in [(0.8450, false), (0.8451, true), (0.9, true), (0.8, false)] {
         let (fluid, radius) = water_like(oh);
-        let mode = viscous_mode(2, &fluid, radius);
+        let mode = viscous_mode(2, &fluid, radius).unwrap();
         assert_eq!(matches!(mode, Mode::Overdamped { .. }), overdamped, "Oh {oh}: {mode:?}");
         assert_eq!(mode.period().is_none(), overdamped);
         assert!(mode.decay_rate() > 0.0);
@@ -189,7 +189,7 @@ fn mode_two_overdamped_above_oh_0_8451() {
     for side in [-1.0, 1.0] {
         let oh = oh_c * (1.0 + side * 1e-6);
         let (fluid, radius) = water_like(oh);
-        let (re, im) = dimensionless(viscous_mode(2, &fluid, radius), &fluid, radius);
+        let (re, im) = dimensionless(viscous_mode(2, &fluid, radius).unwrap(), &fluid, radius);
         let d_omega2 = (6.0 / (oh * oh) - 6.0 / (oh_c * oh_c)).abs();
         let split = (2.0 * d_omega2 / -curvature).sqrt();
         assert!(((re - s_c).powi(2) + im * im).sqrt() <= 2.0 * split, "side {side}: {re} {im}");
@@ -199,14 +199,14 @@ fn mode_two_overdamped_above_oh_0_8451() {
 #[test]
 fn mode_three_overdamps_earlier() {
     // mpmath: Oh_c(3) = 0.6599197481316526; higher modes overdamp at smaller Oh.
-    let oh_c = critical_ohnesorge(3);
+    let oh_c = critical_ohnesorge(3).unwrap();
     assert!((oh_c - 0.6599197481316526).abs() < 1e-12, "{oh_c}");
     for (oh, overdamped) in [(0.6599, false), (0.6600, true)] {
         let (fluid, radius) = water_like(oh);
-        let mode = viscous_mode(3, &fluid, radius);
+        let mode = viscous_mode(3, &fluid, radius).unwrap();
         assert_eq!(matches!(mode, Mode::Overdamped { .. }), overdamped, "Oh {oh}: {mode:?}");
     }
-    assert!(critical_ohnesorge(4) < oh_c);
+    assert!(critical_ohnesorge(4).unwrap() < oh_c);
 }
 
 #[test]
@@ -226,7 +226,7 @@ fn roots_match_mpmath() {
     ];
     for (n, oh, re, im) in cases {
         let (fluid, radius) = water_like(oh);
-        let mode = viscous_mode(n, &fluid, radius);
+        let mode = viscous_mode(n, &fluid, radius).unwrap();
         let (got_re, got_im) = dimensionless(mode, &fluid, radius);
         assert!(rel(got_re, re) < MPMATH_REL, "n {n}, Oh {oh}: Re S {got_re} vs {re}");
         if im == 0.0 {
@@ -248,7 +248,7 @@ fn stokes_limit() {
             / (8.0 * nf * (nf - 1.0).powi(2) * (nf + 1.0).powi(2) * (nf + 2.0));
         for oh in [10.0, 100.0, 1000.0] {
             let (fluid, radius) = water_like(oh);
-            let mode = viscous_mode(n, &fluid, radius);
+            let mode = viscous_mode(n, &fluid, radius).unwrap();
             assert!(matches!(mode, Mode::Overdamped { .. }), "n {n}, Oh {oh}: {mode:?}");
             let stokes = nf * fluid.surface_tension / (2.0 * fluid.viscosity * radius);
             let big_omega2 = nf * (nf * nf - 1.0) / (oh * oh);

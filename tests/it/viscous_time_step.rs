@@ -1,5 +1,5 @@
 //! The default time step holds a very viscous liquid: the leapfrog limit of
-//! `systems/src/integrate.rs` (nu dt M / h^2 <= 1.5) is part of Eqs. 21-24's minimum.
+//! `systems/src/integrate/mod.rs` (nu dt M / h^2 <= 1.5) is part of Eqs. 21-24's minimum.
 
 use droplet::scene::{PAPER_SCENE, Scene};
 

@@ -1,6 +1,6 @@
 //! Pair terms and the passes that sum them, the way PySPH compiles a group of equations into
 //! one loop: every term of a [`Group`] reads the same neighbours, so one loop over each
-//! particle's candidates, taken in lanes (see [`crate::lanes`]), sums them all.
+//! particle's candidates, taken in lanes (see [`crate::pairs::lanes`]), sums them all.
 //!
 //! A term is one module named after its physics (with its equation numbers): per-lane partial
 //! sums, an `add` of [`LANES`] pairs i, j at once into them (arithmetic on [`Scalar`] and
@@ -27,10 +27,10 @@ pub mod shifting;
 pub mod surface;
 pub mod tensile_control;
 
-pub use crate::lanes::{Scalar, Vector};
+pub use crate::pairs::lanes::{Scalar, Vector};
 
-use crate::lanes::LANES;
-use crate::neighbours::Neighbours;
+use crate::pairs::lanes::LANES;
+use crate::pairs::neighbours::Neighbours;
 use bevy_ecs::prelude::*;
 use bevy_ecs::query::ContiguousQueryData;
 use bevy_ecs::schedule::ScheduleConfigs;

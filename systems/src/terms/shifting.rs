@@ -8,7 +8,7 @@
 //! gather of rho_j). The density (summed with offsets under Verlet, integrated under the
 //! leapfrog) is the kernel sum corrected for the packing and the free surface's missing
 //! support, uniform at rest: grad c moved the ring packing's tight centre apart, whose
-//! particles carried their offsets with them and failed the inviscid drop (README, Liquids);
+//! particles carried their offsets with them and failed the inviscid drop (docs/liquids.md);
 //! the density gradient moves nothing at rest and particles down a density peak, so a closing
 //! pair parts and the mass moves with the particles (density diffusion smooths the peak away
 //! and clumps). At the free surface only the component along it is kept: the shift is split
@@ -22,17 +22,13 @@
 
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar, Vector};
-use crate::components::{Position, ShiftDirection, ShiftSums, Velocity, single_table};
-use crate::integrate::SimClock;
-use crate::params::Discretisation;
-use bevy_ecs::prelude::*;
+use crate::particles::components::{ShiftDirection, ShiftSums};
 use glam::DVec2;
-use rayon::prelude::*;
 
 /// Sun et al.'s R and n.
 const TENSILE_R: f64 = 0.2;
 /// K, measured: the inviscid drop (N = 1261) runs 20 periods with K = 20, 30 and 50, and fails
-/// at 82.8 ms with 10 and at 73.5 ms with 100 (README, Liquids).
+/// at 82.8 ms with 10 and at 73.5 ms with 100 (docs/liquids.md).
 const DENSITY_GRADIENT_K: f64 = 30.0;
 /// div r below which a particle is isolated and does not shift (a full support gives 2).
 const ISOLATED_DIV_R: f64 = 0.5;
@@ -115,25 +111,4 @@ impl PairTerm<Fluid> for Shifting {
     fn names(&self, names: &mut Vec<&'static str>) {
         names.push("shifting");
     }
-}
-
-/// Stage `Integrate`, after the update: x_i += C (U_max dt / h) ShiftDirection_i, capped at
-/// [`MAX_SHIFT`] Δs.
-pub fn shift(
-    mut query: Query<(&mut Position, &Velocity, &ShiftDirection)>,
-    disc: Res<Discretisation>,
-    clock: Res<SimClock>,
-) {
-    let Some((x, v, direction)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
-        return;
-    };
-    let u_max = v.par_iter().map(|v| v.0.length()).reduce(|| 0.0, f64::max);
-    let scale = disc.numerics.shifting_factor() * u_max * clock.dt / disc.h();
-    let cap = MAX_SHIFT * disc.spacing;
-    ContiguousMut::bypass_change_detection_split(x).0.par_iter_mut().zip(direction.par_iter()).for_each(
-        |(x, d)| {
-            let dr = scale * d.0;
-            x.0 += dr.clamp_length_max(cap);
-        },
-    );
 }

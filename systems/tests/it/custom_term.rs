@@ -1,13 +1,14 @@
-//! A pair term defined outside the engine, as README's "Adding a pair term" shows: the count of
+//! A pair term defined outside the engine, as docs/architecture.md, "How to add a pair term", shows: the count of
 //! neighbours within the support, summed by the fluid pass and checked against a brute-force
 //! count for every particle.
 
 use bevy_ecs::prelude::*;
 use droplet_systems::Simulation;
-use droplet_systems::components::Position;
-use droplet_systems::neighbours::build_neighbours;
-use droplet_systems::packing::{ring_area_per_particle, ring_packing};
-use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, SurfaceTension};
+use droplet_systems::pairs::neighbours::build_neighbours;
+use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics};
+use droplet_systems::particles::components::Position;
+use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
+use droplet_systems::surface_tension::SurfaceTension;
 use droplet_systems::terms::fluid::{self, Fluid as FluidGroup, FluidInput, FluidPair, FluidRates};
 use droplet_systems::terms::{Needs, PairTerm, Scalar, Then};
 

@@ -6,12 +6,11 @@
 
 use droplet_systems::Simulation;
 use droplet_systems::SphSystems;
-use droplet_systems::csf::{CsfDelta, CsfParams};
-use droplet_systems::iif::IifParams;
-use droplet_systems::packing::{ring_area_per_particle, ring_packing};
-use droplet_systems::params::{
-    Discretisation, Fluid, Integrator, Layout, Numerics, SurfaceTension, ViscousOperator,
-};
+use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, ViscousOperator};
+use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
+use droplet_systems::surface_tension::SurfaceTension;
+use droplet_systems::surface_tension::csf::{CsfDelta, CsfParams};
+use droplet_systems::surface_tension::iif::IifParams;
 
 /// The model's and the viscosity's terms: the defaults with shifting off.
 fn terms(model: SurfaceTension, viscosity: f64) -> Vec<&'static str> {
@@ -69,7 +68,7 @@ fn csf_runs_free_surface_curvature_and_its_force() {
 }
 
 /// What a scene that names only geometry, fluid, model and run gets: Monaghan-Cleary viscosity,
-/// shifting and the tangent CSF force (README, Liquids: how the defaults are chosen).
+/// shifting and the tangent CSF force (docs/liquids.md, how the defaults are chosen).
 #[test]
 fn a_physics_only_csf_scene_gets_the_defaults() {
     let csf = SurfaceTension::Csf(CsfParams { delta: CsfDelta::default() });

@@ -8,11 +8,11 @@
 //! tangent form needs no curvature and runs its line tension alone (the samples' curvature
 //! comes from the probe, [`crate::Simulation::probe_surface`]).
 
-use crate::components::Acceleration;
-use crate::lanes::LANES;
-use crate::model::Model;
-use crate::params::Discretisation;
-use crate::surface_polygon;
+use super::model::Model;
+use crate::pairs::lanes::LANES;
+use crate::params::{Discretisation, LAPLACE_PRESSURE_IN_PARTICLES};
+use crate::particles::components::Acceleration;
+use crate::surface_tension::surface_polygon;
 use crate::terms::curvature::CurvatureTerm;
 use crate::terms::fluid::Fluid;
 use crate::terms::free_surface::FreeSurface;
@@ -23,7 +23,7 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 /// How the surface delta function of Eq. 25 is discretised; the tangent form by default, the
-/// one that conserves energy and momentum (README, Liquids).
+/// one that conserves energy and momentum (docs/liquids.md).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CsfDelta {
@@ -35,7 +35,7 @@ pub enum CsfDelta {
     /// Eq. 25 integrated over the free surface as a line tension: minus the gradient of sigma
     /// times the length of the boundary of the particles' alpha shape, sigma (t_ahead +
     /// t_behind) on each vertex from the unit vectors along its edges
-    /// ([`crate::surface_polygon`]): conservative, with forces in equal and opposite pairs;
+    /// ([`crate::surface_tension::surface_polygon`]): conservative, with forces in equal and opposite pairs;
     /// the liquid's area, the boundary's polygon and the half row outside it, also carries the
     /// drop's Laplace pressure, all but the share `numerics.laplace_pressure_in_particles`,
     /// E = sigma L - p_b (A + L Δs/2).
@@ -55,7 +55,28 @@ pub struct CsfParams {
 #[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct CsfSystems;
 
+/// The label of the CSF model ([`Model::label`]), but for the literal delta's.
+pub const LABEL: &str = "CSF";
+/// The label of the CSF model with the literal delta.
+pub const LITERAL_LABEL: &str = "CSF literal";
+
 impl Model for CsfParams {
+    fn label(&self) -> &'static str {
+        if self.delta == CsfDelta::Literal { LITERAL_LABEL } else { LABEL }
+    }
+
+    fn has_boundary_polygon(&self) -> bool {
+        self.delta == CsfDelta::Tangents
+    }
+
+    fn background_pressure(&self, disc: &Discretisation, particles: usize) -> f64 {
+        if !self.has_boundary_polygon() {
+            return 0.0;
+        }
+        let share = disc.numerics.laplace_pressure_in_particles.unwrap_or(LAPLACE_PRESSURE_IN_PARTICLES);
+        (1.0 - share) * surface_polygon::laplace_pressure(disc, particles)
+    }
+
     fn fluid_terms<T: PairTerm<Fluid>>(
         &self,
         disc: &Discretisation,
