@@ -3,7 +3,6 @@
 //! its Liquids section states each liquid against the liquids targets as the numbers say, it
 //! writes every figure it names, and its results do not depend on the number of jobs.
 
-use droplet::analysis::theory;
 use droplet::report::liquids::{Claimed, LIQUIDS, LiquidKind, Technique};
 use droplet::report::plan::{Depth, Plan, Role};
 use droplet::report::{self, Report};
@@ -144,16 +143,38 @@ fn quick_report_states_the_liquids_against_the_issue_targets() {
     let (out, report) = quick();
     let l = &report.results.liquids;
     let md = std::fs::read_to_string(out.path().join("report.md")).unwrap();
-    // Every liquid of the matrix ran, against the exact mode 2 the engine's summary states.
+    // Every liquid of the matrix ran, and each row states what its run measured: the numbers of
+    // the case's own summary.json, read back as JSON, and the exact mode 2 at the R_eq and Oh
+    // of its scene (the theory itself is checked against its reference table in viscous_theory).
     assert_eq!(l.matrix.len(), LIQUIDS.len() * Plan::new(Depth::Quick).liquids.divisions.len());
     for r in &l.matrix {
-        let exact =
-            theory::viscous_mode(2, &r.result.scene.fluid, r.result.scene.geometry.equivalent_radius())
-                .unwrap();
-        assert_eq!(r.exact_damping, exact.decay_rate(), "{}", r.case);
-        if let Some(o) = &r.result.oscillation {
-            assert_eq!(Some(r.exact_period), o.exact_req.period, "{}", r.case);
-        }
+        let file = out.path().join("cases").join(&r.result.name).join("summary.json");
+        let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        let exact = &json["oscillation"]["exact_req"];
+        let mode2 = &json["oscillation"]["mode2"];
+        let number = |v: &serde_json::Value| v.as_f64().unwrap_or(f64::NAN);
+        let same = |ours: f64, theirs: f64| ours == theirs || (ours.is_nan() && theirs.is_nan());
+        assert!(
+            same(r.exact_damping, number(&exact["damping_rate"])),
+            "{}: {} vs {exact}",
+            r.case,
+            r.exact_damping
+        );
+        assert!(same(r.exact_period, number(&exact["period"])), "{}: {} vs {exact}", r.case, r.exact_period);
+        assert!(same(r.period(), number(&mode2["period"])), "{}: period {}", r.case, r.period());
+        assert!(same(r.damping(), number(&mode2["damping_rate"])), "{}: damping {}", r.case, r.damping());
+        assert!(same(r.damping_error(), number(&mode2["damping_error_vs_exact_req"])), "{}", r.case);
+        let g = &r.result.scene.geometry;
+        let f = &r.result.scene.fluid;
+        let radius = g.radius + 0.5 * g.spacing;
+        assert_eq!(number(&exact["radius"]), radius, "{}: R_eq = R + Δs/2", r.case);
+        let oh = f.viscosity / (f.density * f.surface_tension * radius).sqrt();
+        assert!(
+            (r.ohnesorge / oh - 1.0).abs() < 1e-12 || oh == r.ohnesorge,
+            "{}: Oh {} vs {oh}",
+            r.case,
+            r.ohnesorge
+        );
     }
     // Each claim is met exactly when its number is within the named target, and report.md
     // prints it so; an unmet target is stated, not a failure.
