@@ -99,19 +99,26 @@ fn quick_report_writes_every_figure_it_names() {
     assert!(figures >= 10, "{figures} figures");
 }
 
-/// The width and height an SVG figure declares, and its data marks: polylines, circles and the
-/// rectangles beyond the background's.
+/// The width and height an SVG figure declares, and its data marks: polylines of three points
+/// or more (axes, ticks and legend samples are two-point lines), circles, and the rectangles
+/// beyond a line chart's three (background, plot area, legend box).
 fn svg_figure(path: &std::path::Path) -> (u32, u32, usize) {
     let svg = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let attribute = |name: &str| -> u32 {
         let start = svg.find(&format!("{name}=\"")).expect("a size attribute") + name.len() + 2;
         svg[start..].split('"').next().and_then(|v| v.parse().ok()).expect("a size in pixels")
     };
+    let long_lines = svg
+        .split("<polyline")
+        .skip(1)
+        .filter_map(|tag| tag.split("points=\"").nth(1)?.split('"').next())
+        .filter(|points| points.split_whitespace().count() >= 3)
+        .count();
     let count = |tag: &str| svg.matches(tag).count();
     (
         attribute("width"),
         attribute("height"),
-        count("<polyline") + count("<circle") + count("<rect").saturating_sub(1),
+        long_lines + count("<circle") + count("<rect").saturating_sub(3),
     )
 }
 
