@@ -5,7 +5,7 @@
 //! pipe (`droplet ... | head`) ends the printing quietly.
 
 use crate::output::{claim_directory, is_broken_pipe};
-use crate::report::plan::Depth;
+use crate::report::case::Depth;
 use crate::run::{self, ExactMode, Outcome, Summary};
 use crate::scene::{DEFAULT_SCENE, RerunSink, Scene};
 use crate::sweep::slurm;

@@ -2,7 +2,8 @@
 //! as the markdown lines that show it.
 
 use super::CaseRun;
-use super::liquids::{LiquidKind, LiquidRow, LiquidsResults, Technique, configuration};
+use super::case::Technique;
+use super::liquids::{LiquidKind, LiquidRow, LiquidsResults, configuration};
 use super::plan::PAPER_WORST_DENSITY_TIME;
 use super::results::Results;
 use crate::analysis::rayleigh_period;

@@ -5,8 +5,7 @@
 //! number is set against the exact linear mode 2 at R_eq (docs/theory.md section 8) and the issue's
 //! targets in [`targets`](crate::targets).
 
-use super::plan::{Case, Depth, Role};
-use super::results::{CaseResult, Target};
+use super::case::{Case, CaseResult, Depth, Role, Target, Technique};
 use crate::analysis::theory::{self, Mode};
 use crate::scene::Scene;
 use crate::targets;
@@ -60,65 +59,6 @@ const MAP_BASE: &str = "water_paper_drop";
 
 fn liquid(name: &str) -> Option<&'static Liquid> {
     LIQUIDS.iter().find(|l| l.name == name)
-}
-
-/// A technique switched against the defaults of a physics-only scene (Verlet, Monaghan-Cleary
-/// viscosity, the tangent CSF delta with a fifth of its Laplace pressure in the particles and the
-/// rest on the polygon, shifting C = 1, no other term): the paper's leapfrog, Morris, surface
-/// spacing, all of the Laplace pressure in the particles or all on the polygon in place of the
-/// default, shifting off, or another term on.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Technique {
-    Leapfrog,
-    Morris,
-    SurfaceSpacing,
-    LaplaceInParticles,
-    LaplaceOnPolygon,
-    NoShifting,
-    DensityDiffusion,
-    TensileControl,
-}
-
-impl Technique {
-    pub const ALL: [Self; 8] = [
-        Self::Leapfrog,
-        Self::Morris,
-        Self::SurfaceSpacing,
-        Self::LaplaceInParticles,
-        Self::LaplaceOnPolygon,
-        Self::NoShifting,
-        Self::DensityDiffusion,
-        Self::TensileControl,
-    ];
-
-    /// The scene override that switches it; also its label. delta = 0.1 is Molteni &
-    /// Colagrossi's.
-    pub fn set(self) -> &'static str {
-        match self {
-            Self::Leapfrog => "numerics.integrator=leapfrog",
-            Self::Morris => "numerics.viscous_operator=morris",
-            Self::SurfaceSpacing => "surface_tension.delta=surface_spacing",
-            Self::LaplaceInParticles => "numerics.laplace_pressure_in_particles=1",
-            Self::LaplaceOnPolygon => "numerics.laplace_pressure_in_particles=0",
-            Self::NoShifting => "numerics.shifting=0",
-            Self::DensityDiffusion => "numerics.density_diffusion=0.1",
-            Self::TensileControl => "numerics.tensile_control=true",
-        }
-    }
-
-    /// A short name for case directories.
-    fn slug(self) -> &'static str {
-        match self {
-            Self::Leapfrog => "leapfrog",
-            Self::Morris => "morris",
-            Self::SurfaceSpacing => "surface_spacing",
-            Self::LaplaceInParticles => "laplace_in_particles",
-            Self::LaplaceOnPolygon => "laplace_on_polygon",
-            Self::NoShifting => "no_shifting",
-            Self::DensityDiffusion => "diffusion",
-            Self::TensileControl => "tensile",
-        }
-    }
 }
 
 /// What a physics-only scene gets (`numerics` and `surface_tension.delta` left out).

@@ -3,13 +3,14 @@
 //! budget of the period. Writes no number it did not get from [`Results`].
 
 use super::Report;
+use super::case::{CaseResult, Target};
 use super::figures::Figures;
 use super::liquids::{LiquidKind, LiquidRow, configuration};
 use super::plan::{
     CALIBRATION_NU_OVER_CH, CALIBRATION_SOUND_SPEED, IIF_PAPER_STRENGTH, IIF_REFERENCE_STRENGTH,
     IIF_SOUND_SPEED,
 };
-use super::results::{CaseResult, Results, Target};
+use super::results::Results;
 use crate::analysis::viscous_damping_rate;
 use crate::run::{Ending, Outcome};
 use crate::sweep::charts::milliseconds;
@@ -72,7 +73,7 @@ fn header(md: &mut String, report: &Report) {
         md,
         "# Validation report: 2D droplet surface tension in SPH\n\n\
          Reproduces Ehigiamusoe, Maxutov & Lee (2018), doi:10.1002/fld.4663, for CSF (surface-spacing \
-         delta unless named) and IIF. Written by `droplet report{}` in {:.0} s of wall time, {} case{} at a time \
+         delta unless named) and IIF. Written by `droplet report{}` in {:.0} s of wall time{}, {} case{} at a time \
          on {} thread{} each. Every case's scene, time series and summary are under `cases/`. CSF droplets start at the \
          Laplace pressure σ/R_eq (no acoustic ringing as the surface force switches on); IIF droplets \
          start at zero pressure, since their equilibrium pressure is not σ/R_eq.\n\n\
@@ -82,6 +83,14 @@ fn header(md: &mut String, report: &Report) {
          which the higher modes of the elliptic start and the jitter of the extreme particle do not shift.\n",
         report.depth.flag(),
         report.wall_seconds,
+        if report.cached == 0 {
+            String::new()
+        } else {
+            format!(
+                " ({} of its {} cases read back from an earlier run's `cases/`)",
+                report.cached, report.cases
+            )
+        },
         report.runner.jobs,
         if report.runner.jobs == 1 { "" } else { "s" },
         report.runner.threads,

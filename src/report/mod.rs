@@ -8,21 +8,24 @@
 //! [`figures`] and [`markdown`] write them out.
 
 mod cache;
+pub mod case;
 mod figures;
 pub mod liquids;
 mod markdown;
 pub mod plan;
 pub mod results;
 
-pub use results::{Calibration, CaseResult, ClaimRow, Claims, Results};
+pub use case::CaseResult;
+pub use results::{Calibration, ClaimRow, Claims, Results};
 
 use crate::jobs::Runner;
 use crate::output::{note, write_atomic};
 use crate::run::{self, RunRecord};
 use anyhow::{Context, Result, ensure};
+use case::{Case, Depth, Role};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use liquids::LiquidsResults;
-use plan::{Case, Depth, Plan, Role};
+use plan::Plan;
 use std::fs;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;

@@ -5,7 +5,8 @@
 //! at N = 1261; `--full` adds N = 4921, the liquids at N = 4921, their ablation and stability
 //! map; `--quick` runs the same sections as `--full` on the coarsest cases and shorter times.
 
-use super::liquids::{LiquidsPlan, Technique};
+use super::case::{Case, Depth, Role};
+use super::liquids::LiquidsPlan;
 use crate::analysis::rayleigh_period;
 use crate::scene::Scene;
 use anyhow::{Context, Result};
@@ -37,28 +38,6 @@ pub(super) const CALIBRATION_NU_OVER_CH: f64 = 0.06;
 /// The paper's time of largest density deviation (s), where the density field is shown.
 pub(super) const PAPER_WORST_DENSITY_TIME: f64 = 0.015;
 
-/// How much the report runs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Depth {
-    /// Every section on the coarsest cases, in under a minute: a smoke run.
-    Quick,
-    /// The paper's tables (N up to 2791) and the liquids at N = 1261, in minutes.
-    Default,
-    /// Everything: N = 4921, the liquids at N = 4921, the ablation and the stability map.
-    Full,
-}
-
-impl Depth {
-    /// The command's flag for it, as report.md names it.
-    pub fn flag(self) -> &'static str {
-        match self {
-            Self::Quick => " --quick",
-            Self::Default => "",
-            Self::Full => " --full",
-        }
-    }
-}
-
 /// What to run.
 pub struct Plan {
     pub depth: Depth,
@@ -75,54 +54,6 @@ pub struct Plan {
     /// Run the one-factor-at-a-time error budget of the period.
     pub budget: bool,
     pub liquids: LiquidsPlan,
-}
-
-/// What a case is for.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Role {
-    /// One radius of the IIF calibration at a spacing.
-    Calibration,
-    /// IIF at the paper's strength, as given.
-    PaperIif,
-    Static,
-    Oscillating,
-    /// The oscillating droplet with the paper's literal delta.
-    Literal,
-    /// One factor of the error budget changed from the CSF case at the same spacing.
-    Budget {
-        factor: &'static str,
-        value: &'static str,
-    },
-    /// A liquid of the Liquids section: the defaults (no technique) or one technique on.
-    Liquid {
-        case: &'static str,
-        technique: Option<Technique>,
-    },
-    /// A cell of the Liquids section's stability map: Oh at R_eq, theta in pi.
-    StabilityCell {
-        ohnesorge: f64,
-        theta: f64,
-    },
-}
-
-/// A case to run: its directory under `cases/`, what it is for, and its scene.
-pub struct Case {
-    pub name: String,
-    pub role: Role,
-    pub scene: Scene,
-}
-
-impl Case {
-    pub(super) fn new(name: String, role: Role, base: &str, overrides: &[String]) -> Result<Self> {
-        let scene = Scene::parse(base, overrides).with_context(|| format!("case {name}"))?;
-        Ok(Self { name, role, scene })
-    }
-
-    /// A case named `<prefix>_<N>` after its particle count.
-    fn counted(prefix: &str, role: Role, base: &str, overrides: &[String]) -> Result<Self> {
-        let scene = Scene::parse(base, overrides).with_context(|| format!("case {prefix}"))?;
-        Ok(Self { name: format!("{prefix}_{}", scene.geometry.particles()), role, scene })
-    }
 }
 
 impl Plan {

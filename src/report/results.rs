@@ -2,85 +2,13 @@
 //! IIF calibration, and the claims against the paper and the [`targets`](crate::targets),
 //! so that tests can assert what report.md states.
 
+use super::case::{CaseResult, Role, Target, percent};
 use super::liquids::LiquidsResults;
-use super::plan::{Case, IIF_REFERENCE_STRENGTH, Role};
-use crate::analysis::SettledSurface;
-use crate::run::{Ending, ModeTwo, Oscillation, Outcome, RunRecord, TroughPeriod};
-use crate::scene::Scene;
+use super::plan::IIF_REFERENCE_STRENGTH;
+use crate::run::{Ending, ModeTwo};
 use crate::targets;
 use anyhow::{Result, ensure};
 use droplet_systems::surface_tension::{csf, iif};
-
-/// The physics of one case (its cost left out: it does not repeat).
-#[derive(Clone, Debug, PartialEq)]
-pub struct CaseResult {
-    /// Its directory under `cases/`.
-    pub name: String,
-    pub role: Role,
-    pub scene: Scene,
-    pub particles: usize,
-    pub ending: Ending,
-    /// max |rho/rho0 - 1| over the run, and over the first period.
-    pub max_density_deviation: f64,
-    pub max_density_deviation_first_period: f64,
-    pub oscillation: Option<Oscillation>,
-    pub trough: Option<TroughPeriod>,
-    pub settled: Option<SettledSurface>,
-    /// Mean fraction of particles with a neighbour closer than Δs/2: over the second half of
-    /// a static run, over the whole of an oscillating one.
-    pub close_pair_fraction: f64,
-}
-
-impl CaseResult {
-    pub fn new(case: &Case, record: &RunRecord) -> Self {
-        let s = &record.summary;
-        let end = record.samples.last().map_or(0.0, |x| x.time);
-        let start = if s.scene.geometry.stretch_theta.is_some() { 0.0 } else { 0.5 * end };
-        let window: Vec<f64> =
-            record.samples.iter().filter(|x| x.time >= start).map(|x| x.close_pair_fraction).collect();
-        Self {
-            name: case.name.clone(),
-            role: case.role.clone(),
-            scene: s.scene.clone(),
-            particles: s.particles,
-            ending: s.ending.clone(),
-            max_density_deviation: s.max_density_deviation,
-            max_density_deviation_first_period: s.max_density_deviation_first_period,
-            oscillation: s.oscillation.clone(),
-            trough: s.mode2_trough_period.clone(),
-            settled: s.settled.clone(),
-            close_pair_fraction: window.iter().sum::<f64>() / window.len().max(1) as f64,
-        }
-    }
-
-    pub fn model(&self) -> &'static str {
-        self.scene.model()
-    }
-
-    /// Δs (m).
-    pub fn spacing(&self) -> f64 {
-        self.scene.geometry.spacing
-    }
-
-    pub fn completed(&self) -> bool {
-        self.ending.outcome == Outcome::Completed
-    }
-
-    pub fn mode2(&self) -> Option<&ModeTwo> {
-        self.oscillation.as_ref().and_then(|o| o.mode2.as_ref())
-    }
-
-    /// The settled surface of a completed run.
-    pub fn settled(&self) -> Option<&SettledSurface> {
-        self.settled.as_ref().filter(|_| self.completed())
-    }
-
-    /// The settled interior pressure against the Laplace jump sigma/R_eq.
-    pub fn pressure_error_vs_req(&self) -> Option<f64> {
-        let laplace = self.scene.fluid.surface_tension / self.scene.geometry.equivalent_radius();
-        self.settled().map(|s| s.interior_pressure / laplace - 1.0)
-    }
-}
 
 /// IIF strength from the Laplace pressure at two radii: p(R) = sigma_eff / R + P_v, where the
 /// bulk virial P_v of the pair force does not depend on R, so sigma_eff = (p_1 - p_2) /
@@ -284,12 +212,6 @@ impl Claims {
     }
 }
 
-/// A fraction in percent with at most two decimals and no trailing zeros: 0.004 is "0.4".
-fn percent(x: f64) -> String {
-    let text = format!("{:.2}", 100.0 * x);
-    text.trim_end_matches('0').trim_end_matches('.').to_owned()
-}
-
 /// A whole number, or a dash where there is none.
 fn whole(x: f64) -> String {
     if x.is_finite() { format!("{x:.0}") } else { "—".into() }
@@ -304,36 +226,6 @@ pub struct ClaimRow {
     /// Parity with the paper, and beyond it.
     pub parity: Option<Target>,
     pub beyond: Option<Target>,
-}
-
-/// A target as the table states it, and whether the value meets it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Target {
-    pub text: String,
-    pub met: bool,
-}
-
-impl Target {
-    /// A target met or not as `met` says, described by `text`.
-    pub(super) fn stated(text: &str, met: bool) -> Self {
-        Self { text: text.to_owned(), met }
-    }
-
-    pub(super) fn at_most(bound: f64, value: f64) -> Self {
-        Self { text: format!("≤ {}%", percent(bound)), met: value.abs() <= bound }
-    }
-
-    fn finest(bound: f64, value: f64) -> Self {
-        Self { text: format!("≤ {}% at finest", percent(bound)), met: value.abs() <= bound }
-    }
-
-    pub(super) fn within(bound: f64, value: f64) -> Self {
-        Self { text: format!("within {}%", percent(bound)), met: value.abs() <= bound }
-    }
-
-    fn below(bound: f64, value: f64) -> Self {
-        Self { text: format!("< {bound:e}"), met: value < bound }
-    }
 }
 
 /// One factor of the error budget against the CSF case at its spacing.

@@ -3,8 +3,9 @@
 //! its Liquids section states each liquid against the liquids targets as the numbers say, it
 //! writes every figure it names, and its results do not depend on the number of jobs.
 
-use droplet::report::liquids::{Claimed, LIQUIDS, LiquidKind, Technique};
-use droplet::report::plan::{Depth, Plan, Role};
+use droplet::report::case::{Depth, Role, Technique};
+use droplet::report::liquids::{Claimed, LIQUIDS, LiquidKind};
+use droplet::report::plan::Plan;
 use droplet::report::{self, Report};
 use droplet::targets;
 use std::sync::OnceLock;
