@@ -102,6 +102,16 @@ pub fn claim_directory(dir: &Path, force: bool) -> Result<()> {
     Ok(())
 }
 
+/// A line above the progress bars of `multi` on a terminal; straight to stderr (a log) when
+/// they are hidden.
+pub fn note_above(multi: &indicatif::MultiProgress, line: &str) {
+    if multi.is_hidden() {
+        note(format_args!("{line}"))
+    } else {
+        multi.suspend(|| note(format_args!("{line}")))
+    }
+}
+
 /// A progress line on stderr. Losing it (stderr closed) must not stop a long run.
 pub fn note(line: std::fmt::Arguments) {
     let _ = writeln!(io::stderr(), "{line}");

@@ -36,10 +36,19 @@ pub fn read(dir: &Path, key: &str) -> Option<RunRecord> {
     serde_json::from_reader(BufReader::new(file)).ok()
 }
 
-/// Stores `record` in `dir` under `key`.
+/// Removes the key a run left in `dir`, before another run writes there.
+pub fn forget(dir: &Path) -> Result<()> {
+    match fs::remove_file(dir.join(KEY)) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            Err(e).with_context(|| format!("cannot remove {}", dir.join(KEY).display()))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Stores `record` in `dir` under `key`, the key last.
 pub fn write(dir: &Path, key: &str, record: &RunRecord) -> Result<()> {
-    // A stale key first: a crash between the two writes leaves no key that matches.
-    let _ = fs::remove_file(dir.join(KEY));
+    forget(dir)?;
     let json = serde_json::to_vec(record).context("the case's record as JSON")?;
     write_atomic(&dir.join(RECORD), &json)?;
     write_atomic(&dir.join(KEY), format!("{key}\n").as_bytes())

@@ -77,9 +77,8 @@ impl Progress {
         Self { multi, total }
     }
 
-    /// A line above the bars on a terminal; straight to stderr (a log) when they are hidden.
     fn say(&self, line: String) {
-        if self.multi.is_hidden() { eprintln!("{line}") } else { self.multi.suspend(|| eprintln!("{line}")) }
+        crate::output::note_above(&self.multi, &line);
     }
 
     pub fn finish(&self) {
@@ -116,9 +115,11 @@ pub fn run_cases(
         let dir = cases_dir.join(&case.name);
         let key = cache::key(&case.scene)?;
         let started = Instant::now();
-        let (record, cached) = match cache::read(&dir, &key).filter(|_| !rerun) {
+        let (record, cached) = match (!rerun).then(|| cache::read(&dir, &key)).flatten() {
             Some(record) => (record, true),
             None => {
+                // A run stopped half way must not leave an earlier run's key beside its files.
+                cache::forget(&dir)?;
                 let bar = progress.multi.add(ProgressBar::new(1000));
                 let record = run::run_until(&case.scene, &dir, &AtomicBool::new(false), bar.clone())
                     .with_context(|| format!("case {}", case.name));

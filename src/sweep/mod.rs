@@ -308,9 +308,7 @@ fn run_points(
             .expect("valid template"),
     );
     // Above the bars on a terminal; straight to stderr (a log) when the bars are hidden.
-    let say = |line: String| {
-        if multi.is_hidden() { eprintln!("{line}") } else { multi.suspend(|| eprintln!("{line}")) }
-    };
+    let say = |line: String| crate::output::note_above(&multi, &line);
     say(format!(
         "sweep: {} points, {} to run, {} at a time on {} threads each; {}",
         sweep.points.len(),
