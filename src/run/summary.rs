@@ -253,20 +253,12 @@ pub(super) fn summarise(
     let g = &scene.geometry;
     let t_r = analysis::rayleigh_period(fluid.density, fluid.surface_tension, g.radius);
     let t_req = analysis::rayleigh_period(fluid.density, fluid.surface_tension, g.equivalent_radius());
-    let times: Vec<f64> = samples.iter().map(|s| s.time).collect();
-    let r_x: Vec<f64> = samples.iter().map(|s| s.r_x).collect();
-    // Mode-2 analysis only for a stretched start: a static droplet's r_x rings acoustically.
-    let peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &r_x) } else { Vec::new() };
-    let a2: Vec<f64> = samples.iter().map(|s| s.mode2_amplitude).collect();
-    let mode2_peaks = if g.stretch_theta.is_some() { analysis::maxima(&times, &a2) } else { Vec::new() };
     let exact =
         ExactMode::of(fluid, g.radius).and_then(|r| Ok((r, ExactMode::of(fluid, g.equivalent_radius())?)));
     // Without the exact mode nothing is compared with it; the run's files stand, and say why.
     let theory_error = exact.as_ref().err().map(|e| format!("the exact mode 2: {e:#}"));
     let (oscillation, mode2_trough_period) = match exact {
-        Ok((exact_r, exact_req)) => {
-            compare(g, &times, &a2, &peaks, mode2_peaks, (t_r, t_req), fluid, exact_r, exact_req)
-        }
+        Ok((exact_r, exact_req)) => compare(scene, samples, Theory { t_r, t_req, exact_r, exact_req }),
         Err(_) => (None, None),
     };
     let first_period = oscillation.as_ref().map_or(t_req, |o| o.period);
@@ -313,27 +305,36 @@ pub(super) fn summarise(
     }
 }
 
-/// The measured periods and damping of r_x and a_2 against Eq. 34 and the exact mode 2.
-#[allow(clippy::too_many_arguments)]
-fn compare(
-    g: &crate::scene::Geometry,
-    times: &[f64],
-    a2: &[f64],
-    peaks: &[Peak],
-    mode2_peaks: Vec<Peak>,
-    (t_r, t_req): (f64, f64),
-    fluid: &droplet_systems::params::Fluid,
+/// What a stretched drop's oscillation is measured against: Eq. 34 at R and R_eq, and the exact
+/// mode 2 at both.
+struct Theory {
+    t_r: f64,
+    t_req: f64,
     exact_r: ExactMode,
     exact_req: ExactMode,
+}
+
+/// The measured periods and damping of r_x and a_2 against the theory; none for a drop started
+/// circular, whose r_x rings acoustically.
+fn compare(
+    scene: &Scene,
+    samples: &[Sample],
+    Theory { t_r, t_req, exact_r, exact_req }: Theory,
 ) -> (Option<Oscillation>, Option<TroughPeriod>) {
+    let (g, fluid) = (&scene.geometry, &scene.fluid);
+    let Some(theta) = g.stretch_theta else { return (None, None) };
+    let times: Vec<f64> = samples.iter().map(|s| s.time).collect();
+    let r_x: Vec<f64> = samples.iter().map(|s| s.r_x).collect();
+    let peaks = analysis::maxima(&times, &r_x);
+    let a2: Vec<f64> = samples.iter().map(|s| s.mode2_amplitude).collect();
+    let mode2_peaks = analysis::maxima(&times, &a2);
     let mode2 = analysis::period(&mode2_peaks).map(|period| {
         let damping_rate = analysis::damping_rate(&mode2_peaks, 0.0);
         let (period_error_vs_exact_req, damping_error_vs_exact_req) =
             exact_req.errors(Some(period), damping_rate);
         let values: Vec<f64> = mode2_peaks.iter().map(|p| p.value).collect();
-        let amplitude_period_shift = g
-            .stretch_theta
-            .map_or(0.0, |theta| theory::amplitude_period_shift(theory::stretch_amplitude(theta), &values));
+        let amplitude_period_shift =
+            theory::amplitude_period_shift(theory::stretch_amplitude(theta), &values);
         ModeTwo {
             period,
             period_error_vs_r: period / t_r - 1.0,
@@ -349,11 +350,11 @@ fn compare(
                     period / ((t + shift / spacings) * (1.0 + amplitude_period_shift)) - 1.0
                 },
             ),
-            peaks: mode2_peaks.clone(),
+            peaks: mode2_peaks,
         }
     });
-    let oscillation = analysis::period(peaks).map(|period| {
-        let gamma = analysis::damping_rate(peaks, g.radius);
+    let oscillation = analysis::period(&peaks).map(|period| {
+        let gamma = analysis::damping_rate(&peaks, g.radius);
         let (period_error_vs_exact_req, damping_error_vs_exact_req) = exact_req.errors(Some(period), gamma);
         Oscillation {
             period,
@@ -368,11 +369,11 @@ fn compare(
             period_error_vs_exact_req,
             damping_error_vs_exact_req,
             periods_to_5_percent: gamma.filter(|&g| g > 0.0).map(|g| 20f64.ln() / g / period),
-            peaks: peaks.to_vec(),
+            peaks,
             mode2,
         }
     });
-    let mode2_trough_period = g.stretch_theta.and_then(|_| analysis::first_trough(times, a2)).map(|trough| {
+    let mode2_trough_period = analysis::first_trough(&times, &a2).map(|trough| {
         let (period, damping_rate) = (2.0 * trough.time, analysis::trough_damping_rate(a2[0], trough));
         let (period_error_vs_exact_req, damping_error_vs_exact_req) =
             exact_req.errors(Some(period), damping_rate);

@@ -254,32 +254,3 @@ pub fn cos(x: Scalar) -> Scalar {
     let magnitude = (sin_y.0.to_bits() & odd) | (cos_y.0.to_bits() & !odd);
     Scalar(f64x4::from_bits(magnitude ^ (((q_bits + one) & u64x4::splat(2)) << 62)))
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use std::f64::consts::PI;
-
-    #[test]
-    fn cos_matches_the_library_over_zero_to_two_pi() {
-        let n = 200_000;
-        let x: Vec<f64> = (0..n)
-            .map(|k| 2.0 * PI * k as f64 / n as f64)
-            .chain([0.25 * PI, 0.5 * PI, 0.75 * PI, PI, 1.5 * PI, 2.0 * PI])
-            .collect();
-        let worst = x
-            .chunks_exact(LANES)
-            .flat_map(|x| {
-                let c = cos(Scalar::from_array(x.try_into().unwrap()));
-                (0..LANES).map(move |k| (c.lane(k) - x[k].cos()).abs())
-            })
-            .fold(0.0, f64::max);
-        // Both within about an ulp of cos x (at most 1): their difference within two ulps of 1.
-        assert!(worst <= 2.0 * f64::EPSILON, "largest difference {worst:e}");
-    }
-
-    #[test]
-    fn lanes_add_in_a_fixed_order() {
-        assert_eq!(Scalar::from_array([1.0, 1e-16, -1.0, 1e-16]).total(), (1.0 + 1e-16) + (-1.0 + 1e-16));
-    }
-}

@@ -267,27 +267,3 @@ pub fn kernel_lanes(r_ij: &Vector, kernel: crate::kernel::Wendland2D) -> (Scalar
     let t = (1.0 - r * inv_support).max(Scalar::ZERO);
     (r2, r, c * t * t * t)
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::kernel::Wendland2D;
-
-    /// The lanes give the scalar kernel lane by lane, beyond the support too.
-    #[test]
-    fn the_kernel_in_lanes_is_the_scalar_kernel() {
-        let kernel = Wendland2D::new(1e-4);
-        let (x, y) = ([0.0, 1e-4, -2.2e-4, 3.5e-4], [0.0, 0.5e-4, 0.3e-4, 0.0]);
-        let w = kernel_w_lanes(&Vector::from_arrays(x, y), kernel);
-        let (_, _, f) = kernel_lanes(&Vector::from_arrays(x, y), kernel);
-        for k in 0..LANES {
-            let r = x[k].hypot(y[k]);
-            // Round-off of a few operations.
-            assert!((w.lane(k) - kernel.w(r)).abs() <= 1e-12 * kernel.w(0.0), "lane {k}");
-            assert!(
-                (f.lane(k) - kernel.dw_dr_over_r(r)).abs() <= 1e-12 * kernel.dw_dr_over_r(0.0).abs(),
-                "lane {k}"
-            );
-        }
-    }
-}

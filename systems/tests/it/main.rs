@@ -4,9 +4,15 @@
 mod common;
 mod conservation_properties;
 mod custom_term;
+mod density_sums;
+mod kernel_moments;
 mod kernel_properties;
+mod lanes;
 mod line_tension;
 mod linear_modes;
 mod neighbour_properties;
+mod neighbour_search;
+mod packing;
+mod sample_schedule;
 mod scheduled_terms;
 mod verlet_energy;
