@@ -8,7 +8,7 @@ use super::error::{Origin, Problem, SceneError};
 pub const MAX_BYTES: u64 = 1 << 20;
 
 /// The deepest nesting (block indentation levels, sequence entries and flow brackets
-/// together): the shipped scenes and sweeps reach at most 8 (tests/scene_checks.rs).
+/// together): the shipped scenes and sweeps reach at most 8 (tests/it/scene_checks.rs).
 pub const MAX_DEPTH: usize = 32;
 
 /// Rejects a text larger than [`MAX_BYTES`] or nested deeper than [`MAX_DEPTH`].

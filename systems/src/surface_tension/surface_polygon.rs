@@ -22,7 +22,7 @@
 //! polygon is then balanced by its own forces and the particles' share, and a mode's work
 //! against p_b is done at the liquid's edge, whose motion the vertices' row carries (without
 //! it, mode 2 of the discrete forces was 0.74% short at N = 1261 and 0.50% at 4921; with it
-//! +0.25% and +0.00%: `tests/linear_modes.rs`). The area of
+//! +0.25% and +0.00%: `systems/tests/it/linear_modes.rs`). The area of
 //! the kernel sums, sum_i m / rho_i, moves with the lattice's shear as well as with its area
 //! (a ring packing's interior kernel sum rises by d2 e^2 / 2, d2 = 0.051, at a shear e at
 //! h = Δs: `density::tests`), so p_b in every particle made the lattice an elastic solid of
