@@ -282,7 +282,7 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
         1e3 * g.equivalent_radius(),
         f.viscosity / (f.density * f.surface_tension * g.equivalent_radius()).sqrt()
     )?;
-    let capillary_mach = capillary_velocity(f.density, f.surface_tension, g.radius) / f.sound_speed;
+    let capillary_mach = capillary_velocity(f.density, f.surface_tension, g.length_scale()) / f.sound_speed;
     let share = n
         .laplace_pressure_in_particles
         .map_or(String::new(), |share| format!(", Laplace share {share:.3} in the particles"));
@@ -310,7 +310,7 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
         };
         writeln!(w, "exact      mode 2 at R_eq: {}", exact(&osc.exact_req))?;
         if let Some(m) = &osc.mode2 {
-            let at_amplitude = s.scene.geometry.stretch_theta.map_or(String::new(), |theta| {
+            let at_amplitude = s.scene.ring().and_then(|g| g.stretch_theta).map_or(String::new(), |theta| {
                 format!(
                     "; {} at its amplitude (eps {:.3})",
                     percent(m.period_error_vs_exact_req_at_amplitude),
@@ -358,5 +358,15 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
             100.0 * st.pressure_error,
         )?;
     }
-    writeln!(w, "outputs    {} (summary.json, timeseries.csv)", out.display())
+    if s.scene.ring().is_none() {
+        let c = &s.drops.changes;
+        let mut changes: Vec<String> =
+            c.iter().take(3).map(|(t, n)| format!("{n} at {:.3} ms", 1e3 * t)).collect();
+        if c.len() > 3 {
+            changes.push(format!("{} changes in all: drops.csv", c.len()));
+        }
+        let changes = if changes.is_empty() { String::new() } else { format!(" ({})", changes.join(", ")) };
+        writeln!(w, "drops      {} at the start, {} at the end{changes}", s.drops.start, s.drops.end)?;
+    }
+    writeln!(w, "outputs    {} (summary.json, timeseries.csv, drops.csv)", out.display())
 }

@@ -115,7 +115,13 @@ mod with_sdk {
                 )?;
             }
             let g = &scene.geometry;
-            Ok(Self { rec, target, radius: g.radius, spacing: g.spacing, rest_density: scene.fluid.density })
+            Ok(Self {
+                rec,
+                target,
+                radius: g.length_scale(),
+                spacing: g.spacing(),
+                rest_density: scene.fluid.density,
+            })
         }
 
         /// Makes the logger a sample system of `sim`: every [`Simulation::sample`] logs a frame.

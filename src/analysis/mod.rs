@@ -3,6 +3,7 @@
 //! period and damping from maxima ([`peaks`]); the settled surface ([`settled`]); the exact
 //! linear theory of a viscous 2D drop (docs/theory.md section 8, [`theory`]).
 
+pub mod drops;
 mod peaks;
 #[cfg(test)]
 mod potential_drop;
@@ -46,6 +47,13 @@ pub struct Sample {
     pub mode2_amplitude: f64,
     /// Fraction of particles whose nearest neighbour is closer than half the initial spacing.
     pub close_pair_fraction: f64,
+    /// How many drops the particles form ([`drops`]).
+    pub drops: usize,
+    /// Total momentum (kg m/s per metre of depth).
+    pub momentum_x: f64,
+    pub momentum_y: f64,
+    /// Angular momentum about the centre of mass (kg m^2/s per metre of depth).
+    pub angular_momentum: f64,
 }
 
 /// Eq. 34: T = 2 pi sqrt(rho R^3 / (6 sigma)), the 2D mode-2 period (s).

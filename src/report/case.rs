@@ -4,8 +4,13 @@
 
 use crate::analysis::SettledSurface;
 use crate::run::{Ending, ModeTwo, Oscillation, Outcome, RunRecord, TroughPeriod};
-use crate::scene::Scene;
+use crate::scene::{RingDrop, Scene};
 use anyhow::{Context, Result};
+
+/// The paper's ring-packed drop of a report scene: every scene the report runs is one.
+pub(super) fn ring(scene: &Scene) -> &RingDrop {
+    scene.ring().expect("the report runs the paper's ring-packed drop only")
+}
 
 /// How much the report runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -132,7 +137,7 @@ impl Case {
     /// A case named `<prefix>_<N>` after its particle count.
     pub(super) fn counted(prefix: &str, role: Role, base: &str, overrides: &[String]) -> Result<Self> {
         let scene = Scene::parse(base, overrides).with_context(|| format!("case {prefix}"))?;
-        Ok(Self { name: format!("{prefix}_{}", scene.geometry.particles()), role, scene })
+        Ok(Self { name: format!("{prefix}_{}", ring(&scene).particles()), role, scene })
     }
 }
 
@@ -160,7 +165,7 @@ impl CaseResult {
     pub fn new(case: &Case, record: &RunRecord) -> Self {
         let s = &record.summary;
         let end = record.samples.last().map_or(0.0, |x| x.time);
-        let start = if s.scene.geometry.stretch_theta.is_some() { 0.0 } else { 0.5 * end };
+        let start = if ring(&s.scene).stretch_theta.is_some() { 0.0 } else { 0.5 * end };
         let window: Vec<f64> =
             record.samples.iter().filter(|x| x.time >= start).map(|x| x.close_pair_fraction).collect();
         Self {
@@ -184,7 +189,7 @@ impl CaseResult {
 
     /// Δs (m).
     pub fn spacing(&self) -> f64 {
-        self.scene.geometry.spacing
+        ring(&self.scene).spacing
     }
 
     pub fn completed(&self) -> bool {
@@ -202,7 +207,7 @@ impl CaseResult {
 
     /// The settled interior pressure against the Laplace jump sigma/R_eq.
     pub fn pressure_error_vs_req(&self) -> Option<f64> {
-        let laplace = self.scene.fluid.surface_tension / self.scene.geometry.equivalent_radius();
+        let laplace = self.scene.fluid.surface_tension / ring(&self.scene).equivalent_radius();
         self.settled().map(|s| s.interior_pressure / laplace - 1.0)
     }
 }

@@ -10,6 +10,7 @@ use crate::analysis::rayleigh_period;
 use crate::charts::{
     CategoryCell, CategoryMap, CategoryPanel, LineChart, ParticleMaps, Particles, Series, SeriesStyle,
 };
+use crate::report::case::ring;
 use crate::run::Snapshot;
 use crate::sweep::charts::{OUTCOMES, milliseconds, outcome_category};
 use anyhow::Result;
@@ -72,7 +73,7 @@ fn static_curvature(out: &Path, statics: &[&CaseRun]) -> Result<String> {
         .iter()
         .filter_map(|c| {
             let snap = c.record.snapshots.last()?;
-            let radius = c.result.scene.geometry.radius;
+            let radius = ring(&c.result.scene).radius;
             Some(Particles {
                 title: format!("{} N = {}", c.result.model(), c.result.particles),
                 points: snap.particles.iter().map(|p| (p.x.x, p.x.y, p.curvature * radius)).collect(),
@@ -213,7 +214,7 @@ fn density(out: &Path, oscillating: &[&CaseRun]) -> Result<String> {
     let series: Vec<Series> = oscillating
         .iter()
         .map(|c| {
-            let (f, g) = (&c.result.scene.fluid, &c.result.scene.geometry);
+            let (f, g) = (&c.result.scene.fluid, ring(&c.result.scene));
             let period = rayleigh_period(f.density, f.surface_tension, g.equivalent_radius());
             Series {
                 label: label(c),
@@ -415,7 +416,7 @@ fn liquids_map(out: &Path, liquids: &LiquidsResults) -> Result<String> {
         .collect();
     let panels = [CategoryPanel {
         title: liquids.map.first().map_or_else(String::new, |c| {
-            format!("water, R = {} mm, N = {}", 1e3 * c.result.scene.geometry.radius, c.result.particles)
+            format!("water, R = {} mm, N = {}", 1e3 * ring(&c.result.scene).radius, c.result.particles)
         }),
         cells,
     }];

@@ -7,6 +7,7 @@
 
 use super::case::{Case, CaseResult, Depth, Role, Target, Technique};
 use crate::analysis::theory::{self, Mode};
+use crate::report::case::ring;
 use crate::scene::Scene;
 use crate::targets;
 use anyhow::{Context, Result};
@@ -177,7 +178,7 @@ impl LiquidsPlan {
         let name = format!(
             "liquid_{}_{}{}",
             l.name,
-            scene.geometry.particles(),
+            ring(&scene).particles(),
             technique.map_or(String::new(), |t| format!("_{}", t.slug()))
         );
         Case::new(name, Role::Liquid { case: l.name, technique }, l.text, &overrides)
@@ -188,7 +189,7 @@ impl LiquidsPlan {
     fn map_case(&self, base: &'static Liquid, ohnesorge: f64, theta: f64) -> Result<Case> {
         let mut overrides = vec![spacing(base.text, self.map_divisions)?];
         let scene = Scene::parse(base.text, &overrides)?;
-        let (g, mut fluid) = (&scene.geometry, scene.fluid.clone());
+        let (g, mut fluid) = (ring(&scene), scene.fluid.clone());
         fluid.viscosity = ohnesorge * (fluid.density * fluid.surface_tension * g.equivalent_radius()).sqrt();
         let mode = theory::viscous_mode(2, &fluid, g.equivalent_radius())?;
         let period = mode.period().context("a map cell beyond the overdamped limit")?;
@@ -211,7 +212,7 @@ impl LiquidsPlan {
 /// `end` (s) lengthened to [`MEASURED_PERIODS`] of the exact mode 2 of `fluid` in the scene's
 /// geometry, then shortened to `cap` periods.
 fn length(scene: &Scene, fluid: &Fluid, end: f64, cap: Option<f64>) -> Result<f64> {
-    let Some(period) = theory::viscous_mode(2, fluid, scene.geometry.equivalent_radius())?.period() else {
+    let Some(period) = theory::viscous_mode(2, fluid, ring(scene).equivalent_radius())?.period() else {
         return Ok(end);
     };
     let end = end.max(MEASURED_PERIODS * period);
@@ -220,13 +221,13 @@ fn length(scene: &Scene, fluid: &Fluid, end: f64, cap: Option<f64>) -> Result<f6
 
 /// The override that gives the scene `text` R/Δs = `div`.
 fn spacing(text: &str, div: u32) -> Result<String> {
-    let radius = Scene::parse(text, &[])?.geometry.radius;
+    let radius = ring(&Scene::parse(text, &[])?).radius;
     Ok(format!("geometry.spacing={:e}", radius / f64::from(div)))
 }
 
 /// The exact linear mode 2 at the scene's R_eq.
 fn exact(scene: &Scene) -> Result<Mode> {
-    theory::viscous_mode(2, &scene.fluid, scene.geometry.equivalent_radius())
+    theory::viscous_mode(2, &scene.fluid, ring(scene).equivalent_radius())
 }
 
 /// One run of a liquid: a matrix row, or an ablation row.
@@ -254,7 +255,7 @@ impl LiquidRow {
             label: l.label,
             kind: l.kind,
             technique,
-            ohnesorge: theory::ohnesorge(&result.scene.fluid, result.scene.geometry.equivalent_radius()),
+            ohnesorge: theory::ohnesorge(&result.scene.fluid, ring(&result.scene).equivalent_radius()),
             exact_period: mode.and_then(|m| m.period()).unwrap_or(f64::NAN),
             exact_damping: mode.map_or(f64::NAN, |m| m.decay_rate()),
             result,
@@ -382,7 +383,7 @@ impl LiquidsResults {
             }
         }
         let at = |div: u32, row: &LiquidRow| {
-            let g = &row.result.scene.geometry;
+            let g = ring(&row.result.scene);
             (g.radius / g.spacing).round() == f64::from(div)
         };
         let ablation = plan

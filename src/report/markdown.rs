@@ -12,6 +12,7 @@ use super::plan::{
 };
 use super::results::Results;
 use crate::analysis::viscous_damping_rate;
+use crate::report::case::ring;
 use crate::run::{Ending, Outcome};
 use crate::sweep::charts::milliseconds;
 use droplet_systems::surface_tension::{csf, iif};
@@ -56,7 +57,7 @@ fn outcome(e: &Ending) -> String {
 
 /// "R = 1 mm, μ = 0.01 Pa s, c_s = 5 m/s": the fluid and size of a case's scene.
 fn fluid(c: &CaseResult) -> String {
-    let (g, f) = (&c.scene.geometry, &c.scene.fluid);
+    let (g, f) = (ring(&c.scene), &c.scene.fluid);
     format!(
         "R = {} mm, ρ = {} kg/m³, μ = {} Pa s, σ = {} N/m, c_s = {} m/s",
         1e3 * g.radius,
@@ -68,7 +69,7 @@ fn fluid(c: &CaseResult) -> String {
 }
 
 fn header(md: &mut String, report: &Report) {
-    let radius = report.results.oscillating.first().map_or(f64::NAN, |c| c.scene.geometry.radius);
+    let radius = report.results.oscillating.first().map_or(f64::NAN, |c| ring(&c.scene).radius);
     let _ = writeln!(
         md,
         "# Validation report: 2D droplet surface tension in SPH\n\n\
@@ -162,7 +163,7 @@ fn static_section(md: &mut String, r: &Results, figures: &Figures) {
 fn oscillating_section(md: &mut String, r: &Results, figures: &Figures) {
     let _ = writeln!(md, "## Oscillating droplet (paper section 4.2)\n");
     if let Some(c) = r.oscillating.iter().find(|c| c.model() == csf::LABEL) {
-        let (g, f) = (&c.scene.geometry, &c.scene.fluid);
+        let (g, f) = (ring(&c.scene), &c.scene.fluid);
         let _ = writeln!(
             md,
             "{} (IIF: {IIF_SOUND_SPEED} m/s), released from the Eq. 33 ellipse, θ = {:.3}π. γ is fitted to \
@@ -460,7 +461,7 @@ fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
     md.push_str(&figures.liquids_damping);
     let _ = writeln!(md, "### Stability map\n");
     let base = l.map.first().map_or_else(String::new, |c| {
-        format!("R = {} mm, N = {}, ", 1e3 * c.result.scene.geometry.radius, c.result.particles)
+        format!("R = {} mm, N = {}, ", 1e3 * ring(&c.result.scene).radius, c.result.particles)
     });
     let _ = writeln!(
         md,

@@ -20,6 +20,7 @@ pub use results::{Calibration, ClaimRow, Claims, Results};
 
 use crate::jobs::Runner;
 use crate::output::{note, write_atomic};
+use crate::report::case::ring;
 use crate::run::{self, RunRecord};
 use anyhow::{Context, Result, ensure};
 use case::{Case, Depth, Role};
@@ -156,7 +157,7 @@ fn cost(case: &Case) -> f64 {
         (None, Some(end)) => end / scene.stability_limit(),
         (None, None) => 0.0,
     };
-    scene.geometry.particles() as f64 * steps
+    ring(scene).particles() as f64 * steps
 }
 
 /// Runs everything `jobs` cases at a time and writes the report into `out`, reusing the cases

@@ -8,6 +8,7 @@
 use super::case::{Case, Depth, Role};
 use super::liquids::LiquidsPlan;
 use crate::analysis::rayleigh_period;
+use crate::report::case::ring;
 use crate::scene::Scene;
 use anyhow::{Context, Result};
 use std::f64::consts::PI;
@@ -113,7 +114,7 @@ impl Plan {
         let dx = self.oscillating_spacings.first().copied().context("no oscillating case")?;
         let scene = Scene::parse(OSCILLATING_BASE, &[format!("geometry.spacing={dx:e}")])?;
         let f = &scene.fluid;
-        let period = rayleigh_period(f.density, f.surface_tension, scene.geometry.equivalent_radius());
+        let period = rayleigh_period(f.density, f.surface_tension, ring(&scene).equivalent_radius());
         let mut times: Vec<f64> = (0..5).map(|k| (1e3 * period * f64::from(k) / 4.0).round() / 1e3).collect();
         times.push(PAPER_WORST_DENSITY_TIME);
         times.sort_by(f64::total_cmp);

@@ -5,6 +5,7 @@
 use super::case::{CaseResult, Role, Target, percent};
 use super::liquids::LiquidsResults;
 use super::plan::IIF_REFERENCE_STRENGTH;
+use crate::report::case::ring;
 use crate::run::{Ending, ModeTwo};
 use crate::targets;
 use anyhow::{Result, ensure};
@@ -37,7 +38,7 @@ impl Calibration {
             );
         }
         let pressures = runs.map(|r| r.settled.as_ref().map_or(f64::NAN, |s| s.interior_pressure));
-        let r_eq = runs.map(|r| r.scene.geometry.equivalent_radius());
+        let r_eq = runs.map(|r| ring(&r.scene).equivalent_radius());
         let sigma_eff = (pressures[0] - pressures[1]) / (1.0 / r_eq[0] - 1.0 / r_eq[1]);
         Ok(Self {
             spacing: runs[0].spacing(),
@@ -293,7 +294,7 @@ impl Results {
             cases.iter().filter(|c| c.model() == csf::LABEL).cloned().collect()
         };
         let (statics, oscillating) = (csf(&self.statics), csf(&self.oscillating));
-        let at = |c: &CaseResult, e: f64| (c.spacing() / c.scene.geometry.radius, e.abs());
+        let at = |c: &CaseResult, e: f64| (c.spacing() / ring(&c.scene).radius, e.abs());
         let rows = [
             (
                 "static κR_c error",

@@ -3,7 +3,6 @@
 //! reused directory.
 
 use super::sampling::{ParticleState, Snapshot};
-use crate::analysis::Sample;
 use crate::output::AtomicFile;
 use anyhow::{Context, Result};
 use serde::Serialize;
@@ -11,7 +10,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 /// Files a run writes, besides `snapshot_t*.csv` and `snapshot_t*.vtp`.
-const RUN_FILES: [&str; 3] = ["timeseries.csv", "summary.json", super::vtk::COLLECTION];
+const RUN_FILES: [&str; 4] = ["timeseries.csv", "drops.csv", "summary.json", super::vtk::COLLECTION];
 
 /// Removes the files an earlier run left in `out`, and nothing else.
 pub(super) fn remove_earlier_run(out: &Path) -> Result<()> {
@@ -35,6 +34,8 @@ struct SnapshotRow {
     /// m/s
     vx: f64,
     vy: f64,
+    /// kg per metre of depth
+    mass: f64,
     /// kg/m^3
     density: f64,
     /// Pa
@@ -46,6 +47,8 @@ struct SnapshotRow {
     ny: f64,
     /// 1/m
     curvature: f64,
+    /// The particle's drop (drops.csv's `drop`).
+    drop: usize,
 }
 
 impl From<&ParticleState> for SnapshotRow {
@@ -55,6 +58,7 @@ impl From<&ParticleState> for SnapshotRow {
             y: p.x.y,
             vx: p.v.x,
             vy: p.v.y,
+            mass: p.mass,
             density: p.density,
             pressure: p.pressure,
             div_r: p.div_r,
@@ -62,12 +66,13 @@ impl From<&ParticleState> for SnapshotRow {
             nx: p.normal.x,
             ny: p.normal.y,
             curvature: p.curvature,
+            drop: p.drop,
         }
     }
 }
 
-/// One CSV row per particle: position, velocity, density, pressure, div r, surface flag,
-/// normal, curvature.
+/// One CSV row per particle: position, velocity, mass, density, pressure, div r, surface flag,
+/// normal, curvature, drop.
 pub(super) fn write_snapshot(snapshot: &Snapshot, path: &Path) -> Result<()> {
     let mut w = csv::Writer::from_writer(AtomicFile::create(path)?);
     for p in &snapshot.particles {
@@ -81,18 +86,23 @@ pub(super) fn write_snapshot(snapshot: &Snapshot, path: &Path) -> Result<()> {
 
 /// timeseries.csv, finished on every outcome so that a failed or interrupted run keeps what
 /// it sampled. Rows stream into a temporary file beside it, renamed at the end.
-pub(super) struct SeriesWriter {
+pub(super) struct SeriesWriter<T> {
     w: csv::Writer<AtomicFile>,
     path: PathBuf,
+    row: std::marker::PhantomData<T>,
 }
 
-impl SeriesWriter {
+impl<T: Serialize> SeriesWriter<T> {
     pub(super) fn create(path: &Path) -> Result<Self> {
-        Ok(Self { w: csv::Writer::from_writer(AtomicFile::create(path)?), path: path.to_owned() })
+        Ok(Self {
+            w: csv::Writer::from_writer(AtomicFile::create(path)?),
+            path: path.to_owned(),
+            row: std::marker::PhantomData,
+        })
     }
 
-    /// Appends a row; the header, from [`Sample`]'s fields, goes before the first.
-    pub(super) fn row(&mut self, s: &Sample) -> Result<()> {
+    /// Appends a row; the header, from the row type's fields, goes before the first.
+    pub(super) fn row(&mut self, s: &T) -> Result<()> {
         self.w.serialize(s).with_context(|| format!("cannot write {}", self.path.display()))
     }
 

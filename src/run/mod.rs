@@ -19,7 +19,6 @@ use anyhow::{Context, Result};
 use droplet_systems::Simulation;
 use droplet_systems::integrate::SimClock;
 use droplet_systems::particles::components::Position;
-use droplet_systems::particles::packing::{ring_packing, stretch};
 use files::{SeriesWriter, remove_earlier_run, write_snapshot};
 use indicatif::{ProgressBar, ProgressStyle};
 use sampling::{sample, take_snapshot};
@@ -32,12 +31,8 @@ use summary::{End, summarise};
 
 /// Builds the scene's particles and simulation.
 pub fn build(scene: &Scene) -> Simulation {
-    let g = &scene.geometry;
-    let mut x = ring_packing(g.radius, g.rings());
-    if let Some(theta) = g.stretch_theta {
-        stretch(&mut x, theta);
-    }
-    Simulation::new(&x, scene.discretisation(), &scene.surface_tension)
+    let (x, v) = scene.geometry.particles_start();
+    Simulation::moving(&x, &v, scene.discretisation(), &scene.surface_tension)
 }
 
 /// What a run leaves in memory beside its files.
@@ -68,6 +63,8 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
     }
     let particles = sim.world.query::<&Position>().iter(&sim.world).len();
     let mut series = SeriesWriter::create(&out.join("timeseries.csv"))?;
+    let mut drop_rows = SeriesWriter::create(&out.join("drops.csv"))?;
+    let mut drop_counts: Vec<(f64, usize)> = Vec::new();
     let mut snapshots: Vec<f64> = scene.output.snapshot_times.clone();
     snapshots.sort_by(f64::total_cmp);
     let mut snapshots = snapshots.into_iter().peekable();
@@ -99,9 +96,15 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
         let finished = done(clock);
         let interrupted = stop.load(Ordering::Relaxed);
         if clock.time >= next_sample || finished || interrupted {
-            let s = sample(&mut sim);
+            let (s, drops) = sample(&mut sim);
             rerun_log::take_error(&mut sim)?;
             series.row(&s)?;
+            for d in &drops {
+                drop_rows.row(d)?;
+            }
+            if drop_counts.last().is_none_or(|&(_, n)| n != drops.len()) {
+                drop_counts.push((s.time, drops.len()));
+            }
             samples.push(s);
             progress.set_position((1000.0 * fraction(clock)) as u64);
             progress.set_message(format!("t = {:.4} s", clock.time));
@@ -112,7 +115,7 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
             let snapshot = take_snapshot(&mut sim);
             write_snapshot(&snapshot, &out.join(format!("snapshot_t{t:.6}.csv")))?;
             if let Some(vtk) = &mut vtk {
-                vtk.add(&snapshot, scene.geometry.radius, &format!("snapshot_t{t:.6}.vtp"))?;
+                vtk.add(&snapshot, scene.geometry.length_scale(), &format!("snapshot_t{t:.6}.vtp"))?;
             }
             taken.push(snapshot);
         }
@@ -127,8 +130,9 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
     let wall = started.elapsed().as_secs_f64();
     progress.finish_and_clear();
     series.finish()?;
+    drop_rows.finish()?;
 
-    let summary = summarise(scene, &sim, &samples, particles, wall, end);
+    let summary = summarise(scene, &sim, &samples, &drop_counts, particles, wall, end);
     let json = serde_json::to_string_pretty(&summary)?;
     write_atomic(&out.join("summary.json"), (json + "\n").as_bytes())?;
     rerun_log::finish(&mut sim, &summary)?;

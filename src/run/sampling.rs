@@ -1,19 +1,22 @@
 //! What a run measures at its sample times (one row of timeseries.csv) and at its snapshot
 //! times (every particle), both after probing the free surface.
 
+use crate::analysis::drops::{self, Drop};
 use crate::analysis::{self, Sample};
 use bevy_ecs::world::World;
 use droplet_systems::Simulation;
 use droplet_systems::pairs::neighbours::Neighbours;
+use droplet_systems::params::Discretisation;
 use droplet_systems::particles::components::{
-    Curvature, Density, Normal, Position, PositionDivergence, SurfaceFlag, Velocity,
+    Curvature, Density, Normal, Position, PositionDivergence, SurfaceFlag, Velocity, Volume,
 };
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 /// Measures the state now, probing the free surface for every model; the application's
-/// sample systems (the Rerun logger) run on the probed state.
-pub(super) fn sample(sim: &mut Simulation) -> Sample {
+/// sample systems (the Rerun logger) run on the probed state. Also the drops, as rows of
+/// drops.csv.
+pub(super) fn sample(sim: &mut Simulation) -> (Sample, Vec<Drop>) {
     sim.sample();
     let clock = sim.clock();
     let d = sim.diagnostics().clone();
@@ -31,6 +34,13 @@ pub(super) fn sample(sim: &mut Simulation) -> Sample {
         }
     }
     let close_pair_fraction = close_pair_fraction(world, half_spacing);
+    let (_, drops) = find_drops(world, clock.time);
+    let (mut momentum, mut angular_momentum) = (DVec2::ZERO, 0.0);
+    let mass = world.resource::<Discretisation>().mass;
+    for (x, v) in world.query::<(&Position, &Velocity)>().iter(world) {
+        momentum += mass * v.0;
+        angular_momentum += mass * (x.0 - centre).perp_dot(v.0);
+    }
     let n_s = surface.len().max(1) as f64;
     let surface_radius = surface.iter().map(|s| s.0).sum::<f64>() / n_s;
     let kappa_rc: Vec<f64> = surface.iter().map(|s| s.1 * surface_radius).collect();
@@ -43,7 +53,7 @@ pub(super) fn sample(sim: &mut Simulation) -> Sample {
             p_count += 1;
         }
     }
-    Sample {
+    let sample = Sample {
         time: clock.time,
         step: clock.step,
         dt: clock.dt,
@@ -60,7 +70,31 @@ pub(super) fn sample(sim: &mut Simulation) -> Sample {
         max_speed: d.max_speed,
         mode2_amplitude: analysis::fourier_cosine(&mut polar, 2),
         close_pair_fraction,
+        drops: drops.len(),
+        momentum_x: momentum.x,
+        momentum_y: momentum.y,
+        angular_momentum,
+    };
+    (sample, drops)
+}
+
+/// The drop of every particle, in storage order, and the drops ([`drops::find`]), from the
+/// probe's neighbour lists and surface flags.
+fn find_drops(world: &mut World, time: f64) -> (Vec<usize>, Vec<Drop>) {
+    let mut q = world.query::<(&Position, &Velocity, &Volume, &SurfaceFlag)>();
+    let (mut x, mut v, mut area, mut surface) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for (p, u, vol, s) in q.iter(world) {
+        x.push(p.0);
+        v.push(u.0);
+        area.push(vol.0);
+        surface.push(s.0);
     }
+    let spacing = world.resource::<Discretisation>().spacing;
+    let nb = world.resource::<Neighbours>();
+    let candidates = |i: usize| nb.of(i);
+    let particles =
+        drops::Particles { x: &x, v: &v, area: &area, surface: &surface, candidates: &candidates };
+    drops::find(&particles, spacing, time)
 }
 
 /// Fraction of particles with a neighbour closer than `limit`, from the probe's neighbour lists.
@@ -77,12 +111,17 @@ fn close_pair_fraction(world: &mut World, limit: f64) -> f64 {
 pub struct ParticleState {
     pub x: DVec2,
     pub v: DVec2,
+    /// kg per metre of depth
+    pub mass: f64,
     pub density: f64,
+    /// The liquid's pressure by Eq. 3, with no background pressure taken out (Pa).
     pub pressure: f64,
     pub div_r: f64,
     pub surface: bool,
     pub normal: DVec2,
     pub curvature: f64,
+    /// The particle's drop at the snapshot (0 the largest; drops.csv's `drop`).
+    pub drop: usize,
 }
 
 /// All particles at one time, with the free surface probed.
@@ -95,21 +134,25 @@ pub struct Snapshot {
 pub(super) fn take_snapshot(sim: &mut Simulation) -> Snapshot {
     sim.probe_surface();
     let time = sim.clock().time;
-    let fluid = sim.discretisation().fluid.clone();
+    let (fluid, mass) = (sim.discretisation().fluid.clone(), sim.discretisation().mass);
     let world = &mut sim.world;
+    let (label, _) = find_drops(world, time);
     let mut q = world
         .query::<(&Position, &Velocity, &Density, &PositionDivergence, &SurfaceFlag, &Normal, &Curvature)>();
     let particles = q
         .iter(world)
-        .map(|(x, v, rho, div, s, n, k)| ParticleState {
+        .zip(label)
+        .map(|((x, v, rho, div, s, n, k), drop)| ParticleState {
             x: x.0,
             v: v.0,
+            mass,
             density: rho.0,
             pressure: fluid.pressure(rho.0),
             div_r: div.0,
             surface: s.0,
             normal: n.0,
             curvature: k.0,
+            drop,
         })
         .collect();
     Snapshot { time, particles }

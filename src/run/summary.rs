@@ -2,7 +2,7 @@
 //! section 4, from the samples of a finished run.
 
 use crate::analysis::{self, Peak, Sample, SettledSurface, theory};
-use crate::scene::Scene;
+use crate::scene::{RingDrop, Scene};
 use droplet_systems::Simulation;
 use droplet_systems::diagnostics::FailureReason;
 use serde::{Deserialize, Serialize};
@@ -224,6 +224,17 @@ pub struct Summary {
     /// Why the exact theory could not be evaluated, when it could not: then nothing is set
     /// against it (no `oscillation`, no `mode2_trough_period`).
     pub theory_error: Option<String>,
+    /// How many drops there were at the first and the last sample, and each change.
+    pub drops: DropCount,
+}
+
+/// The drops of a run over its samples (drops.csv has each drop).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct DropCount {
+    pub start: usize,
+    pub end: usize,
+    /// (time in s, drops from then on) at every sample where the count changed.
+    pub changes: Vec<(f64, usize)>,
 }
 
 impl Summary {
@@ -244,24 +255,34 @@ pub(super) fn summarise(
     scene: &Scene,
     sim: &Simulation,
     samples: &[Sample],
+    drop_counts: &[(f64, usize)],
     particles: usize,
     wall: f64,
     end: End,
 ) -> Summary {
     let clock = sim.clock();
     let fluid = &scene.fluid;
-    let g = &scene.geometry;
-    let t_r = analysis::rayleigh_period(fluid.density, fluid.surface_tension, g.radius);
-    let t_req = analysis::rayleigh_period(fluid.density, fluid.surface_tension, g.equivalent_radius());
-    let exact =
-        ExactMode::of(fluid, g.radius).and_then(|r| Ok((r, ExactMode::of(fluid, g.equivalent_radius())?)));
-    // Without the exact mode nothing is compared with it; the run's files stand, and say why.
-    let theory_error = exact.as_ref().err().map(|e| format!("the exact mode 2: {e:#}"));
-    let (oscillation, mode2_trough_period) = match exact {
-        Ok((exact_r, exact_req)) => compare(scene, samples, Theory { t_r, t_req, exact_r, exact_req }),
-        Err(_) => (None, None),
+    // The oscillation and its theory belong to the paper's one drop; bodies have neither.
+    let (oscillation, mode2_trough_period, theory_error, first_period) = match scene.ring() {
+        Some(g) => {
+            let t_r = analysis::rayleigh_period(fluid.density, fluid.surface_tension, g.radius);
+            let t_req =
+                analysis::rayleigh_period(fluid.density, fluid.surface_tension, g.equivalent_radius());
+            let exact = ExactMode::of(fluid, g.radius)
+                .and_then(|r| Ok((r, ExactMode::of(fluid, g.equivalent_radius())?)));
+            // Without the exact mode nothing is compared with it; the run's files stand, and say why.
+            let theory_error = exact.as_ref().err().map(|e| format!("the exact mode 2: {e:#}"));
+            let (oscillation, trough) = match exact {
+                Ok((exact_r, exact_req)) => {
+                    compare(g, fluid, samples, Theory { t_r, t_req, exact_r, exact_req })
+                }
+                Err(_) => (None, None),
+            };
+            let first_period = oscillation.as_ref().map_or(t_req, |o| o.period);
+            (oscillation, trough, theory_error, first_period)
+        }
+        None => (None, None, None, f64::INFINITY),
     };
-    let first_period = oscillation.as_ref().map_or(t_req, |o| o.period);
     let max_over = |until: f64| {
         samples.iter().filter(|s| s.time <= until).map(|s| s.max_density_deviation).fold(0.0, f64::max)
     };
@@ -295,13 +316,18 @@ pub(super) fn summarise(
         max_density_deviation_first_period: max_over(first_period),
         oscillation,
         mode2_trough_period,
-        // Only a droplet started at rest in its equilibrium shape settles.
-        settled: if g.stretch_theta.is_none() {
+        // Only the paper's droplet started at rest in its equilibrium shape settles.
+        settled: if scene.ring().is_some_and(|g| g.stretch_theta.is_none()) {
             analysis::settled_surface(samples, fluid.surface_tension, fluid.viscosity)
         } else {
             None
         },
         theory_error,
+        drops: DropCount {
+            start: drop_counts.first().map_or(0, |&(_, n)| n),
+            end: drop_counts.last().map_or(0, |&(_, n)| n),
+            changes: drop_counts.iter().skip(1).copied().collect(),
+        },
     }
 }
 
@@ -317,11 +343,11 @@ struct Theory {
 /// The measured periods and damping of r_x and a_2 against the theory; none for a drop started
 /// circular, whose r_x rings acoustically.
 fn compare(
-    scene: &Scene,
+    g: &RingDrop,
+    fluid: &droplet_systems::params::Fluid,
     samples: &[Sample],
     Theory { t_r, t_req, exact_r, exact_req }: Theory,
 ) -> (Option<Oscillation>, Option<TroughPeriod>) {
-    let (g, fluid) = (&scene.geometry, &scene.fluid);
     let Some(theta) = g.stretch_theta else { return (None, None) };
     let times: Vec<f64> = samples.iter().map(|s| s.time).collect();
     let r_x: Vec<f64> = samples.iter().map(|s| s.r_x).collect();

@@ -71,8 +71,9 @@ fn poly_data(snapshot: &Snapshot, radius: f64) -> String {
     let mut xml = format!(
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <PolyData>\n    <Piece NumberOfPoints=\"{n}\" NumberOfVerts=\"{n}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n      <PointData Scalars=\"density\" Vectors=\"velocity\">\n"
     );
-    let arrays: [(&str, &str, usize, Vec<u8>); 8] = [
+    let arrays: [(&str, &str, usize, Vec<u8>); 10] = [
         ("velocity", "Float64", 3, vector(|q| q.v)),
+        ("mass", "Float64", 1, scalar(|q| q.mass)),
         ("density", "Float64", 1, scalar(|q| q.density)),
         ("pressure", "Float64", 1, scalar(|q| q.pressure)),
         ("div_r", "Float64", 1, scalar(|q| q.div_r)),
@@ -86,6 +87,7 @@ fn poly_data(snapshot: &Snapshot, radius: f64) -> String {
             1,
             float64(p.iter().map(|q| if q.surface { q.curvature * radius } else { 0.0 })),
         ),
+        ("drop", "Int64", 1, int64(p.iter().map(|q| q.drop as i64))),
     ];
     for (name, kind, components, bytes) in &arrays {
         data_array(&mut xml, kind, Some(name), *components, bytes);
@@ -130,12 +132,14 @@ mod tests {
         let particle = ParticleState {
             x: DVec2::new(1e-3, 0.0),
             v: DVec2::ZERO,
+            mass: 1e-5,
             density: 1000.0,
             pressure: 0.0,
             div_r: 1.0,
             surface: true,
             normal: DVec2::NEG_X,
             curvature: 1e3,
+            drop: 0,
         };
         let mut files = Collection::new(dir.path());
         for time in [0.0, 1.5e-5, 2.5e-5] {

@@ -1,45 +1,26 @@
 //! Value checks of a parsed scene ([`Scene::check`]) and the error that names a rejected
 //! field, where its value came from and what is allowed.
 
+use super::bodies::{self, Bodies, Shape};
 use super::error::{Problem, SceneError};
 use super::positions::Sources;
-use super::{RerunSink, Scene};
+use super::{Geometry, RerunSink, RingDrop, Scene};
+use glam::DVec2;
+use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::fmt;
 
 impl Scene {
     /// Rejects values the physics cannot run with, before anything runs.
     pub(super) fn check(&self, c: &Checker) -> Result<(), SceneError> {
-        let g = &self.geometry;
-        c.number("geometry.radius", g.radius, Allowed::positive("m"))?;
-        c.number("geometry.spacing", g.spacing, Allowed::positive("m"))?;
-        if g.spacing >= g.radius {
-            return Err(c.value(
-                "geometry.spacing",
-                g.spacing,
-                format!("below geometry.radius = {} m", g.radius),
-            ));
+        match &self.geometry {
+            Geometry::Ring(g) => check_ring(g, c)?,
+            Geometry::Bodies(b) => check_body_fields(b, c)?,
         }
-        let rings = g.radius / g.spacing;
-        if (rings - rings.round()).abs() >= 1e-6 * rings {
-            return Err(c.value(
-                "geometry.spacing",
-                g.spacing,
-                format!("geometry.radius / k for a whole number k of rings (Eqs. 30, 31); radius / spacing = {rings}"),
-            ));
-        }
-        let particles = g.particles() as f64;
-        if particles > MAX_PARTICLES {
-            return Err(c.value(
-                "geometry.spacing",
-                g.spacing,
-                format!(
-                    "at least geometry.radius / {MAX_RINGS} (this spacing gives {particles:.3e} particles, at most {MAX_PARTICLES:.0e} are allowed)"
-                ),
-            ));
-        }
-        if let Some(theta) = g.stretch_theta {
-            c.number("geometry.stretch_theta", theta, Allowed::open(0.0, PI, "rad"))?;
+        if let Some(g) = self.body_force {
+            for (k, v) in [g.x, g.y].into_iter().enumerate() {
+                c.number(&format!("body_force[{k}]"), v, Allowed::finite("m/s^2"))?;
+            }
         }
         let f = &self.fluid;
         c.number("fluid.density", f.density, Allowed::positive("kg/m^3"))?;
@@ -52,6 +33,10 @@ impl Scene {
         // for the kernel sums; above 3 it holds hundreds, at ten times the cost, and the
         // div r threshold no longer singles out the outer ring (docs/theory.md section 2).
         c.number("numerics.h_over_dx", n.h_over_dx, Allowed::closed(0.5, 3.0, ""))?;
+        // After h/Δs, which sets how wide a body must be.
+        if let Geometry::Bodies(b) = &self.geometry {
+            check_body_layout(b, n.h_over_dx, c)?;
+        }
         // div r is about 2 inside the fluid (Eq. 27).
         c.number("numerics.surface_threshold", n.surface_threshold, Allowed::open(0.0, 2.0, ""))?;
         // A factor above 1 exceeds the acoustic limit h/c_s itself.
@@ -61,9 +46,10 @@ impl Scene {
         }
         c.number("numerics.density_limit", n.density_limit, Allowed::upper_closed(0.0, 1.0, ""))?;
         c.number("numerics.clump_fraction", n.clump_fraction, Allowed::lower_closed(0.0, 1.0, ""))?;
-        // The box must hold the droplet (1 R), and it bounds the neighbour grid, which spans
-        // every particle that has not yet failed the run.
-        c.number("numerics.escape_radii", n.escape_radii, Allowed::upper_closed(1.0, MAX_ESCAPE_RADII, "R"))?;
+        // The box must hold the droplet (1 R); beyond 10 R it would hardly be a box.
+        if let Some(radii) = n.escape_radii {
+            c.number("numerics.escape_radii", radii, Allowed::upper_closed(1.0, MAX_ESCAPE_RADII, "R"))?;
+        }
         // The literature's delta is 0.1 (Molteni & Colagrossi 2009); above 1 the diffusion
         // outruns the acoustic time step h/c_s.
         if let Some(delta) = n.density_diffusion {
@@ -85,15 +71,16 @@ impl Scene {
                 ));
             }
         }
-        if let Some(theta) = g.stretch_theta {
+        if let (Geometry::Ring(g), Some(theta), Some(box_radii)) =
+            (&self.geometry, self.ring().and_then(|g| g.stretch_theta), n.escape_radii)
+        {
             let semi_axis = g.semi_axes().0;
-            if semi_axis >= n.escape_radii {
+            if semi_axis >= box_radii {
                 return Err(c.value(
                     "geometry.stretch_theta",
                     theta,
                     format!(
-                        "a stretch (Eq. 33) whose longer semi-axis, now {semi_axis:.3} R, lies inside the escape box of numerics.escape_radii = {} R",
-                        n.escape_radii
+                        "a stretch (Eq. 33) whose longer semi-axis, now {semi_axis:.3} R, lies inside the escape box of numerics.escape_radii = {box_radii} R"
                     ),
                 ));
             }
@@ -137,6 +124,163 @@ impl Scene {
     }
 }
 
+/// The paper's ring-packed drop: a whole number of rings within the particle limit.
+fn check_ring(g: &RingDrop, c: &Checker) -> Result<(), SceneError> {
+    c.number("geometry.radius", g.radius, Allowed::positive("m"))?;
+    c.number("geometry.spacing", g.spacing, Allowed::positive("m"))?;
+    if g.spacing >= g.radius {
+        return Err(c.value(
+            "geometry.spacing",
+            g.spacing,
+            format!("below geometry.radius = {} m", g.radius),
+        ));
+    }
+    let rings = g.radius / g.spacing;
+    if (rings - rings.round()).abs() >= 1e-6 * rings {
+        return Err(c.value(
+            "geometry.spacing",
+            g.spacing,
+            format!(
+                "geometry.radius / k for a whole number k of rings (Eqs. 30, 31); radius / spacing = {rings}"
+            ),
+        ));
+    }
+    let particles = g.particles() as f64;
+    if particles > MAX_PARTICLES {
+        return Err(c.value(
+            "geometry.spacing",
+            g.spacing,
+            format!(
+                "at least geometry.radius / {MAX_RINGS} (this spacing gives {particles:.3e} particles, at most {MAX_PARTICLES:.0e} are allowed)"
+            ),
+        ));
+    }
+    if let Some(theta) = g.stretch_theta {
+        c.number("geometry.stretch_theta", theta, Allowed::open(0.0, PI, "rad"))?;
+    }
+    Ok(())
+}
+
+/// Bodies: each one shape of positive size (a simple polygon), within the particle limit.
+fn check_body_fields(b: &Bodies, c: &Checker) -> Result<(), SceneError> {
+    c.number("geometry.spacing", b.spacing, Allowed::positive("m"))?;
+    if b.bodies.is_empty() {
+        return Err(c.message("geometry.bodies", "needs at least one body"));
+    }
+    let mut bound = 0.0;
+    for (k, body) in b.bodies.iter().enumerate() {
+        let at = format!("geometry.bodies[{k}]");
+        let shapes = body.shapes();
+        if shapes.len() != 1 {
+            return Err(c.message(&at, "needs exactly one shape: circle, ellipse, rectangle or polygon"));
+        }
+        let (name, shape) = shapes[0];
+        let at = format!("{at}.{name}");
+        let point = |field: &str, p: DVec2| -> Result<(), SceneError> {
+            for (i, v) in [p.x, p.y].into_iter().enumerate() {
+                c.number(&format!("{at}.{field}[{i}]"), v, Allowed::finite("m"))?;
+            }
+            Ok(())
+        };
+        let size = |field: &str, p: DVec2| -> Result<(), SceneError> {
+            for (i, v) in [p.x, p.y].into_iter().enumerate() {
+                c.number(&format!("{at}.{field}[{i}]"), v, Allowed::positive("m"))?;
+            }
+            Ok(())
+        };
+        match shape {
+            Shape::Circle(s) => {
+                point("center", s.center)?;
+                c.number(&format!("{at}.radius"), s.radius, Allowed::positive("m"))?;
+            }
+            Shape::Ellipse(s) => {
+                point("center", s.center)?;
+                size("semi_axes", s.semi_axes)?;
+                c.number(&format!("{at}.angle"), s.angle, Allowed::finite("rad"))?;
+            }
+            Shape::Rectangle(s) => {
+                point("center", s.center)?;
+                size("size", s.size)?;
+                c.number(&format!("{at}.angle"), s.angle, Allowed::finite("rad"))?;
+            }
+            Shape::Polygon(s) => {
+                if s.vertices.len() < 3 {
+                    return Err(c.value(
+                        &format!("{at}.vertices"),
+                        format!("{} vertices", s.vertices.len()),
+                        "at least 3 vertices",
+                    ));
+                }
+                for (i, &v) in s.vertices.iter().enumerate() {
+                    point(&format!("vertices[{i}]"), v)?;
+                }
+                if let Some((e, f)) = bodies::crossing_edges(&s.vertices) {
+                    return Err(c.message(
+                        &format!("{at}.vertices"),
+                        &format!("must be a simple polygon: its edges from vertex {e} and from vertex {f} cross or overlap"),
+                    ));
+                }
+            }
+        }
+        let speed = body.velocity;
+        for (i, v) in [speed.x, speed.y].into_iter().enumerate() {
+            c.number(&format!("geometry.bodies[{k}].velocity[{i}]"), v, Allowed::finite("m/s"))?;
+        }
+        bound += shape.lattice_bound(b.spacing);
+        if bound > MAX_PARTICLES {
+            return Err(c.value(
+                "geometry.spacing",
+                b.spacing,
+                format!("large enough for at most {MAX_PARTICLES:.0e} particles in the bodies' bounding boxes ({bound:.3e} up to body {k})"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Bodies on the lattice: no two sharing a lattice point, each wider than the kernel's support.
+fn check_body_layout(b: &Bodies, h_over_dx: f64, c: &Checker) -> Result<(), SceneError> {
+    // Every lattice point belongs to one body at most; each body holds a particle whose whole
+    // kernel support lies in it, so that it has an interior (div r = 2) for the free surface
+    // to be told from.
+    let reach = (3.0 * h_over_dx).ceil() as i64;
+    let support2 = (3.0 * h_over_dx).powi(2);
+    let mut owner: HashMap<(i64, i64), usize> = HashMap::new();
+    for (k, body) in b.bodies.iter().enumerate() {
+        let points = body.shape().map_or_else(Vec::new, |shape| shape.lattice(b.spacing));
+        for &ij in &points {
+            if let Some(other) = owner.insert(ij, k) {
+                return Err(c.message(
+                    &format!("geometry.bodies[{k}]"),
+                    &format!(
+                        "overlaps geometry.bodies[{other}]: they share the lattice point at {:?} m",
+                        bodies::lattice_point(ij, b.spacing).to_array()
+                    ),
+                ));
+            }
+        }
+        let inside = |&(i, j): &(i64, i64)| {
+            (-reach..=reach).all(|di| {
+                (-reach..=reach).all(|dj| {
+                    ((di * di + dj * dj) as f64) >= support2 || owner.get(&(i + di, j + dj)) == Some(&k)
+                })
+            })
+        };
+        if !points.iter().any(inside) {
+            return Err(c.message(
+                &format!("geometry.bodies[{k}]"),
+                &format!(
+                    "is thinner than the kernel needs: none of its {} particles has its whole support (radius 3h = {:.3e} m) inside it; make it wider than about {:.3e} m or the spacing smaller",
+                    points.len(),
+                    3.0 * h_over_dx * b.spacing,
+                    (6.0 * h_over_dx + 1.0) * b.spacing
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The most particles a scene may ask for: about 12 GB of neighbour rows.
 pub const MAX_PARTICLES: f64 = 1.0e7;
 /// The most rings R/Δs + 1 - 1 with N = 1 + 3 Nc (Nc - 1) <= MAX_PARTICLES.
@@ -160,6 +304,9 @@ impl Allowed {
     }
     const fn positive(unit: &'static str) -> Self {
         Self::new(0.0, false, f64::INFINITY, false, unit)
+    }
+    const fn finite(unit: &'static str) -> Self {
+        Self::new(f64::NEG_INFINITY, false, f64::INFINITY, false, unit)
     }
     const fn non_negative(unit: &'static str) -> Self {
         Self::new(0.0, true, f64::INFINITY, false, unit)

@@ -6,6 +6,7 @@
 //! names the field, where its value came from (line and column in the text, or the `--set`
 //! that gave it), the value and what is allowed.
 
+pub mod bodies;
 mod checks;
 mod error;
 mod limits;
@@ -18,13 +19,14 @@ pub use limits::{MAX_BYTES, MAX_DEPTH, check_text};
 
 use crate::analysis::theory::{ohnesorge, stretch_amplitude};
 use anyhow::{Context, Result};
+use bodies::{Bodies, Body};
 use checks::Checker;
 use droplet_systems::integrate::time_step;
 use droplet_systems::params::{
     Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE, LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics,
     capillary_sound_speed, laplace_pressure_in_particles, shifting_for,
 };
-use droplet_systems::particles::packing::{ring_area_per_particle, stretch};
+use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
 use droplet_systems::surface_tension::SurfaceTension;
 use glam::DVec2;
 use overrides::apply_overrides;
@@ -45,6 +47,8 @@ pub const PAPER_SCENE: &str = include_str!("../../scenarios/paper/oscillating_cs
 #[serde(from = "SceneFile")]
 pub struct Scene {
     pub geometry: Geometry,
+    /// A uniform body force per unit mass (m/s^2), gravity say; none when absent.
+    pub body_force: Option<DVec2>,
     pub fluid: Fluid,
     pub numerics: Numerics,
     pub surface_tension: SurfaceTension,
@@ -61,6 +65,8 @@ pub struct Scene {
 #[serde(deny_unknown_fields)]
 struct SceneFile {
     geometry: Geometry,
+    #[serde(default)]
+    body_force: Option<DVec2>,
     fluid: FluidFile,
     #[serde(default)]
     numerics: Numerics,
@@ -84,22 +90,36 @@ struct FluidFile {
 impl From<SceneFile> for Scene {
     fn from(s: SceneFile) -> Self {
         let FluidFile { density, viscosity, surface_tension, sound_speed } = s.fluid;
-        let sound_speed =
-            sound_speed.unwrap_or_else(|| capillary_sound_speed(density, surface_tension, s.geometry.radius));
+        let g = &s.geometry;
+        let length = g.length_scale();
+        let sound_speed = sound_speed.unwrap_or_else(|| {
+            capillary_sound_speed(density, surface_tension, length).max(g.speed_differences() / FLOW_MACH)
+        });
         let fluid = Fluid { density, viscosity, surface_tension, sound_speed };
         let mut numerics = s.numerics;
-        let g = &s.geometry;
         let oh = ohnesorge(&fluid, g.equivalent_radius());
         numerics.shifting.get_or_insert(shifting_for(oh));
         if s.surface_tension.has_boundary_polygon() {
-            let flattest = g.least_curvature() * g.equivalent_radius();
-            numerics.laplace_pressure_in_particles.get_or_insert(laplace_pressure_in_particles(flattest, oh));
-            if g.is_large_release() {
-                numerics.density_diffusion.get_or_insert(LARGE_RELEASE_DENSITY_DIFFUSION);
+            match g {
+                Geometry::Ring(ring) => {
+                    let flattest = ring.least_curvature() * ring.equivalent_radius();
+                    numerics
+                        .laplace_pressure_in_particles
+                        .get_or_insert(laplace_pressure_in_particles(flattest, oh));
+                    if ring.is_large_release() {
+                        numerics.density_diffusion.get_or_insert(LARGE_RELEASE_DENSITY_DIFFUSION);
+                    }
+                }
+                // Bodies have no one drop whose Laplace pressure the polygon could carry: all of
+                // it stays in the particles, as Eq. 3 has it.
+                Geometry::Bodies(_) => {
+                    numerics.laplace_pressure_in_particles.get_or_insert(1.0);
+                }
             }
         }
         Self {
             geometry: s.geometry,
+            body_force: s.body_force,
             fluid,
             numerics,
             surface_tension: s.surface_tension,
@@ -109,10 +129,152 @@ impl From<SceneFile> for Scene {
     }
 }
 
+/// The Mach number of the default sound speed against the largest speed difference between
+/// two bodies (or a body and rest): the density of a collision then varies by about that
+/// much, within the density limit of 0.1.
+pub const FLOW_MACH: f64 = 0.05;
+
+/// What a scene starts from: the paper's ring-packed drop (`radius`, `stretch_theta`,
+/// `laplace_start`) or bodies of any shape (`bodies`), at one spacing.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged, try_from = "GeometryFile")]
+pub enum Geometry {
+    Ring(RingDrop),
+    Bodies(Bodies),
+}
+
+/// [`Geometry`] as written: either form's fields, checked to be one form.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GeometryFile {
+    #[serde(default)]
+    radius: Option<f64>,
+    spacing: f64,
+    #[serde(default)]
+    stretch_theta: Option<f64>,
+    #[serde(default)]
+    laplace_start: Option<bool>,
+    #[serde(default)]
+    bodies: Option<Vec<Body>>,
+}
+
+impl TryFrom<GeometryFile> for Geometry {
+    type Error = String;
+    fn try_from(g: GeometryFile) -> Result<Self, String> {
+        match (g.radius, g.bodies) {
+            (Some(radius), None) => Ok(Self::Ring(RingDrop {
+                radius,
+                spacing: g.spacing,
+                stretch_theta: g.stretch_theta,
+                laplace_start: g.laplace_start.unwrap_or(false),
+            })),
+            (None, Some(bodies)) if g.stretch_theta.is_none() && g.laplace_start.is_none() => {
+                Ok(Self::Bodies(Bodies { spacing: g.spacing, bodies }))
+            }
+            (None, Some(_)) => Err(
+                "stretch_theta and laplace_start belong to the ring-packed drop of `radius`, not to `bodies`"
+                    .into(),
+            ),
+            (Some(_), Some(_)) => {
+                Err("needs one of radius (the paper's ring-packed drop) and bodies, not both".into())
+            }
+            (None, None) => Err("needs radius (the paper's ring-packed drop) or bodies".into()),
+        }
+    }
+}
+
+impl Geometry {
+    /// The paper's drop, when the scene is one.
+    pub fn ring(&self) -> Option<&RingDrop> {
+        match self {
+            Self::Ring(ring) => Some(ring),
+            Self::Bodies(_) => None,
+        }
+    }
+
+    /// The particle spacing Δs (m).
+    pub fn spacing(&self) -> f64 {
+        match self {
+            Self::Ring(ring) => ring.spacing,
+            Self::Bodies(b) => b.spacing,
+        }
+    }
+
+    /// The number of particles.
+    pub fn particles(&self) -> usize {
+        match self {
+            Self::Ring(ring) => ring.particles(),
+            Self::Bodies(b) => {
+                b.bodies.iter().flat_map(Body::shape).map(|shape| shape.lattice(b.spacing).len()).sum()
+            }
+        }
+    }
+
+    /// The length scale R (m) of the default sound speed, of kappa R in the outputs and of the
+    /// escape box: the ring's radius, or the smallest body's 2 A / P (a circle's radius, half
+    /// a square's side, a sheet's thickness).
+    pub fn length_scale(&self) -> f64 {
+        match self {
+            Self::Ring(ring) => ring.radius,
+            Self::Bodies(b) => b
+                .bodies
+                .iter()
+                .flat_map(Body::shape)
+                .map(|shape| 2.0 * shape.area() / shape.perimeter())
+                .fold(f64::INFINITY, f64::min),
+        }
+    }
+
+    /// The radius of the circle of the liquid's area (m): the ring's R_eq, or for bodies the
+    /// smallest body's, which sets the Ohnesorge number of the defaults.
+    pub fn equivalent_radius(&self) -> f64 {
+        match self {
+            Self::Ring(ring) => ring.equivalent_radius(),
+            Self::Bodies(b) => b
+                .bodies
+                .iter()
+                .flat_map(Body::shape)
+                .map(|shape| (shape.area() / std::f64::consts::PI).sqrt())
+                .fold(f64::INFINITY, f64::min),
+        }
+    }
+
+    /// The largest speed difference between two bodies, or a body and rest (m/s).
+    pub fn speed_differences(&self) -> f64 {
+        let Self::Bodies(b) = self else { return 0.0 };
+        let v: Vec<DVec2> = b.bodies.iter().map(|body| body.velocity).collect();
+        let against_rest = v.iter().map(|v| v.length()).fold(0.0, f64::max);
+        v.iter().flat_map(|a| v.iter().map(move |b| (*a - *b).length())).fold(against_rest, f64::max)
+    }
+
+    /// The particles' positions and velocities.
+    pub fn particles_start(&self) -> (Vec<DVec2>, Vec<DVec2>) {
+        match self {
+            Self::Ring(ring) => {
+                let mut x = ring_packing(ring.radius, ring.rings());
+                if let Some(theta) = ring.stretch_theta {
+                    stretch(&mut x, theta);
+                }
+                let v = vec![DVec2::ZERO; x.len()];
+                (x, v)
+            }
+            Self::Bodies(b) => {
+                let (mut x, mut v) = (Vec::new(), Vec::new());
+                for body in &b.bodies {
+                    let points = body.shape().map_or_else(Vec::new, |shape| shape.lattice(b.spacing));
+                    v.extend(std::iter::repeat_n(body.velocity, points.len()));
+                    x.extend(points.into_iter().map(|ij| bodies::lattice_point(ij, b.spacing)));
+                }
+                (x, v)
+            }
+        }
+    }
+}
+
 /// A ring-packed droplet (Eqs. 30, 31), optionally stretched by Eq. 33.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Geometry {
+pub struct RingDrop {
     /// Droplet radius R (m): the radius of the outer ring of particle centres.
     pub radius: f64,
     /// Initial particle spacing Δs (m); R/Δs must be a whole number of rings.
@@ -127,7 +289,7 @@ pub struct Geometry {
     pub laplace_start: bool,
 }
 
-impl Geometry {
+impl RingDrop {
     /// Number of rings Nc = R/Δs + 1 (saturating for a spacing too small to count).
     pub fn rings(&self) -> usize {
         ((self.radius / self.spacing).round() as usize).saturating_add(1)
@@ -300,20 +462,38 @@ impl Scene {
         self.surface_tension.label()
     }
 
+    /// The paper's drop, when the scene is one.
+    pub fn ring(&self) -> Option<&RingDrop> {
+        self.geometry.ring()
+    }
+
     /// The engine's constants for this scene.
     pub fn discretisation(&self) -> Discretisation {
         let g = &self.geometry;
-        // The Laplace start holds the interior at sigma / R_eq from the first step, so that
-        // no breathing mode is excited by the surface force switching on.
-        let initial_pressure =
-            if g.laplace_start { self.fluid.surface_tension / g.equivalent_radius() } else { 0.0 };
-        let layout = Layout {
-            spacing: g.spacing,
-            area_per_particle: ring_area_per_particle(g.radius, g.spacing, g.particles()),
-            radius: g.radius,
-            initial_pressure,
+        let layout = match g {
+            Geometry::Ring(ring) => Layout {
+                spacing: ring.spacing,
+                area_per_particle: ring_area_per_particle(ring.radius, ring.spacing, ring.particles()),
+                radius: ring.radius,
+                // The Laplace start holds the interior at sigma / R_eq from the first step, so
+                // that no breathing mode is excited by the surface force switching on.
+                initial_pressure: if ring.laplace_start {
+                    self.fluid.surface_tension / ring.equivalent_radius()
+                } else {
+                    0.0
+                },
+            },
+            // Each particle stands for its lattice cell.
+            Geometry::Bodies(b) => Layout {
+                spacing: b.spacing,
+                area_per_particle: b.spacing * b.spacing,
+                radius: g.length_scale(),
+                initial_pressure: 0.0,
+            },
         };
-        Discretisation::new(self.fluid.clone(), self.numerics.clone(), layout)
+        let mut disc = Discretisation::new(self.fluid.clone(), self.numerics.clone(), layout);
+        disc.body_force = self.body_force.unwrap_or(DVec2::ZERO);
+        disc
     }
 
     /// The engine's time step at rest without `fixed_dt`: the acoustic, capillary and
@@ -339,7 +519,7 @@ mod tests {
     #[test]
     fn default_scene_parses() {
         let scene = Scene::parse(DEFAULT_SCENE, &[]).unwrap();
-        assert_eq!(scene.geometry.rings(), 21);
+        assert_eq!(scene.ring().unwrap().rings(), 21);
     }
 
     #[test]

@@ -328,7 +328,7 @@ impl RunColumns {
             model: s.scene.model().to_owned(),
             particles: Some(s.particles),
             h_over_dx: finite(s.scene.numerics.h_over_dx),
-            stretch_theta: s.scene.geometry.stretch_theta.and_then(finite),
+            stretch_theta: s.scene.ring().and_then(|g| g.stretch_theta).and_then(finite),
             status,
             class,
             reason: one_line(e.outcome.reason().unwrap_or_default()),

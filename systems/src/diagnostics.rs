@@ -124,7 +124,7 @@ pub(crate) fn diagnose(
     };
     let (m, rho0) = (disc.mass, disc.fluid.density);
     let n = &disc.numerics;
-    let box_half = n.escape_radii * disc.radius;
+    let box_half = n.escape_radii.map_or(f64::INFINITY, |radii| radii * disc.radius);
     x.par_chunks(CHUNK)
         .zip(v.par_chunks(CHUNK))
         .zip(rho.par_chunks(CHUNK))

@@ -196,15 +196,28 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Particles at rest at `positions` with the initial density, spawned (so stored) in
-    /// Z-order: neighbours in space are then neighbours in memory for the pair loops.
-    pub fn new(positions: &[DVec2], mut disc: Discretisation, model: &SurfaceTension) -> Self {
+    /// Particles at rest at `positions` with the initial density ([`Simulation::moving`]).
+    pub fn new(positions: &[DVec2], disc: Discretisation, model: &SurfaceTension) -> Self {
+        Self::moving(positions, &vec![DVec2::ZERO; positions.len()], disc, model)
+    }
+
+    /// Particles at `positions` moving at `velocities` with the initial density, spawned (so
+    /// stored) in Z-order: neighbours in space are then neighbours in memory for the pair loops.
+    pub fn moving(
+        positions: &[DVec2],
+        velocities: &[DVec2],
+        mut disc: Discretisation,
+        model: &SurfaceTension,
+    ) -> Self {
+        assert_eq!(positions.len(), velocities.len(), "a velocity for every particle");
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho) = (disc.mass, disc.initial_density);
         disc.background_pressure = model.model().background_pressure(&disc, positions.len());
         let order = packing::spatial_order(positions, disc.kernel.support());
-        world.spawn_batch(order.into_iter().map(|i| ParticleBundle::at_rest(positions[i], m, rho)));
+        world.spawn_batch(
+            order.into_iter().map(|i| ParticleBundle::moving(positions[i], velocities[i], m, rho)),
+        );
         let (step, terms) = build_schedule(model, &disc);
         let probe = build_probe(&disc);
         let verlet = disc.numerics.integrator == Integrator::Verlet;

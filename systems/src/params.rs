@@ -91,9 +91,9 @@ pub struct Numerics {
     pub density_limit: f64,
     /// The run fails when the nearest pair is closer than this fraction of Δs (clumping).
     pub clump_fraction: f64,
-    /// The run fails when a particle leaves the box of this many droplet radii about the
-    /// initial centre.
-    pub escape_radii: f64,
+    /// The run fails when a particle leaves the box of this many length scales R about the
+    /// initial centre; no box when unset.
+    pub escape_radii: Option<f64>,
     /// The viscous term of the momentum equation (Eq. 15).
     pub viscous_operator: ViscousOperator,
     /// delta of the delta-SPH density diffusion (Molteni & Colagrossi 2009); 0 for none.
@@ -232,7 +232,7 @@ impl Default for Numerics {
             euler_interval: 50,
             density_limit: 0.1,
             clump_fraction: 0.2,
-            escape_radii: 4.0,
+            escape_radii: None,
             viscous_operator: ViscousOperator::default(),
             density_diffusion: None,
             shifting: None,
@@ -251,10 +251,12 @@ pub struct Discretisation {
     pub spacing: f64,
     /// Mass of every particle (kg per metre of depth), rho0 V0.
     pub mass: f64,
-    /// Nominal droplet radius R (m), for the escape box.
+    /// The length scale R (m) of the escape box: the drop's radius.
     pub radius: f64,
     /// Initial centre of mass (m), the centre of the escape box.
     pub centre: DVec2,
+    /// A uniform body force per unit mass g (m/s^2), gravity say; zero for none.
+    pub body_force: DVec2,
     /// Density every particle starts with (kg/m^3).
     pub initial_density: f64,
     pub kernel: Wendland2D,
@@ -271,7 +273,7 @@ pub struct Layout {
     pub spacing: f64,
     /// Area each particle fills (m^2).
     pub area_per_particle: f64,
-    /// Nominal droplet radius R (m).
+    /// The length scale R (m) of the escape box: the drop's radius.
     pub radius: f64,
     /// Uniform initial pressure (Pa); the density follows from Eq. 3 and the mass from it.
     pub initial_pressure: f64,
@@ -289,6 +291,7 @@ impl Discretisation {
             spacing: layout.spacing,
             radius: layout.radius,
             centre: DVec2::ZERO,
+            body_force: DVec2::ZERO,
             kernel,
             background_pressure: 0.0,
         }

@@ -20,7 +20,7 @@ fn probe(spacing: f64) -> (f64, Vec<Row>) {
         .iter(w)
         .map(|(x, d, s, n, k)| (x.0, d.0, s.0, n.0, k.0))
         .collect();
-    (scene.geometry.radius, rows)
+    (scene.ring().unwrap().radius, rows)
 }
 
 #[test]

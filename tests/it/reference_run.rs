@@ -43,8 +43,8 @@ fn state(overrides: &[String]) -> Vec<[f64; 5]> {
         .map(|(x, v, r)| [x.0.x, x.0.y, v.0.x, v.0.y, r.0])
         .collect();
     // Back to the order of the ring packing, matching the initial positions exactly.
-    let mut x = ring_packing(scene.geometry.radius, scene.geometry.rings());
-    stretch(&mut x, scene.geometry.stretch_theta.expect("the default scene is stretched"));
+    let mut x = ring_packing(scene.ring().unwrap().radius, scene.ring().unwrap().rings());
+    stretch(&mut x, scene.ring().unwrap().stretch_theta.expect("the default scene is stretched"));
     x.iter()
         .map(|p| stored[start.iter().position(|q| q == p).expect("every packed particle is stored")])
         .collect()

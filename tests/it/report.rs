@@ -172,7 +172,7 @@ fn quick_report_states_the_liquids_against_the_issue_targets() {
         assert!(same(r.period(), number(&mode2["period"])), "{}: period {}", r.case, r.period());
         assert!(same(r.damping(), number(&mode2["damping_rate"])), "{}: damping {}", r.case, r.damping());
         assert!(same(r.damping_error(), number(&mode2["damping_error_vs_exact_req"])), "{}", r.case);
-        let g = &r.result.scene.geometry;
+        let g = r.result.scene.ring().unwrap();
         let f = &r.result.scene.fluid;
         let radius = g.radius + 0.5 * g.spacing;
         assert_eq!(number(&exact["radius"]), radius, "{}: R_eq = R + Δs/2", r.case);

@@ -65,8 +65,11 @@ fn non_physical_geometry_is_rejected_with_field_position_value_and_range() {
     check_value(SCENE, t, "-1", "geometry.stretch_theta", "-1", "(0, pi) rad");
     check_value(SCENE, t, "3.141592653589793", "geometry.stretch_theta", "3.141592653589793", "(0, pi) rad");
     check_value(SCENE, t, "4", "geometry.stretch_theta", "4", "(0, pi) rad");
-    // Inside (0, pi) but stretched beyond the escape box: the run would fail at once.
-    check_value(SCENE, t, "0.01", "geometry.stretch_theta", "0.01", "inside the escape box");
+    // Inside (0, pi) but stretched beyond an escape box the scene sets: the run would fail at
+    // once. With no box (the default) such a stretch is a scene like any other.
+    let boxed = edit(SCENE, "  h_over_dx: 1.0", "  h_over_dx: 1.0\n  escape_radii: 4.0");
+    check_value(&boxed, t, "0.01", "geometry.stretch_theta", "0.01", "inside the escape box");
+    assert!(Scene::parse(&edit(SCENE, t, "stretch_theta: 0.01"), &[]).is_ok());
 }
 
 #[test]
@@ -473,7 +476,7 @@ fn a_viscous_drop_gets_no_shifting() {
 #[test]
 fn a_scene_without_a_sound_speed_gets_the_capillary_default() {
     let scene = Scene::parse(&edit(SCENE, "  sound_speed: 5.0", ""), &[]).unwrap();
-    let (f, r) = (&scene.fluid, scene.geometry.radius);
+    let (f, r) = (&scene.fluid, scene.ring().unwrap().radius);
     let u_c = (f.surface_tension / (f.density * r)).sqrt();
     assert!((f.sound_speed * 0.02 / u_c - 1.0).abs() < 1e-12, "{}", f.sound_speed);
     assert!((f.sound_speed - 9.5394).abs() < 1e-4, "{}", f.sound_speed);
@@ -482,4 +485,60 @@ fn a_scene_without_a_sound_speed_gets_the_capillary_default() {
     assert_eq!(Scene::parse(SCENE, &[]).unwrap().fluid.sound_speed, 5.0);
     let set = Scene::parse(&edit(SCENE, "  sound_speed: 5.0", ""), &["fluid.sound_speed=7".into()]).unwrap();
     assert_eq!(set.fluid.sound_speed, 7.0);
+}
+
+/// A scene of two touching circles, at rest.
+const BODIES: &str = include_str!("../../scenarios/bodies/coalescence_equal.yaml");
+
+/// `message`'s rejection names `field` and its line in the text, and says `what`.
+fn check_message(text: &str, field: &str, line: &str, what: &str) {
+    let e = rejection(text, &[]);
+    assert_eq!(e.field, field, "{e}");
+    let expected_line = text.lines().position(|l| l.contains(line)).expect("line in text") + 1;
+    assert!(
+        matches!(e.origin, Origin::Text { line, .. } if line == expected_line),
+        "{e}: not at line {expected_line}"
+    );
+    assert!(e.to_string().contains(what), "{e}: expected {what:?}");
+}
+
+#[test]
+fn bad_bodies_are_rejected_with_the_body_and_its_line() {
+    let overlap = edit(BODIES, "center: [1.0e-3, 0.0]", "center: [0.9e-3, 0.0]");
+    check_message(&overlap, "geometry.bodies[1]", "center: [0.9e-3", "overlaps geometry.bodies[0]");
+    let thin = edit(BODIES, "radius: 1.0e-3}\n    - circle", "radius: 1.5e-4}\n    - circle");
+    check_message(&thin, "geometry.bodies[0]", "radius: 1.5e-4", "thinner than the kernel needs");
+    let bow_tie = edit(
+        BODIES,
+        "circle: {center: [1.0e-3, 0.0], radius: 1.0e-3}",
+        "polygon: {vertices: [[1.0e-3, 0.0], [3.0e-3, 0.0], [1.0e-3, 2.0e-3], [3.0e-3, 2.0e-3]]}",
+    );
+    check_message(
+        &bow_tie,
+        "geometry.bodies[1].polygon.vertices",
+        "polygon:",
+        "edges from vertex 1 and from vertex 3 cross",
+    );
+    let two_shapes = edit(
+        BODIES,
+        "radius: 1.0e-3}\n    - circle",
+        "radius: 1.0e-3}\n      rectangle: {center: [0.0, 0.0], size: [1.0e-3, 1.0e-3]}\n    - circle",
+    );
+    check_message(&two_shapes, "geometry.bodies[0]", "- circle: {center: [-1.0e-3", "exactly one shape");
+    check_value(
+        BODIES,
+        "radius: 1.0e-3}",
+        "-1.0e-3}",
+        "geometry.bodies[0].circle.radius",
+        "-0.001",
+        "(0, inf) m",
+    );
+    let both = edit(BODIES, "spacing: 5.0e-5", "spacing: 5.0e-5\n  radius: 1.0e-3");
+    assert!(format!("{:#}", Scene::parse(&both, &[]).unwrap_err()).contains("not both"));
+    let moving = edit(
+        BODIES,
+        "radius: 1.0e-3}\n    - circle",
+        "radius: 1.0e-3}\n      velocity: [.nan, 0.0]\n    - circle",
+    );
+    check_message(&moving, "geometry.bodies[0].velocity[0]", "velocity: [.nan", "finite number");
 }

@@ -117,7 +117,7 @@ fn a_fifth_of_the_laplace_pressure_in_the_particles_carries_the_inviscid_drop_at
     let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/liquids/water_inviscid.yaml");
     let overrides = ["geometry.spacing=0.00005".into(), "run.end_time=0.06".into()];
     let (scene, _) = Scene::load(std::path::Path::new(scene), &overrides).unwrap();
-    assert_eq!(scene.geometry.particles(), 4921);
+    assert_eq!(scene.ring().unwrap().particles(), 4921);
     let out = tempfile::tempdir().unwrap();
     let summary = droplet::run::run(&scene, out.path()).unwrap().summary;
     assert!(summary.completed(), "{:?}", summary.ending);

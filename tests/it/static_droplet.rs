@@ -29,7 +29,7 @@ fn settled_curvature_matches_one_over_r_csf() {
     // The surface stays evenly curved (measured 0.9%).
     assert!(s.kappa_rc_spread < targets::KAPPA_SPREAD, "spread {}", s.kappa_rc_spread);
     // The droplet keeps its size.
-    let g = &csf().scene.geometry;
+    let g = csf().scene.ring().unwrap();
     let drift = (s.surface_radius - g.radius).abs() / g.spacing;
     assert!(drift < targets::SURFACE_RADIUS_DRIFT, "R_c {} drifts {drift} spacings", s.surface_radius);
 }
@@ -39,7 +39,7 @@ fn interior_pressure_is_the_laplace_jump_over_r_eq_csf() {
     let s = csf().settled.as_ref().expect("a settled surface");
     // The particles fill pi R_eq^2 with R_eq = R + Δs/2: the pressure acts across 2 R_eq.
     let scene = &csf().scene;
-    let laplace = scene.fluid.surface_tension / scene.geometry.equivalent_radius();
+    let laplace = scene.fluid.surface_tension / scene.ring().unwrap().equivalent_radius();
     println!("interior p {:.3} Pa vs sigma/R_eq {laplace:.3} Pa", s.interior_pressure);
     // Averaged over the second half of a Laplace start (measured 0.02%).
     let error = s.interior_pressure / laplace - 1.0;

@@ -14,8 +14,9 @@ const RADIUS: f64 = 1.0e-3;
 const TIMES: &str = "output.snapshot_times=[0.0, 5.0e-5, 1.0e-4]";
 
 /// The point arrays: name, components, VTK type.
-const ARRAYS: [(&str, usize, &str); 8] = [
+const ARRAYS: [(&str, usize, &str); 10] = [
     ("velocity", 3, "Float64"),
+    ("mass", 1, "Float64"),
     ("density", 1, "Float64"),
     ("pressure", 1, "Float64"),
     ("div_r", 1, "Float64"),
@@ -23,6 +24,7 @@ const ARRAYS: [(&str, usize, &str); 8] = [
     ("normal", 3, "Float64"),
     ("curvature", 1, "Float64"),
     ("kappa_R", 1, "Float64"),
+    ("drop", 1, "Int64"),
 ];
 
 /// 30 steps of about 5 us of the static N = 331 droplet, sampled every 50 us.

@@ -95,7 +95,8 @@ type IntegrateQuery<'w, 's> = Query<
     ),
 >;
 
-/// Stage `Integrate`: advances x, v and rho by one step and the clock by Δt.
+/// Stage `Integrate`: advances x, v and rho by one step and the clock by Δt. The body force
+/// joins the accelerations here; being uniform it leaves the time step's force limit alone.
 pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock: ResMut<SimClock>) {
     let Some((mut x, mut v, mut v_prev, mut rho, mut rho_prev, mut volume, a, drho)) =
         single_table(query.contiguous_iter_mut().expect("dense"))
@@ -103,7 +104,7 @@ pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock
         return;
     };
     let dt = step_size(&disc, a);
-    let m = disc.mass;
+    let (m, g) = (disc.mass, disc.body_force);
     let euler = clock.step.is_multiple_of(u64::from(disc.numerics.euler_interval));
     x.par_iter_mut()
         .zip(v.par_iter_mut())
@@ -114,16 +115,16 @@ pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock
         .zip(a.par_iter())
         .zip(drho.par_iter())
         .for_each(|(((((((x, v), v_prev), rho), rho_prev), volume), a), drho)| {
-            let (v_n, rho_n) = (v.0, rho.0);
+            let (v_n, rho_n, a) = (v.0, rho.0, a.0 + g);
             // Eq. 18.
-            x.0 += v_n * dt + 0.5 * dt * dt * a.0;
+            x.0 += v_n * dt + 0.5 * dt * dt * a;
             if euler {
                 // Eqs. 19, 20.
-                v.0 = v_n + dt * a.0;
+                v.0 = v_n + dt * a;
                 rho.0 = rho_n + dt * drho.0;
             } else {
                 // Eqs. 16, 17.
-                v.0 = v_prev.0 + 2.0 * dt * a.0;
+                v.0 = v_prev.0 + 2.0 * dt * a;
                 rho.0 = rho_prev.0 + 2.0 * dt * drho.0;
             }
             v_prev.0 = v_n;
@@ -156,14 +157,14 @@ pub fn verlet(mut query: VerletQuery, disc: Res<Discretisation>, mut clock: ResM
         return;
     };
     let dt = step_size(&disc, a);
-    let kick = 0.5 * (clock.dt + dt);
+    let (kick, g) = (0.5 * (clock.dt + dt), disc.body_force);
     x.par_iter_mut()
         .zip(v.par_iter_mut())
         .zip(offset.par_iter_mut())
         .zip(a.par_iter())
         .zip(drho.par_iter())
         .for_each(|((((x, v), offset), a), drho)| {
-            v.0 += kick * a.0;
+            v.0 += kick * (a.0 + g);
             x.0 += dt * v.0;
             offset.0 += dt * drho.0;
         });

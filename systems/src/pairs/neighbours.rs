@@ -120,6 +120,9 @@ impl Neighbours {
     }
 }
 
+/// The most cells a grid has per particle (plus 1024): a dense drop has about 1/9 of one.
+const MAX_CELLS_PER_PARTICLE: usize = 4;
+
 /// A uniform grid over the particles' bounding box.
 #[derive(Clone, Copy)]
 struct CellGrid {
@@ -142,6 +145,19 @@ impl CellGrid {
         // indexing out of range; the diagnostics stage fails the run on it.
         let nx = (((hi.x - lo.x) / cell) as usize).saturating_add(1);
         let ny = (((hi.y - lo.y) / cell) as usize).saturating_add(1);
+        let (lo, nx, ny) = if nx.saturating_mul(ny) <= MAX_CELLS_PER_PARTICLE * x.len() + 1024 {
+            (lo, nx, ny)
+        } else {
+            // Particles far apart (a drop flying off, with no box to stop it) would make the
+            // grid huge: a square window about their mean instead, the particles outside it in
+            // its edge cells. Clamping shortens distances, so a pair within `cell` still lies
+            // in neighbouring cells; only the edge cells' candidates grow.
+            let side = ((MAX_CELLS_PER_PARTICLE * x.len() + 1024) as f64).sqrt() as usize;
+            let finite = x.iter().map(|p| p.0).filter(|p| p.is_finite());
+            let (sum, count) = finite.fold((DVec2::ZERO, 0usize), |(s, n), p| (s + p, n + 1));
+            let mean = if count > 0 { sum / count as f64 } else { DVec2::ZERO };
+            (mean - DVec2::splat(0.5 * side as f64 * cell), side, side)
+        };
         let grid = Self { nx, ny };
         cell_of.clear();
         cell_of.extend(x.iter().map(|Position(p)| {

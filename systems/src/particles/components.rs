@@ -108,10 +108,12 @@ pub struct ParticleBundle {
 }
 
 impl ParticleBundle {
-    /// A particle of mass `m` at rest at `x` with density `rho`.
-    pub fn at_rest(x: DVec2, m: f64, rho: f64) -> Self {
+    /// A particle of mass `m` at `x` moving at `v` with density `rho`.
+    pub fn moving(x: DVec2, v: DVec2, m: f64, rho: f64) -> Self {
         Self {
             position: Position(x),
+            velocity: Velocity(v),
+            previous_velocity: PreviousVelocity(v),
             density: Density(rho),
             volume: Volume(m / rho),
             previous_density: PreviousDensity(rho),

@@ -1,0 +1,18 @@
+# A flat sheet of water retracts from its ends: the Taylor-Culick test.
+# Shows: a sheet 0.5 mm thick and 10 mm long (20 thicknesses, N = 2000) gathers its ends into
+#   rims that run inwards at a constant speed.
+# Reference: the Taylor-Culick speed V = sqrt(2 sigma / (rho h)) = 0.540 m/s, exact in 2D by
+#   the momentum balance of the rim, for any viscosity once the rim has formed.
+# Expected: the ends' speed (drops.csv's xmax) within 5% of V once they have moved 5 h.
+geometry:
+  spacing: 5.0e-5           # m: h/10
+  bodies:
+    - rectangle: {center: [0.0, 0.0], size: [1.0e-2, 5.0e-4]}
+fluid:
+  density: 1000             # kg/m^3
+  viscosity: 0.001          # Pa s
+  surface_tension: 0.0728   # N/m
+surface_tension:
+  model: csf
+run:
+  end_time: 0.008           # s: about 4.3 mm of retraction at V

@@ -1,0 +1,19 @@
+# A square of water relaxing to a circle: the field's standard test of a surface force.
+# Shows: a 2 mm square (N = 1600) rounds its corners and oscillates in mode 4 about the circle
+#   of its area, damped by its viscosity.
+# Reference: the circle of the square's area, r_eq = L / sqrt(pi) = 1.1284 mm, and the exact
+#   linear viscous mode 4 at r_eq (docs/theory.md section 8): Rayleigh's 2D period
+#   T_4 = 2 pi sqrt(rho r_eq^3 / (60 sigma)) = 3.59 ms, Oh = 3.5e-3.
+# Expected: r_eq within 0.5% (drops.csv), a_4 from 0.139 (the square's own) decaying.
+geometry:
+  spacing: 5.0e-5           # m: L/40
+  bodies:
+    - rectangle: {center: [0.0, 0.0], size: [2.0e-3, 2.0e-3]}
+fluid:
+  density: 1000             # kg/m^3
+  viscosity: 0.001          # Pa s
+  surface_tension: 0.0728   # N/m
+surface_tension:
+  model: csf
+run:
+  end_time: 0.02            # s: about 5.5 periods of mode 4

@@ -1,0 +1,206 @@
+//! Drops as the run sees them: the particles' connected components, two particles linked when
+//! closer than [`LINK_SPACINGS`] Δs, and each drop's area, centroid, mean velocity,
+//! equivalent radius, shape modes and bounding box (one row of drops.csv).
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Two particles closer than this many spacings belong to one drop: more than a lattice's
+/// diagonal (1.41 Δs), so that a liquid is one drop whatever its packing, and less than two
+/// rows, so that drops whose particle rows are a row apart (an air gap of about Δs between
+/// their liquid edges) are two.
+pub const LINK_SPACINGS: f64 = 1.5;
+
+/// One drop at one sample.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Drop {
+    pub time: f64,
+    /// Its rank among the sample's drops, largest first (ties by centroid x, then y).
+    pub drop: usize,
+    pub particles: usize,
+    /// sum of m / rho over its particles (m^2).
+    pub area: f64,
+    /// Centroid (m).
+    pub x: f64,
+    pub y: f64,
+    /// Mean velocity (m/s).
+    pub vx: f64,
+    pub vy: f64,
+    /// sqrt(area / pi) (m).
+    pub r_eq: f64,
+    /// |c_n| / r_eq of the surface radius about the centroid, r(phi) = sum_n c_n e^(i n phi).
+    pub a2: f64,
+    pub a3: f64,
+    pub a4: f64,
+    /// Bounding box of the particle centres (m).
+    pub xmin: f64,
+    pub xmax: f64,
+    pub ymin: f64,
+    pub ymax: f64,
+}
+
+/// The particle state the drops are found from, in the engine's storage order.
+pub struct Particles<'a> {
+    pub x: &'a [DVec2],
+    pub v: &'a [DVec2],
+    /// m / rho (m^2)
+    pub area: &'a [f64],
+    pub surface: &'a [bool],
+    /// Candidate neighbours of each particle (a superset of those within the link distance).
+    pub candidates: &'a dyn Fn(usize) -> &'a [u32],
+}
+
+/// Union-find with path halving.
+fn root(parent: &mut [u32], mut i: u32) -> u32 {
+    while parent[i as usize] != i {
+        let up = parent[parent[i as usize] as usize];
+        parent[i as usize] = up;
+        i = up;
+    }
+    i
+}
+
+/// The drop label of every particle (0 the largest drop) and the drops, at `time`.
+pub fn find(p: &Particles, spacing: f64, time: f64) -> (Vec<usize>, Vec<Drop>) {
+    let n = p.x.len();
+    let mut parent: Vec<u32> = (0..n as u32).collect();
+    let link2 = (LINK_SPACINGS * spacing).powi(2);
+    for i in 0..n {
+        for &j in (p.candidates)(i) {
+            if (p.x[i] - p.x[j as usize]).length_squared() < link2 {
+                let (a, b) = (root(&mut parent, i as u32), root(&mut parent, j));
+                if a != b {
+                    parent[a.max(b) as usize] = a.min(b);
+                }
+            }
+        }
+    }
+    // Members of each component, in particle order.
+    let mut members: std::collections::BTreeMap<u32, Vec<usize>> = Default::default();
+    for i in 0..n {
+        let r = root(&mut parent, i as u32);
+        members.entry(r).or_default().push(i);
+    }
+    let mut drops: Vec<(Drop, Vec<usize>)> =
+        members.into_values().map(|m| (measure(p, &m, time), m)).collect();
+    drops.sort_by(|(a, _), (b, _)| {
+        b.particles.cmp(&a.particles).then(a.x.total_cmp(&b.x)).then(a.y.total_cmp(&b.y))
+    });
+    let mut label = vec![0; n];
+    for (k, (drop, m)) in drops.iter_mut().enumerate() {
+        drop.drop = k;
+        for &i in m.iter() {
+            label[i] = k;
+        }
+    }
+    (label, drops.into_iter().map(|(d, _)| d).collect())
+}
+
+/// The measures of the drop of particles `m`.
+fn measure(p: &Particles, m: &[usize], time: f64) -> Drop {
+    let area: f64 = m.iter().map(|&i| p.area[i]).sum();
+    let centroid = m.iter().map(|&i| p.area[i] * p.x[i]).sum::<DVec2>() / area;
+    let velocity = m.iter().map(|&i| p.v[i]).sum::<DVec2>() / m.len() as f64;
+    let (lo, hi) = m
+        .iter()
+        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &i| (lo.min(p.x[i]), hi.max(p.x[i])));
+    let r_eq = (area / PI).sqrt();
+    let mut polar: Vec<(f64, f64)> = m
+        .iter()
+        .filter(|&&i| p.surface[i])
+        .map(|&i| {
+            let d = p.x[i] - centroid;
+            (d.y.atan2(d.x), d.length())
+        })
+        .collect();
+    polar.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mode = |n: u32| fourier_magnitude(&polar, n) / r_eq;
+    Drop {
+        time,
+        drop: 0,
+        particles: m.len(),
+        area,
+        x: centroid.x,
+        y: centroid.y,
+        vx: velocity.x,
+        vy: velocity.y,
+        r_eq,
+        a2: mode(2),
+        a3: mode(3),
+        a4: mode(4),
+        xmin: lo.x,
+        xmax: hi.x,
+        ymin: lo.y,
+        ymax: hi.y,
+    }
+}
+
+/// |c_n| = |(1/pi) int r(phi) e^(-i n phi) dphi| of a closed curve sampled at (phi, r) points
+/// sorted by angle, by the trapezoid rule (the points need not be evenly spaced); zero for
+/// fewer than three points.
+pub fn fourier_magnitude(sorted: &[(f64, f64)], n: u32) -> f64 {
+    let k = sorted.len();
+    if k < 3 {
+        return 0.0;
+    }
+    let (mut re, mut im) = (0.0, 0.0);
+    for i in 0..k {
+        let (phi, r) = sorted[i];
+        let width = 0.5 * (sorted[(i + 1) % k].0 - sorted[(i + k - 1) % k].0).rem_euclid(2.0 * PI);
+        let (s, c) = (f64::from(n) * phi).sin_cos();
+        re += r * c * width;
+        im += r * s * width;
+    }
+    re.hypot(im) / PI
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two lattice squares a row apart are two drops; touching, one. Their areas, centroids and
+    /// velocities are the members'.
+    #[test]
+    fn components_split_at_a_row_of_air() {
+        let dx = 1.0;
+        let square = |x0: f64, n: usize| -> Vec<DVec2> {
+            (0..n * n).map(|k| DVec2::new(x0 + (k % n) as f64 * dx, (k / n) as f64 * dx)).collect()
+        };
+        for (gap, count) in [(2.0, 2), (1.0, 1)] {
+            let mut x = square(0.0, 6);
+            x.extend(square(5.0 + gap, 4));
+            let v: Vec<DVec2> = (0..x.len()).map(|i| if i < 36 { DVec2::X } else { -DVec2::Y }).collect();
+            let area = vec![1.0; x.len()];
+            let surface = vec![true; x.len()];
+            let all: Vec<u32> = (0..x.len() as u32).collect();
+            let candidates = |_: usize| all.as_slice();
+            let p = Particles { x: &x, v: &v, area: &area, surface: &surface, candidates: &candidates };
+            let (label, drops) = find(&p, dx, 0.5);
+            assert_eq!(drops.len(), count, "gap {gap}");
+            if count == 2 {
+                assert_eq!((drops[0].particles, drops[1].particles), (36, 16));
+                assert_eq!((drops[0].x, drops[0].y, drops[0].vx), (2.5, 2.5, 1.0));
+                assert_eq!((drops[1].x, drops[1].vy), (5.0 + gap + 1.5, -1.0));
+                assert_eq!((label[0], label[40]), (0, 1));
+                assert_eq!(drops[1].area, 16.0);
+            }
+        }
+    }
+
+    /// The magnitude of r = R (1 + e cos 3(phi - 0.4)) sampled unevenly is e R in mode 3 and
+    /// nothing in modes 2 and 4.
+    #[test]
+    fn fourier_magnitude_reads_a_turned_mode() {
+        let (r0, e) = (2.0, 0.05);
+        let pts: Vec<(f64, f64)> = (0..500)
+            .map(|i| {
+                let phi = -PI + 2.0 * PI * (i as f64 + 0.3 * (0.7 * i as f64).sin()) / 500.0;
+                (phi, r0 * (1.0 + e * (3.0 * (phi - 0.4)).cos()))
+            })
+            .collect();
+        // Trapezoid rule on 500 uneven points: within 1e-4 of e R.
+        assert!((fourier_magnitude(&pts, 3) - e * r0).abs() < 1e-4 * r0);
+        assert!(fourier_magnitude(&pts, 2) < 1e-4 * r0 && fourier_magnitude(&pts, 4) < 1e-4 * r0);
+    }
+}

@@ -1,0 +1,324 @@
+//! Scenes of bodies: circles, ellipses, rectangles and polygons of liquid, each filled by the
+//! scene's one square lattice of spacing Δs, optionally moving (docs/scenes.md, Bodies).
+//!
+//! Every body samples the same lattice, the points ((i + 1/2) Δs, (j + 1/2) Δs): a particle
+//! stands for the lattice cell Δs^2 around it, so that every particle has the one mass
+//! rho0 Δs^2, and bodies that touch are never closer than Δs where they meet. A body's
+//! particles fill its shape's area to within the half row at its edge: |N Δs^2 - A| is at
+//! most about P Δs / 2 for a shape of perimeter P.
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+/// Bodies of liquid on one lattice.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Bodies {
+    /// Lattice spacing Δs (m) of every body.
+    pub spacing: f64,
+    pub bodies: Vec<Body>,
+}
+
+/// One body as written: exactly one shape, and its velocity.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Body {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub circle: Option<Circle>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ellipse: Option<Ellipse>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rectangle: Option<Rectangle>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub polygon: Option<Polygon>,
+    /// Initial velocity of every particle of the body (m/s); at rest when absent.
+    #[serde(default)]
+    pub velocity: DVec2,
+}
+
+/// A disc.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Circle {
+    /// m
+    pub center: DVec2,
+    /// m
+    pub radius: f64,
+}
+
+/// An ellipse, its first semi-axis along x turned by `angle`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Ellipse {
+    /// m
+    pub center: DVec2,
+    /// m
+    pub semi_axes: DVec2,
+    /// rad, anticlockwise
+    #[serde(default)]
+    pub angle: f64,
+}
+
+/// A rectangle, its first side along x turned by `angle`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rectangle {
+    /// m
+    pub center: DVec2,
+    /// Side lengths (m).
+    pub size: DVec2,
+    /// rad, anticlockwise
+    #[serde(default)]
+    pub angle: f64,
+}
+
+/// A simple polygon: at least three vertices, in either order, no two edges crossing.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Polygon {
+    /// m
+    pub vertices: Vec<DVec2>,
+}
+
+/// A body's shape, once its one shape key is known.
+#[derive(Clone, Copy, Debug)]
+pub enum Shape<'a> {
+    Circle(&'a Circle),
+    Ellipse(&'a Ellipse),
+    Rectangle(&'a Rectangle),
+    Polygon(&'a Polygon),
+}
+
+impl Body {
+    /// The shape keys given: exactly one for a valid body.
+    pub fn shapes(&self) -> Vec<(&'static str, Shape<'_>)> {
+        let mut shapes = Vec::new();
+        if let Some(c) = &self.circle {
+            shapes.push(("circle", Shape::Circle(c)));
+        }
+        if let Some(e) = &self.ellipse {
+            shapes.push(("ellipse", Shape::Ellipse(e)));
+        }
+        if let Some(r) = &self.rectangle {
+            shapes.push(("rectangle", Shape::Rectangle(r)));
+        }
+        if let Some(p) = &self.polygon {
+            shapes.push(("polygon", Shape::Polygon(p)));
+        }
+        shapes
+    }
+
+    /// The body's first shape: its one shape once the scene is checked.
+    pub fn shape(&self) -> Option<Shape<'_>> {
+        self.shapes().first().map(|&(_, shape)| shape)
+    }
+}
+
+/// `p` turned by `-angle` about `center`: the shape's own frame.
+fn local(p: DVec2, center: DVec2, angle: f64) -> DVec2 {
+    DVec2::from_angle(-angle).rotate(p - center)
+}
+
+impl Shape<'_> {
+    /// Whether `p` lies inside (the boundary itself is outside, so that a lattice point on
+    /// the edge of two touching bodies belongs to neither).
+    pub fn contains(&self, p: DVec2) -> bool {
+        match *self {
+            Self::Circle(c) => (p - c.center).length_squared() < c.radius * c.radius,
+            Self::Ellipse(e) => {
+                let q = local(p, e.center, e.angle) / e.semi_axes;
+                q.length_squared() < 1.0
+            }
+            Self::Rectangle(r) => {
+                let q = local(p, r.center, r.angle).abs();
+                q.x < 0.5 * r.size.x && q.y < 0.5 * r.size.y
+            }
+            Self::Polygon(poly) => {
+                // Even-odd rule: a ray towards +x crosses the boundary an odd number of times.
+                let v = &poly.vertices;
+                let mut inside = false;
+                for (k, &a) in v.iter().enumerate() {
+                    let b = v[(k + 1) % v.len()];
+                    if (a.y > p.y) != (b.y > p.y) {
+                        let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
+                        inside ^= p.x < x;
+                    }
+                }
+                inside
+            }
+        }
+    }
+
+    /// The smallest box (m) that holds the shape: low and high corners.
+    pub fn bounds(&self) -> (DVec2, DVec2) {
+        let turned = |center: DVec2, half: DVec2, angle: f64| {
+            let (c, s) = (angle.cos().abs(), angle.sin().abs());
+            let extent = DVec2::new(c * half.x + s * half.y, s * half.x + c * half.y);
+            (center - extent, center + extent)
+        };
+        match *self {
+            Self::Circle(c) => (c.center - c.radius, c.center + c.radius),
+            Self::Ellipse(e) => {
+                // The turned ellipse's half-widths: sqrt(a^2 cos^2 + b^2 sin^2) and so on.
+                let (c, s) = (e.angle.cos(), e.angle.sin());
+                let (a, b) = (e.semi_axes.x, e.semi_axes.y);
+                let extent = DVec2::new(
+                    (a * a * c * c + b * b * s * s).sqrt(),
+                    (a * a * s * s + b * b * c * c).sqrt(),
+                );
+                (e.center - extent, e.center + extent)
+            }
+            Self::Rectangle(r) => turned(r.center, 0.5 * r.size, r.angle),
+            Self::Polygon(p) => p
+                .vertices
+                .iter()
+                .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v))),
+        }
+    }
+
+    /// The shape's area (m^2).
+    pub fn area(&self) -> f64 {
+        use std::f64::consts::PI;
+        match *self {
+            Self::Circle(c) => PI * c.radius * c.radius,
+            Self::Ellipse(e) => PI * e.semi_axes.x * e.semi_axes.y,
+            Self::Rectangle(r) => r.size.x * r.size.y,
+            Self::Polygon(p) => polygon_area(&p.vertices).abs(),
+        }
+    }
+
+    /// The shape's perimeter (m); an ellipse's by Ramanujan's second formula (relative error
+    /// below 1e-9 up to a/b = 5, enough for a tolerance).
+    pub fn perimeter(&self) -> f64 {
+        use std::f64::consts::PI;
+        match *self {
+            Self::Circle(c) => 2.0 * PI * c.radius,
+            Self::Ellipse(e) => {
+                let (a, b) = (e.semi_axes.x, e.semi_axes.y);
+                let h = ((a - b) / (a + b)).powi(2);
+                PI * (a + b) * (1.0 + 3.0 * h / (10.0 + (4.0 - 3.0 * h).sqrt()))
+            }
+            Self::Rectangle(r) => 2.0 * (r.size.x + r.size.y),
+            Self::Polygon(p) => {
+                let v = &p.vertices;
+                (0..v.len()).map(|k| (v[(k + 1) % v.len()] - v[k]).length()).sum()
+            }
+        }
+    }
+
+    /// The lattice points inside the shape, as indices (i, j) of ((i + 1/2) Δs, (j + 1/2) Δs),
+    /// row by row.
+    pub fn lattice(&self, spacing: f64) -> Vec<(i64, i64)> {
+        let (lo, hi) = self.bounds();
+        // Lattice indices i with (i + 1/2) Δs in [lo, hi].
+        let first = |v: f64| (v / spacing - 0.5).ceil() as i64;
+        let last = |v: f64| (v / spacing - 0.5).floor() as i64;
+        let mut points = Vec::new();
+        for j in first(lo.y)..=last(hi.y) {
+            for i in first(lo.x)..=last(hi.x) {
+                if self.contains(lattice_point((i, j), spacing)) {
+                    points.push((i, j));
+                }
+            }
+        }
+        points
+    }
+
+    /// An upper bound on the lattice points inside (those of the bounding box), known before
+    /// filling, for the particle limit.
+    pub fn lattice_bound(&self, spacing: f64) -> f64 {
+        let (lo, hi) = self.bounds();
+        ((hi.x - lo.x) / spacing + 1.0) * ((hi.y - lo.y) / spacing + 1.0)
+    }
+}
+
+/// The position of lattice point (i, j) (m).
+pub fn lattice_point((i, j): (i64, i64), spacing: f64) -> DVec2 {
+    DVec2::new((i as f64 + 0.5) * spacing, (j as f64 + 0.5) * spacing)
+}
+
+/// The signed area of a polygon (m^2): positive when its vertices run anticlockwise.
+pub fn polygon_area(v: &[DVec2]) -> f64 {
+    0.5 * (0..v.len()).map(|k| v[k].perp_dot(v[(k + 1) % v.len()])).sum::<f64>()
+}
+
+/// The first pair of edges (k, l) of a polygon that cross or touch, other than neighbours at
+/// their shared vertex.
+pub fn crossing_edges(v: &[DVec2]) -> Option<(usize, usize)> {
+    let n = v.len();
+    let edge = |k: usize| (v[k], v[(k + 1) % n]);
+    let orient = |a: DVec2, b: DVec2, c: DVec2| (b - a).perp_dot(c - a);
+    let on = |a: DVec2, b: DVec2, c: DVec2| c.cmpge(a.min(b)).all() && c.cmple(a.max(b)).all();
+    let meet = |(a, b): (DVec2, DVec2), (c, d): (DVec2, DVec2)| {
+        let (d1, d2, d3, d4) = (orient(c, d, a), orient(c, d, b), orient(a, b, c), orient(a, b, d));
+        if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+            && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+        {
+            return true;
+        }
+        (d1 == 0.0 && on(c, d, a))
+            || (d2 == 0.0 && on(c, d, b))
+            || (d3 == 0.0 && on(a, b, c))
+            || (d4 == 0.0 && on(a, b, d))
+    };
+    for k in 0..n {
+        for l in k + 1..n {
+            let neighbours = l == k + 1 || (k == 0 && l == n - 1);
+            if neighbours {
+                // Adjacent edges share a vertex; they overlap when they leave it the same way.
+                let (shared, p, q) =
+                    if l == k + 1 { (v[l], v[k], v[(l + 1) % n]) } else { (v[0], v[1], v[n - 1]) };
+                if orient(shared, p, q) == 0.0 && (p - shared).dot(q - shared) > 0.0 {
+                    return Some((k, l));
+                }
+            } else if meet(edge(k), edge(l)) {
+                return Some((k, l));
+            }
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn circle(r: f64) -> Circle {
+        Circle { center: DVec2::ZERO, radius: r }
+    }
+
+    /// Every shape's fill has its area to within the half row at its edge, P Δs / 2.
+    #[test]
+    fn fills_hold_their_area_to_the_half_row() {
+        let dx = 1e-4;
+        let (c, e, r, p) = (
+            circle(1.03e-3),
+            Ellipse { center: DVec2::new(3e-4, -2e-4), semi_axes: DVec2::new(1.5e-3, 0.7e-3), angle: 0.4 },
+            Rectangle { center: DVec2::ZERO, size: DVec2::new(4e-3, 1e-3), angle: 0.3 },
+            Polygon { vertices: vec![DVec2::ZERO, DVec2::new(2e-3, 0.0), DVec2::new(1e-3, 1.5e-3)] },
+        );
+        for shape in [Shape::Circle(&c), Shape::Ellipse(&e), Shape::Rectangle(&r), Shape::Polygon(&p)] {
+            let filled = shape.lattice(dx).len() as f64 * dx * dx;
+            assert!(
+                (filled - shape.area()).abs() <= 0.5 * shape.perimeter() * dx,
+                "{shape:?}: {filled} vs {}",
+                shape.area()
+            );
+        }
+        // An axis-aligned square of whole cells, on cell corners, is filled exactly.
+        let square = Rectangle { center: DVec2::ZERO, size: DVec2::splat(2e-3), angle: 0.0 };
+        assert_eq!(Shape::Rectangle(&square).lattice(dx).len(), 400);
+        assert!((Shape::Circle(&circle(1.0)).perimeter() - 2.0 * PI).abs() < 1e-12);
+    }
+
+    #[test]
+    fn crossing_edges_find_a_bow_tie_and_pass_a_simple_polygon() {
+        let v = |p: &[(f64, f64)]| p.iter().map(|&(x, y)| DVec2::new(x, y)).collect::<Vec<_>>();
+        assert_eq!(crossing_edges(&v(&[(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)])), Some((1, 3)));
+        assert_eq!(crossing_edges(&v(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)])), None);
+        // A spike that folds back along its own edge.
+        assert!(crossing_edges(&v(&[(0.0, 0.0), (2.0, 0.0), (1.0, 0.0), (1.0, 1.0)])).is_some());
+        assert!((polygon_area(&v(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)])) - 1.0).abs() < 1e-15);
+    }
+}
