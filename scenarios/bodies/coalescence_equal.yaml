@@ -4,7 +4,8 @@
 # Reference: the merged circle, r_eq = sqrt(2) mm = 1.414 mm; its Laplace pressure
 #   sigma / r_eq = 51.5 Pa; the exact linear viscous mode 2 at r_eq (docs/theory.md
 #   section 8): Rayleigh's T_2 = 2 pi sqrt(rho r_eq^3 / (6 sigma)) = 16.0 ms.
-# Expected: one drop from the first samples on, its area constant to 0.5%.
+# Target: one drop from the first samples on, its area constant to 0.5%.
+# Today: clumps at 6.9 ms (the neck starts one particle wide); not yet run through.
 geometry:
   spacing: 5.0e-5           # m: r/20
   bodies:

@@ -3,6 +3,7 @@
 #   frame nothing happens.
 # Reference: the centroid's acceleration is g = 9.81 m/s^2 exactly (uniform body force).
 # Expected: drops.csv's vy = -g t to 0.1%, a_2, a_3, a_4 as at rest.
+# Today: vy = -g t to 2e-5 of it at 20 ms, a_4 0.002-0.003 throughout. Run time: about 8 s.
 geometry:
   spacing: 5.0e-5           # m: r/20
   bodies:

@@ -3,7 +3,9 @@
 #   rims that run inwards at a constant speed.
 # Reference: the Taylor-Culick speed V = sqrt(2 sigma / (rho h)) = 0.540 m/s, exact in 2D by
 #   the momentum balance of the rim, for any viscosity once the rim has formed.
-# Expected: the ends' speed (drops.csv's xmax) within 5% of V once they have moved 5 h.
+# Target: the ends' speed (drops.csv's xmax) within 5% of V once they have moved 5 h.
+# Today: fails the density limit at 2.9 ms; with --set numerics.density_diffusion=0.1 it
+#   completes, the ends at 0.44-0.47 m/s from 1 ms on (-13% to -18% of V).
 geometry:
   spacing: 5.0e-5           # m: h/10
   bodies:

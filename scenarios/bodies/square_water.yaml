@@ -4,7 +4,11 @@
 # Reference: the circle of the square's area, r_eq = L / sqrt(pi) = 1.1284 mm, and the exact
 #   linear viscous mode 4 at r_eq (docs/theory.md section 8): Rayleigh's 2D period
 #   T_4 = 2 pi sqrt(rho r_eq^3 / (60 sigma)) = 3.59 ms, Oh = 3.5e-3.
-# Expected: r_eq within 0.5% (drops.csv), a_4 from 0.139 (the square's own) decaying.
+# Target: r_eq within 0.5% (drops.csv), a_4 from 0.137 (the square's own) decaying; the mode-4
+#   period within 2% of T_4 once a_4 < 0.05.
+# Today: r_eq 1.12816 mm at 20 ms (-0.02%); |a_4| has its zeros every 1.95 ms (a period of
+#   about 3.9 ms at this amplitude) and decays about 6 times faster than the viscous rate:
+#   the period and damping are not yet validated. Run time: about 15 s.
 geometry:
   spacing: 5.0e-5           # m: L/40
   bodies:
