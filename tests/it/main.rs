@@ -1,6 +1,7 @@
 //! The integration and validation tests, as modules of one test crate: linked once, not once a
 //! file. Each module is named after the claims it checks.
 
+mod bodies;
 mod cli_outputs;
 mod common;
 mod determinism;

@@ -1,0 +1,79 @@
+//! Scenes of bodies against what is exact for them: a uniform body force accelerates the
+//! centre of mass at g, bodies apart stay apart drops and touching ones are one, and a
+//! square's particles keep the area of the circle it relaxes to.
+
+use droplet::analysis::drops::Drop;
+use droplet::run::RunRecord;
+use droplet::scene::Scene;
+
+const FREE_FALL: &str = include_str!("../../scenarios/bodies/free_fall.yaml");
+const COALESCENCE: &str = include_str!("../../scenarios/bodies/coalescence_equal.yaml");
+const SQUARE: &str = include_str!("../../scenarios/bodies/square_water.yaml");
+
+/// Runs `text` with `overrides`; the record and drops.csv's rows.
+fn run(text: &str, overrides: &[&str]) -> (RunRecord, Vec<Drop>) {
+    let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let scene = Scene::parse(text, &overrides).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let record = droplet::run::run(&scene, out.path()).unwrap();
+    assert!(record.summary.completed(), "{:?}", record.summary.ending);
+    let drops = csv::Reader::from_path(out.path().join("drops.csv"))
+        .unwrap()
+        .deserialize()
+        .collect::<Result<Vec<Drop>, _>>()
+        .unwrap();
+    (record, drops)
+}
+
+/// The total momentum of a free fall grows as -M g t: the internal forces sum to zero pair by
+/// pair and a constant acceleration is integrated exactly, so 1e-3 of g (the 0.1%) is
+/// a loose bound on round-off.
+#[test]
+fn a_body_force_accelerates_the_centre_of_mass_at_g() {
+    let (r, _) = run(FREE_FALL, &["geometry.spacing=1.0e-4", "run.end_time=0.003"]);
+    let mass = r.summary.particles as f64 * 1000.0 * 1.0e-8;
+    let (t, v): (Vec<f64>, Vec<f64>) = r.samples.iter().map(|s| (s.time, s.momentum_y / mass)).unzip();
+    // Least-squares slope of v(t).
+    let n = t.len() as f64;
+    let (mt, mv) = (t.iter().sum::<f64>() / n, v.iter().sum::<f64>() / n);
+    let slope = t.iter().zip(&v).map(|(t, v)| (t - mt) * (v - mv)).sum::<f64>()
+        / t.iter().map(|t| (t - mt).powi(2)).sum::<f64>();
+    assert!((slope / -9.81 - 1.0).abs() < 1e-3, "acceleration {slope} m/s^2");
+    let sideways = r.samples.iter().map(|s| s.momentum_x.abs() / mass).fold(0.0, f64::max);
+    assert!(sideways < 1e-9, "sideways drift {sideways} m/s");
+    assert!(r.samples.iter().all(|s| s.drops == 1));
+}
+
+/// Two drops a few rows apart at rest stay two drops; touching, they are one from the start.
+#[test]
+fn drops_are_the_connected_bodies() {
+    let short = ["geometry.spacing=1.0e-4", "run.steps=20"];
+    let apart = COALESCENCE.replace("center: [1.0e-3, 0.0]", "center: [1.4e-3, 0.0]");
+    let (r, drops) = run(&apart, &short);
+    assert_eq!((r.summary.drops.start, r.summary.drops.end), (2, 2));
+    assert!(r.summary.drops.changes.is_empty());
+    // Equal drops: ranked by centroid x, the left one first.
+    assert!(drops.iter().all(|d| (d.drop == 0) == (d.x < 0.0)));
+    let (r, drops) = run(COALESCENCE, &short);
+    assert_eq!((r.summary.drops.start, r.summary.drops.end), (1, 1));
+    assert_eq!(drops[0].particles, r.summary.particles);
+}
+
+/// The square's particles hold its area L^2 exactly (whole cells), and keep it as it rounds:
+/// r_eq = sqrt(sum m / rho / pi) moves by half the density's variation, a few percent at most
+/// in the first 2 ms; 0.5% is the bound.
+#[test]
+fn a_square_keeps_the_area_of_its_circle() {
+    let (r, drops) = run(SQUARE, &["geometry.spacing=1.0e-4", "run.end_time=0.002"]);
+    assert_eq!(r.summary.particles, 400);
+    let r_eq = 2.0e-3 / std::f64::consts::PI.sqrt();
+    assert!((drops[0].r_eq / r_eq - 1.0).abs() < 1e-12, "r_eq {} at the start", drops[0].r_eq);
+    let worst = drops.iter().map(|d| (d.r_eq / r_eq - 1.0).abs()).fold(0.0, f64::max);
+    assert!(worst < 5e-3, "r_eq off by {worst}");
+    // The square's own mode 4, |c_4| / r_eq = 0.1376 for its 400 lattice points; it swings
+    // through round (|c_4| near zero) within the first half period, T_4 / 2 = 1.8 ms.
+    assert!((drops[0].a4 - 0.1376).abs() < 0.002, "a_4 {}", drops[0].a4);
+    let least = drops.iter().map(|d| d.a4).fold(f64::INFINITY, f64::min);
+    assert!(least < 0.25 * drops[0].a4, "least a_4 {least}");
+    assert!(drops.iter().all(|d| d.drop == 0));
+}
