@@ -39,12 +39,14 @@ def same(a, b):
 # The CSV columns behind each array, component by component (z is 0 for vectors).
 CSV_COLUMNS = {
     "velocity": ["vx", "vy", None],
+    "mass": ["mass"],
     "density": ["density"],
     "pressure": ["pressure"],
     "div_r": ["div_r"],
     "surface": ["surface"],
     "normal": ["nx", "ny", None],
     "curvature": ["curvature"],
+    "drop": ["drop"],
 }
 
 
