@@ -26,7 +26,7 @@ fn run(text: &str, overrides: &[&str]) -> (RunRecord, Vec<Drop>) {
 }
 
 /// The total momentum of a free fall grows as -M g t: the internal forces sum to zero pair by
-/// pair and a constant acceleration is integrated exactly, so 1e-3 of g (the 0.1%) is
+/// pair and a constant acceleration is integrated exactly, so 1e-3 of g (the free-fall target's 0.1%) is
 /// a loose bound on round-off.
 #[test]
 fn a_body_force_accelerates_the_centre_of_mass_at_g() {
@@ -61,7 +61,7 @@ fn drops_are_the_connected_bodies() {
 
 /// The square's particles hold its area L^2 exactly (whole cells), and keep it as it rounds:
 /// r_eq = sqrt(sum m / rho / pi) moves by half the density's variation, a few percent at most
-/// in the first 2 ms; 0.5% is the bound.
+/// in the first 2 ms; 0.5% is the bodies' target.
 #[test]
 fn a_square_keeps_the_area_of_its_circle() {
     let (r, drops) = run(SQUARE, &["geometry.spacing=1.0e-4", "run.end_time=0.002"]);
