@@ -33,14 +33,12 @@ pub(super) fn sample(sim: &mut Simulation) -> (Sample, Vec<Drop>) {
             polar.push((d.y.atan2(d.x), d.length()));
         }
     }
-    let close_pair_fraction = close_pair_fraction(world, half_spacing);
-    let (_, drops) = find_drops(world, clock.time);
-    let (mut momentum, mut angular_momentum) = (DVec2::ZERO, 0.0);
+    let particles = Arrays::of(world);
+    let close_pair_fraction = close_pair_fraction(world, &particles.x, half_spacing);
+    let (_, drops) = particles.drops(world, clock.time);
     let mass = world.resource::<Discretisation>().mass;
-    for (x, v) in world.query::<(&Position, &Velocity)>().iter(world) {
-        momentum += mass * v.0;
-        angular_momentum += mass * (x.0 - centre).perp_dot(v.0);
-    }
+    let angular_momentum =
+        particles.x.iter().zip(&particles.v).map(|(x, v)| mass * (*x - centre).perp_dot(*v)).sum();
     let n_s = surface.len().max(1) as f64;
     let surface_radius = surface.iter().map(|s| s.0).sum::<f64>() / n_s;
     let kappa_rc: Vec<f64> = surface.iter().map(|s| s.1 * surface_radius).collect();
@@ -71,35 +69,54 @@ pub(super) fn sample(sim: &mut Simulation) -> (Sample, Vec<Drop>) {
         mode2_amplitude: analysis::fourier_cosine(&mut polar, 2),
         close_pair_fraction,
         drops: drops.len(),
-        momentum_x: momentum.x,
-        momentum_y: momentum.y,
+        momentum_x: d.momentum.x,
+        momentum_y: d.momentum.y,
         angular_momentum,
     };
     (sample, drops)
 }
 
-/// The drop of every particle, in storage order, and the drops ([`drops::find`]), from the
-/// probe's neighbour lists and surface flags.
-fn find_drops(world: &mut World, time: f64) -> (Vec<usize>, Vec<Drop>) {
-    let mut q = world.query::<(&Position, &Velocity, &Volume, &SurfaceFlag)>();
-    let (mut x, mut v, mut area, mut surface) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    for (p, u, vol, s) in q.iter(world) {
-        x.push(p.0);
-        v.push(u.0);
-        area.push(vol.0);
-        surface.push(s.0);
+/// The particle state the drops are found from, in storage order.
+struct Arrays {
+    x: Vec<DVec2>,
+    v: Vec<DVec2>,
+    /// m / rho (m^2)
+    area: Vec<f64>,
+    surface: Vec<bool>,
+}
+
+impl Arrays {
+    fn of(world: &mut World) -> Self {
+        let mut q = world.query::<(&Position, &Velocity, &Volume, &SurfaceFlag)>();
+        let mut a = Self { x: Vec::new(), v: Vec::new(), area: Vec::new(), surface: Vec::new() };
+        for (p, u, vol, s) in q.iter(world) {
+            a.x.push(p.0);
+            a.v.push(u.0);
+            a.area.push(vol.0);
+            a.surface.push(s.0);
+        }
+        a
     }
-    let spacing = world.resource::<Discretisation>().spacing;
-    let nb = world.resource::<Neighbours>();
-    let candidates = |i: usize| nb.of(i);
-    let particles =
-        drops::Particles { x: &x, v: &v, area: &area, surface: &surface, candidates: &candidates };
-    drops::find(&particles, spacing, time)
+
+    /// The drop of every particle and the drops ([`drops::find`]), from the probe's neighbour
+    /// lists and surface flags.
+    fn drops(&self, world: &World, time: f64) -> (Vec<usize>, Vec<Drop>) {
+        let spacing = world.resource::<Discretisation>().spacing;
+        let nb = world.resource::<Neighbours>();
+        let candidates = |i: usize| nb.of(i);
+        let particles = drops::Particles {
+            x: &self.x,
+            v: &self.v,
+            area: &self.area,
+            surface: &self.surface,
+            candidates: &candidates,
+        };
+        drops::find(&particles, spacing, time)
+    }
 }
 
 /// Fraction of particles with a neighbour closer than `limit`, from the probe's neighbour lists.
-fn close_pair_fraction(world: &mut World, limit: f64) -> f64 {
-    let x: Vec<DVec2> = world.query::<&Position>().iter(world).map(|p| p.0).collect();
+fn close_pair_fraction(world: &World, x: &[DVec2], limit: f64) -> f64 {
     let nb = world.resource::<Neighbours>();
     let close =
         (0..x.len()).filter(|&i| nb.of(i).iter().any(|&j| (x[i] - x[j as usize]).length() < limit)).count();
@@ -136,7 +153,7 @@ pub(super) fn take_snapshot(sim: &mut Simulation) -> Snapshot {
     let time = sim.clock().time;
     let (fluid, mass) = (sim.discretisation().fluid.clone(), sim.discretisation().mass);
     let world = &mut sim.world;
-    let (label, _) = find_drops(world, time);
+    let (label, _) = Arrays::of(world).drops(world, time);
     let mut q = world
         .query::<(&Position, &Velocity, &Density, &PositionDivergence, &SurfaceFlag, &Normal, &Curvature)>();
     let particles = q
