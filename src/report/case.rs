@@ -109,10 +109,12 @@ pub enum Role {
         factor: &'static str,
         value: &'static str,
     },
-    /// A liquid of the Liquids section: the defaults (no technique) or one technique on.
+    /// A liquid of the Liquids section: the defaults (no technique) or one technique on; a run
+    /// of the matrix, or of the ablation (which runs its defaults at its own length).
     Liquid {
         case: &'static str,
         technique: Option<Technique>,
+        ablation: bool,
     },
     /// A cell of the Liquids section's stability map: Oh at R_eq, theta in pi.
     StabilityCell {

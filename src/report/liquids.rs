@@ -86,30 +86,33 @@ pub struct LiquidsPlan {
     /// R/Δs of each resolution of the matrix (20 and 40 give N = 1261 and 4921), each with its
     /// cap on a case's length in exact periods (none: the scene's own end).
     pub divisions: Vec<(u32, Option<f64>)>,
-    /// The cap on the ablation's and the map's cases, in exact periods (`--quick`).
-    pub max_periods: Option<f64>,
-    /// The ablation's cases and their R/Δs.
+    /// The ablation's cases, their R/Δs and their cap in exact periods; the ablation runs its
+    /// own defaults at that length, so that every row of it measures over the same periods.
     pub ablation_cases: Vec<&'static str>,
     pub ablation_divisions: u32,
+    pub ablation_periods: Option<f64>,
+    /// The cap on the map's cases, in exact periods (`--quick`).
+    pub map_periods: Option<f64>,
     /// The map's Ohnesorge numbers (at R_eq), eccentricities (in pi) and R/Δs.
     pub map_ohnesorge: Vec<f64>,
     pub map_theta: Vec<f64>,
     pub map_divisions: u32,
 }
 
-/// Periods the matrix runs at N = 4921 in the full report: the period and damping converge in
-/// five, and the twenty that stability asks are run at N = 1261 (a 20-period N = 4921 liquid
-/// costs half an hour of a core).
-const FINE_MATRIX_PERIODS: f64 = 5.0;
+/// Periods the matrix runs at N = 4921, and the ablation, in the full report: the period and
+/// damping converge in five, and the twenty that stability asks are run at N = 1261 by the
+/// matrix and the map (a 20-period N = 4921 liquid costs half an hour of a core).
+const MEASURED_CONVERGED_PERIODS: f64 = 5.0;
 
 impl LiquidsPlan {
     pub fn new(depth: Depth) -> Self {
         match depth {
             Depth::Quick => Self {
                 divisions: vec![(10, Some(MEASURED_PERIODS))],
-                max_periods: Some(MEASURED_PERIODS),
                 ablation_cases: vec!["glycerol_water_60"],
                 ablation_divisions: 10,
+                ablation_periods: Some(MEASURED_PERIODS),
+                map_periods: Some(MEASURED_PERIODS),
                 map_ohnesorge: vec![3e-3, 0.1],
                 map_theta: vec![0.55, 0.75],
                 map_divisions: 10,
@@ -117,18 +120,20 @@ impl LiquidsPlan {
             // The matrix at N = 1261 to each scene's end; the studies are the full report's.
             Depth::Default => Self {
                 divisions: vec![(20, None)],
-                max_periods: None,
                 ablation_cases: Vec::new(),
                 ablation_divisions: 20,
+                ablation_periods: None,
+                map_periods: None,
                 map_ohnesorge: Vec::new(),
                 map_theta: Vec::new(),
                 map_divisions: 20,
             },
             Depth::Full => Self {
-                divisions: vec![(20, None), (40, Some(FINE_MATRIX_PERIODS))],
-                max_periods: None,
+                divisions: vec![(20, None), (40, Some(MEASURED_CONVERGED_PERIODS))],
                 ablation_cases: vec!["water_paper_drop", "glycerol_water_60", "water_100x_viscosity"],
                 ablation_divisions: 20,
+                ablation_periods: Some(MEASURED_CONVERGED_PERIODS),
+                map_periods: None,
                 map_ohnesorge: vec![1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3],
                 map_theta: vec![0.55, 0.65, 0.75],
                 map_divisions: 20,
@@ -136,18 +141,18 @@ impl LiquidsPlan {
         }
     }
 
-    /// The matrix, the ablation (its default rows are the matrix's) and the map, as cases.
+    /// The matrix, the ablation (its defaults, then each technique) and the map, as cases.
     pub fn cases(&self) -> Result<Vec<Case>> {
         let mut cases = Vec::new();
         for l in &LIQUIDS {
             for &(div, cap) in &self.divisions {
-                cases.push(self.liquid_case(l, div, None, cap)?);
+                cases.push(self.liquid_case(l, div, cap)?);
             }
         }
         for name in &self.ablation_cases {
             let l = liquid(name).with_context(|| format!("no liquid {name}"))?;
-            for t in Technique::ALL {
-                cases.push(self.liquid_case(l, self.ablation_divisions, Some(t), self.max_periods)?);
+            for t in std::iter::once(None).chain(Technique::ALL.map(Some)) {
+                cases.push(self.ablation_case(l, t)?);
             }
         }
         let base = liquid(MAP_BASE).context("the map's base scene")?;
@@ -159,29 +164,23 @@ impl LiquidsPlan {
         Ok(cases)
     }
 
-    /// The scene `l` at R/Δs = `div` with `technique` on, to its scene's end or `cap` periods.
-    fn liquid_case(
-        &self,
-        l: &'static Liquid,
-        div: u32,
-        technique: Option<Technique>,
-        cap: Option<f64>,
-    ) -> Result<Case> {
-        let mut overrides = vec![spacing(l.text, div)?];
-        overrides.extend(technique.map(|t| t.set().to_owned()));
-        let scene = Scene::parse(l.text, &overrides).with_context(|| format!("liquid {}", l.name))?;
-        let scene_end = scene.run.end_time.with_context(|| format!("liquid {} has no end time", l.name))?;
-        let end = length(&scene, &scene.fluid, scene_end, cap)?;
-        if end != scene_end {
-            overrides.push(format!("run.end_time={end}"));
-        }
+    /// The matrix's scene `l` at R/Δs = `div`, to its scene's end or `cap` periods.
+    fn liquid_case(&self, l: &'static Liquid, div: u32, cap: Option<f64>) -> Result<Case> {
+        let (scene, overrides) = capped(l, div, None, cap)?;
+        let name = format!("liquid_{}_{}", l.name, ring(&scene).particles());
+        Case::new(name, Role::Liquid { case: l.name, technique: None, ablation: false }, l.text, &overrides)
+    }
+
+    /// The ablation's run of `l` with `technique` on (the defaults for none).
+    fn ablation_case(&self, l: &'static Liquid, technique: Option<Technique>) -> Result<Case> {
+        let (scene, overrides) = capped(l, self.ablation_divisions, technique, self.ablation_periods)?;
         let name = format!(
-            "liquid_{}_{}{}",
+            "ablation_{}_{}_{}",
             l.name,
             ring(&scene).particles(),
-            technique.map_or(String::new(), |t| format!("_{}", t.slug()))
+            technique.map_or("defaults", Technique::slug)
         );
-        Case::new(name, Role::Liquid { case: l.name, technique }, l.text, &overrides)
+        Case::new(name, Role::Liquid { case: l.name, technique, ablation: true }, l.text, &overrides)
     }
 
     /// The map's base drop at Oh (at R_eq) and theta (in pi), for as long as a matrix case
@@ -198,7 +197,7 @@ impl LiquidsPlan {
         } else {
             (STABLE_PERIODS * period).min(FIVE_PERCENT_MARGIN * 20f64.ln() / mode.decay_rate())
         };
-        let end = length(&scene, &fluid, end, self.max_periods)?;
+        let end = length(&scene, &fluid, end, self.map_periods)?;
         overrides.extend([
             format!("fluid.viscosity={:e}", fluid.viscosity),
             format!("geometry.stretch_theta={}", theta * std::f64::consts::PI),
@@ -207,6 +206,25 @@ impl LiquidsPlan {
         let name = format!("map_oh{ohnesorge:e}_theta{theta}pi_{}", g.particles());
         Case::new(name, Role::StabilityCell { ohnesorge, theta }, base.text, &overrides)
     }
+}
+
+/// The scene `l` at R/Δs = `div` with `technique` on, to its scene's end or `cap` periods, and
+/// the overrides that give it.
+fn capped(
+    l: &'static Liquid,
+    div: u32,
+    technique: Option<Technique>,
+    cap: Option<f64>,
+) -> Result<(Scene, Vec<String>)> {
+    let mut overrides = vec![spacing(l.text, div)?];
+    overrides.extend(technique.map(|t| t.set().to_owned()));
+    let scene = Scene::parse(l.text, &overrides).with_context(|| format!("liquid {}", l.name))?;
+    let scene_end = scene.run.end_time.with_context(|| format!("liquid {} has no end time", l.name))?;
+    let end = length(&scene, &scene.fluid, scene_end, cap)?;
+    if end != scene_end {
+        overrides.push(format!("run.end_time={end}"));
+    }
+    Ok((scene, overrides))
 }
 
 /// `end` (s) lengthened to [`MEASURED_PERIODS`] of the exact mode 2 of `fluid` in the scene's
@@ -348,12 +366,14 @@ pub enum Claimed {
 pub struct LiquidsResults {
     /// By case, then N.
     pub matrix: Vec<LiquidRow>,
-    /// By case: the defaults (the matrix's run at that N), then each technique.
+    /// By case: the defaults, then each technique, in the plan's order.
     pub ablation: Vec<LiquidRow>,
     /// By theta, then Oh.
     pub map: Vec<MapCell>,
     /// Each resolution's cap on a case's length, in exact periods.
     pub divisions: Vec<(u32, Option<f64>)>,
+    /// The ablation's cap, in exact periods.
+    pub ablation_periods: Option<f64>,
     /// The map's axes.
     pub map_ohnesorge: Vec<f64>,
     pub map_theta: Vec<f64>,
@@ -367,14 +387,14 @@ impl LiquidsResults {
     /// From the report's case results, in the plan's order.
     pub fn new(plan: &LiquidsPlan, results: &[&CaseResult]) -> Self {
         let mut matrix = Vec::new();
-        let mut techniques = Vec::new();
+        let mut ablation = Vec::new();
         let mut map = Vec::new();
         for r in results {
             match &r.role {
-                Role::Liquid { case, technique } => {
+                Role::Liquid { case, technique, ablation: in_ablation } => {
                     let Some(l) = liquid(case) else { continue };
                     let row = LiquidRow::new(l, *technique, (*r).clone());
-                    if technique.is_some() { techniques.push(row) } else { matrix.push(row) }
+                    if *in_ablation { ablation.push(row) } else { matrix.push(row) }
                 }
                 Role::StabilityCell { ohnesorge, theta } => {
                     map.push(MapCell { ohnesorge: *ohnesorge, theta: *theta, result: (*r).clone() })
@@ -386,14 +406,6 @@ impl LiquidsResults {
             let g = ring(&row.result.scene);
             (g.radius / g.spacing).round() == f64::from(div)
         };
-        let ablation = plan
-            .ablation_cases
-            .iter()
-            .flat_map(|case| {
-                let default = matrix.iter().filter(|r| r.case == *case && at(plan.ablation_divisions, r));
-                default.chain(techniques.iter().filter(|r| r.case == *case)).cloned().collect::<Vec<_>>()
-            })
-            .collect();
         let finest = plan.divisions.iter().map(|d| d.0).max().unwrap_or_default();
         let finest: Vec<&LiquidRow> = matrix.iter().filter(|r| at(finest, r)).collect();
         let particle_steps = results
@@ -407,6 +419,7 @@ impl LiquidsResults {
             ablation,
             map,
             divisions: plan.divisions.clone(),
+            ablation_periods: plan.ablation_periods,
             map_ohnesorge: plan.map_ohnesorge.clone(),
             map_theta: plan.map_theta.clone(),
             particle_steps,

@@ -451,7 +451,12 @@ fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
         return;
     }
     let _ = writeln!(md, "\n### Ablation: each default off in turn, each other technique on in turn\n");
-    let _ = writeln!(md, "Against the defaults (the matrix's run at the same N), one scene override each.\n");
+    let _ = writeln!(
+        md,
+        "Against the defaults, one scene override each; every row of a case runs the same length (its \
+         scene's end, at least two exact periods{}).\n",
+        l.ablation_periods.map_or(String::new(), |p| format!(", at most {p}"))
+    );
     let _ = writeln!(md, "| case | Oh | N | configuration | {LIQUID_COLUMNS}");
     let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for a in &l.ablation {
