@@ -1,11 +1,15 @@
 //! Scenes of bodies: circles, ellipses, rectangles and polygons of liquid, each filled by the
-//! scene's one square lattice of spacing Δs, optionally moving (docs/scenes.md, Bodies).
+//! scene's one hexagonal lattice, optionally moving (docs/scenes.md, Bodies).
 //!
-//! Every body samples the same lattice, the points ((i + 1/2) Δs, (j + 1/2) Δs): a particle
-//! stands for the lattice cell Δs^2 around it, so that every particle has the one mass
-//! rho0 Δs^2, and bodies that touch are never closer than Δs where they meet. A body's
-//! particles fill its shape's area to within the half row at its edge: |N Δs^2 - A| is at
-//! most about P Δs / 2 for a shape of perimeter P.
+//! Every body samples the same lattice: rows [`ROW`] Δs apart, points [`PITCH`] Δs apart
+//! along a row, odd rows shifted by half a pitch, so that a particle stands for the cell
+//! PITCH x ROW = Δs^2 around it and every particle has the one mass rho0 Δs^2. Hexagonal, not
+//! square: a square lattice is no state of rest of the pressure forces, and a lattice-filled
+//! circle at rest turned into particle noise of 1e-4 J/m and clumped within 3 ms, where the
+//! hexagonal fill and the ring packing hold at rest (docs/scenes.md, Bodies). Bodies that touch
+//! are never closer than a row where they meet. A body's particles fill its shape's area to
+//! within the half row at its edge: |N Δs^2 - A| is at most about P PITCH Δs / 2 for a
+//! shape of perimeter P.
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -206,16 +210,14 @@ impl Shape<'_> {
         }
     }
 
-    /// The lattice points inside the shape, as indices (i, j) of ((i + 1/2) Δs, (j + 1/2) Δs),
-    /// row by row.
+    /// The lattice points inside the shape, as indices (i, j) of [`lattice_point`], row by row.
     pub fn lattice(&self, spacing: f64) -> Vec<(i64, i64)> {
         let (lo, hi) = self.bounds();
-        // Lattice indices i with (i + 1/2) Δs in [lo, hi].
-        let first = |v: f64| (v / spacing - 0.5).ceil() as i64;
-        let last = |v: f64| (v / spacing - 0.5).floor() as i64;
+        let (pitch, row) = (PITCH * spacing, ROW * spacing);
         let mut points = Vec::new();
-        for j in first(lo.y)..=last(hi.y) {
-            for i in first(lo.x)..=last(hi.x) {
+        for j in (lo.y / row).ceil() as i64..=(hi.y / row).floor() as i64 {
+            let shift = row_shift(j);
+            for i in (lo.x / pitch - shift).ceil() as i64..=(hi.x / pitch - shift).floor() as i64 {
                 if self.contains(lattice_point((i, j), spacing)) {
                     points.push((i, j));
                 }
@@ -228,13 +230,25 @@ impl Shape<'_> {
     /// filling, for the particle limit.
     pub fn lattice_bound(&self, spacing: f64) -> f64 {
         let (lo, hi) = self.bounds();
-        ((hi.x - lo.x) / spacing + 1.0) * ((hi.y - lo.y) / spacing + 1.0)
+        ((hi.x - lo.x) / (PITCH * spacing) + 1.0) * ((hi.y - lo.y) / (ROW * spacing) + 1.0)
     }
 }
 
-/// The position of lattice point (i, j) (m).
+/// The lattice's pitch along a row, in Δs: sqrt(2 / sqrt 3), so that a point's cell
+/// PITCH x ROW is Δs^2.
+pub const PITCH: f64 = 1.074_569_931_823_542;
+/// The lattice's row spacing, in Δs: sqrt(3)/2 of the pitch.
+pub const ROW: f64 = 0.930_604_859_102_099_6;
+
+/// The shift of row j along x, in pitches: half a pitch on even rows, so that rows j and -j
+/// match and a shape symmetric about both axes is filled symmetrically.
+fn row_shift(j: i64) -> f64 {
+    if j.rem_euclid(2) == 0 { 0.5 } else { 0.0 }
+}
+
+/// The position of lattice point (i, j) (m): ((i + shift) PITCH Δs, j ROW Δs).
 pub fn lattice_point((i, j): (i64, i64), spacing: f64) -> DVec2 {
-    DVec2::new((i as f64 + 0.5) * spacing, (j as f64 + 0.5) * spacing)
+    DVec2::new((i as f64 + row_shift(j)) * PITCH * spacing, j as f64 * ROW * spacing)
 }
 
 /// The signed area of a polygon (m^2): positive when its vertices run anticlockwise.
@@ -288,7 +302,8 @@ mod tests {
         Circle { center: DVec2::ZERO, radius: r }
     }
 
-    /// Every shape's fill has its area to within the half row at its edge, P Δs / 2.
+    /// Every shape's fill has its area to within the half row at its edge, P PITCH Δs / 2, and
+    /// the lattice's cells are Δs^2 with nearest neighbours a pitch apart.
     #[test]
     fn fills_hold_their_area_to_the_half_row() {
         let dx = 1e-4;
@@ -301,14 +316,18 @@ mod tests {
         for shape in [Shape::Circle(&c), Shape::Ellipse(&e), Shape::Rectangle(&r), Shape::Polygon(&p)] {
             let filled = shape.lattice(dx).len() as f64 * dx * dx;
             assert!(
-                (filled - shape.area()).abs() <= 0.5 * shape.perimeter() * dx,
+                (filled - shape.area()).abs() <= 0.5 * shape.perimeter() * PITCH * dx,
                 "{shape:?}: {filled} vs {}",
                 shape.area()
             );
         }
-        // An axis-aligned square of whole cells, on cell corners, is filled exactly.
-        let square = Rectangle { center: DVec2::ZERO, size: DVec2::splat(2e-3), angle: 0.0 };
-        assert_eq!(Shape::Rectangle(&square).lattice(dx).len(), 400);
+        assert!((PITCH * ROW - 1.0).abs() < 1e-15 && (ROW / PITCH - 0.75f64.sqrt()).abs() < 1e-15);
+        let x = |i, j| lattice_point((i, j), dx);
+        for (a, b) in
+            [((0, 0), (1, 0)), ((0, 0), (0, 1)), ((0, 0), (1, 1)), ((0, 1), (-1, 2)), ((0, 1), (0, 2))]
+        {
+            assert!(((x(a.0, a.1) - x(b.0, b.1)).length() - PITCH * dx).abs() < 1e-15, "{a:?} {b:?}");
+        }
         assert!((Shape::Circle(&circle(1.0)).perimeter() - 2.0 * PI).abs() < 1e-12);
     }
 

@@ -243,8 +243,9 @@ fn check_body_layout(b: &Bodies, h_over_dx: f64, c: &Checker) -> Result<(), Scen
     // Every lattice point belongs to one body at most; each body holds a particle whose whole
     // kernel support lies in it, so that it has an interior (div r = 2) for the free surface
     // to be told from.
-    let reach = (3.0 * h_over_dx).ceil() as i64;
-    let support2 = (3.0 * h_over_dx).powi(2);
+    // Lattice offsets within the support, in rows (the rows are closer than the pitch).
+    let support = 3.0 * h_over_dx * b.spacing;
+    let reach = (3.0 * h_over_dx / bodies::ROW).ceil() as i64;
     let mut owner: HashMap<(i64, i64), usize> = HashMap::new();
     for (k, body) in b.bodies.iter().enumerate() {
         let points = body.shape().map_or_else(Vec::new, |shape| shape.lattice(b.spacing));
@@ -260,9 +261,12 @@ fn check_body_layout(b: &Bodies, h_over_dx: f64, c: &Checker) -> Result<(), Scen
             }
         }
         let inside = |&(i, j): &(i64, i64)| {
+            let x = bodies::lattice_point((i, j), b.spacing);
             (-reach..=reach).all(|di| {
                 (-reach..=reach).all(|dj| {
-                    ((di * di + dj * dj) as f64) >= support2 || owner.get(&(i + di, j + dj)) == Some(&k)
+                    let other = (i + di, j + dj);
+                    (bodies::lattice_point(other, b.spacing) - x).length() >= support
+                        || owner.get(&other) == Some(&k)
                 })
             })
         };

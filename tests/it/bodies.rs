@@ -52,27 +52,36 @@ fn drops_are_the_connected_bodies() {
     let (r, drops) = run(&apart, &short);
     assert_eq!((r.summary.drops.start, r.summary.drops.end), (2, 2));
     assert!(r.summary.drops.changes.is_empty());
-    // Equal drops: ranked by centroid x, the left one first.
-    assert!(drops.iter().all(|d| (d.drop == 0) == (d.x < 0.0)));
+    // Ranked by size, then by centroid x: the lattice gives the two circles their own counts.
+    for pair in drops.chunks(2) {
+        let (a, b) = (&pair[0], &pair[1]);
+        assert_eq!((a.drop, b.drop), (0, 1));
+        assert!(a.particles > b.particles || (a.particles == b.particles && a.x < b.x), "{a:?} before {b:?}");
+    }
     let (r, drops) = run(COALESCENCE, &short);
     assert_eq!((r.summary.drops.start, r.summary.drops.end), (1, 1));
     assert_eq!(drops[0].particles, r.summary.particles);
 }
 
-/// The square's particles hold its area L^2 exactly (whole cells), and keep it as it rounds:
-/// r_eq = sqrt(sum m / rho / pi) moves by half the density's variation, a few percent at most
-/// in the first 2 ms; 0.5% is the bodies' target.
+/// The hex square's initial |c_4| / r_eq at Δs = 1e-4, as its lattice points give it.
+const A4: f64 = 0.1321;
+
+/// The square's particles fill its area L^2 to within the half row at its edge, and keep their
+/// area as it rounds: r_eq = sqrt(sum m / rho / pi) moves by half the density's variation, a
+/// few percent at most in the first 2 ms; 0.5% is the bodies' target.
 #[test]
 fn a_square_keeps_the_area_of_its_circle() {
     let (r, drops) = run(SQUARE, &["geometry.spacing=1.0e-4", "run.end_time=0.002"]);
-    assert_eq!(r.summary.particles, 400);
-    let r_eq = 2.0e-3 / std::f64::consts::PI.sqrt();
+    let (side, dx) = (2.0e-3, 1.0e-4);
+    let filled = r.summary.particles as f64 * dx * dx;
+    assert!((filled - side * side).abs() <= 0.5 * 4.0 * side * droplet::scene::bodies::PITCH * dx);
+    let r_eq = (filled / std::f64::consts::PI).sqrt();
     assert!((drops[0].r_eq / r_eq - 1.0).abs() < 1e-12, "r_eq {} at the start", drops[0].r_eq);
     let worst = drops.iter().map(|d| (d.r_eq / r_eq - 1.0).abs()).fold(0.0, f64::max);
     assert!(worst < 5e-3, "r_eq off by {worst}");
-    // The square's own mode 4, |c_4| / r_eq = 0.1376 for its 400 lattice points; it swings
-    // through round (|c_4| near zero) within the first half period, T_4 / 2 = 1.8 ms.
-    assert!((drops[0].a4 - 0.1376).abs() < 0.002, "a_4 {}", drops[0].a4);
+    // The square's own mode 4, |c_4| / r_eq = A4 for its lattice points; it swings through
+    // round (|c_4| near zero) within the first half period, T_4 / 2 = 1.8 ms.
+    assert!((drops[0].a4 - A4).abs() < 0.002, "a_4 {}", drops[0].a4);
     let least = drops.iter().map(|d| d.a4).fold(f64::INFINITY, f64::min);
     assert!(least < 0.25 * drops[0].a4, "least a_4 {least}");
     assert!(drops.iter().all(|d| d.drop == 0));

@@ -506,8 +506,8 @@ fn check_message(text: &str, field: &str, line: &str, what: &str) {
 fn bad_bodies_are_rejected_with_the_body_and_its_line() {
     let overlap = edit(BODIES, "center: [1.0e-3, 0.0]", "center: [0.9e-3, 0.0]");
     check_message(&overlap, "geometry.bodies[1]", "center: [0.9e-3", "overlaps geometry.bodies[0]");
-    let thin = edit(BODIES, "radius: 1.0e-3}\n    - circle", "radius: 1.5e-4}\n    - circle");
-    check_message(&thin, "geometry.bodies[0]", "radius: 1.5e-4", "thinner than the kernel needs");
+    let thin = edit(BODIES, "radius: 1.0e-3}\n    - circle", "radius: 1.0e-4}\n    - circle");
+    check_message(&thin, "geometry.bodies[0]", "radius: 1.0e-4", "thinner than the kernel needs");
     let bow_tie = edit(
         BODIES,
         "circle: {center: [1.0e-3, 0.0], radius: 1.0e-3}",
