@@ -2,15 +2,12 @@
 //! closer than [`LINK_SPACINGS`] Δs, and each drop's area, centroid, mean velocity,
 //! equivalent radius, shape modes and bounding box (one row of drops.csv).
 
+use droplet_systems::particles::drops::Drops;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// Two particles closer than this many spacings belong to one drop: more than a lattice's
-/// diagonal (1.41 Δs), so that a liquid is one drop whatever its packing, and less than two
-/// rows, so that drops whose particle rows are a row apart (an air gap of about Δs between
-/// their liquid edges) are two.
-pub const LINK_SPACINGS: f64 = 1.5;
+pub use droplet_systems::particles::drops::LINK_SPACINGS;
 
 /// One drop at one sample.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -51,43 +48,19 @@ pub struct Particles<'a> {
     pub candidates: &'a dyn Fn(usize) -> &'a [u32],
 }
 
-/// Union-find with path halving.
-fn root(parent: &mut [u32], mut i: u32) -> u32 {
-    while parent[i as usize] != i {
-        let up = parent[parent[i as usize] as usize];
-        parent[i as usize] = up;
-        i = up;
-    }
-    i
-}
-
 /// The drop label of every particle (0 the largest drop) and the drops, at `time`.
 pub fn find(p: &Particles, spacing: f64, time: f64) -> (Vec<usize>, Vec<Drop>) {
-    let n = p.x.len();
-    let mut parent: Vec<u32> = (0..n as u32).collect();
-    let link2 = (LINK_SPACINGS * spacing).powi(2);
-    for i in 0..n {
-        for &j in (p.candidates)(i) {
-            if (p.x[i] - p.x[j as usize]).length_squared() < link2 {
-                let (a, b) = (root(&mut parent, i as u32), root(&mut parent, j));
-                if a != b {
-                    parent[a.max(b) as usize] = a.min(b);
-                }
-            }
-        }
+    let mut components = Drops::default();
+    components.find(p.x.len(), |i| p.x[i], p.candidates, LINK_SPACINGS * spacing);
+    let mut members = vec![Vec::new(); components.particles.len()];
+    for (i, &label) in components.label.iter().enumerate() {
+        members[label as usize].push(i);
     }
-    // Members of each component, in particle order.
-    let mut members: std::collections::BTreeMap<u32, Vec<usize>> = Default::default();
-    for i in 0..n {
-        let r = root(&mut parent, i as u32);
-        members.entry(r).or_default().push(i);
-    }
-    let mut drops: Vec<(Drop, Vec<usize>)> =
-        members.into_values().map(|m| (measure(p, &m, time), m)).collect();
+    let mut drops: Vec<(Drop, Vec<usize>)> = members.into_iter().map(|m| (measure(p, &m, time), m)).collect();
     drops.sort_by(|(a, _), (b, _)| {
         b.particles.cmp(&a.particles).then(a.x.total_cmp(&b.x)).then(a.y.total_cmp(&b.y))
     });
-    let mut label = vec![0; n];
+    let mut label = vec![0; p.x.len()];
     for (k, (drop, m)) in drops.iter_mut().enumerate() {
         drop.drop = k;
         for &i in m.iter() {

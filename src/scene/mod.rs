@@ -110,8 +110,8 @@ impl From<SceneFile> for Scene {
                         numerics.density_diffusion.get_or_insert(LARGE_RELEASE_DENSITY_DIFFUSION);
                     }
                 }
-                // Bodies have no one drop whose Laplace pressure the polygon could carry: all of
-                // it stays in the particles, as Eq. 3 has it.
+                // Bodies keep each drop's whole Laplace pressure in the particles, as Eq. 3 has
+                // it: with 0.8 of it in the polygons the square's mode 4 decayed faster still.
                 Geometry::Bodies(_) => {
                     numerics.laplace_pressure_in_particles.get_or_insert(1.0);
                 }

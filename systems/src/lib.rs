@@ -27,6 +27,7 @@ use integrate::density;
 use pairs::neighbours::{self, Neighbours};
 use params::{Discretisation, Integrator, ViscousOperator};
 use particles::components::ParticleBundle;
+use particles::drops::{self, Drops, PolygonShare};
 use particles::packing;
 use surface_tension::{Model, ModelTerms, SurfaceTension, WithModel};
 use terms::continuity::Continuity;
@@ -114,11 +115,19 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
 /// systems its physics needs.
 fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'static str>) {
     let mut schedule = staged_schedule();
-    add_stage(
-        &mut schedule,
-        SphSystems::NeighbourGrid,
-        (start_stage_clock, neighbours::build_neighbours).chain(),
-    );
+    if model.polygon_share(disc) > 0.0 {
+        add_stage(
+            &mut schedule,
+            SphSystems::NeighbourGrid,
+            (start_stage_clock, neighbours::build_neighbours, drops::search_drops).chain(),
+        );
+    } else {
+        add_stage(
+            &mut schedule,
+            SphSystems::NeighbourGrid,
+            (start_stage_clock, neighbours::build_neighbours).chain(),
+        );
+    }
     let (verlet, shifting) =
         (disc.numerics.integrator == Integrator::Verlet, disc.numerics.shifting_factor() > 0.0);
     match (verlet, shifting) {
@@ -213,7 +222,6 @@ impl Simulation {
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho) = (disc.mass, disc.initial_density);
-        disc.background_pressure = model.model().background_pressure(&disc, positions.len());
         let order = packing::spatial_order(positions, disc.kernel.support());
         world.spawn_batch(
             order.into_iter().map(|i| ParticleBundle::moving(positions[i], velocities[i], m, rho)),
@@ -221,16 +229,22 @@ impl Simulation {
         let (step, terms) = build_schedule(model, &disc);
         let probe = build_probe(&disc);
         let verlet = disc.numerics.integrator == Integrator::Verlet;
+        let share = model.model().polygon_share(&disc);
         world.insert_resource(disc);
         world.insert_resource(Neighbours::default());
         world.insert_resource(SimClock::default());
         world.insert_resource(Diagnostics::default());
         world.insert_resource(StageTimings::default());
+        world.insert_resource(PolygonShare(share));
+        // The drops as they start, for a probe before the first step; one drop of no p_b
+        // when no polygon carries it.
+        world.insert_resource(Drops::default());
+        let mut start = new_schedule();
+        start.add_systems((neighbours::build_neighbours, drops::search_drops).chain());
         if verlet {
-            let mut start = new_schedule();
-            start.add_systems((neighbours::build_neighbours, density::initial_offsets).chain());
-            start.run(&mut world);
+            start.add_systems(density::initial_offsets.after(drops::search_drops));
         }
+        start.run(&mut world);
         Self { world, step, terms, probe, sample: new_schedule() }
     }
 

@@ -260,10 +260,6 @@ pub struct Discretisation {
     /// Density every particle starts with (kg/m^3).
     pub initial_density: f64,
     pub kernel: Wendland2D,
-    /// p_b (Pa): the part of the Laplace pressure taken out of every particle's pressure term
-    /// and put on the area of the free-surface polygon instead ([`crate::surface_tension::surface_polygon`]);
-    /// zero without that polygon.
-    pub background_pressure: f64,
 }
 
 /// The scalars of an initial particle layout.
@@ -293,7 +289,6 @@ impl Discretisation {
             centre: DVec2::ZERO,
             body_force: DVec2::ZERO,
             kernel,
-            background_pressure: 0.0,
         }
     }
 

@@ -1,4 +1,6 @@
-//! The particles: their components (one entity each) and the initial packings.
+//! The particles: their components (one entity each), the initial packings and the drops
+//! they form.
 
 pub mod components;
+pub mod drops;
 pub mod packing;

@@ -69,12 +69,11 @@ impl Model for CsfParams {
         self.delta == CsfDelta::Tangents
     }
 
-    fn background_pressure(&self, disc: &Discretisation, particles: usize) -> f64 {
+    fn polygon_share(&self, disc: &Discretisation) -> f64 {
         if !self.has_boundary_polygon() {
             return 0.0;
         }
-        let share = disc.numerics.laplace_pressure_in_particles.unwrap_or(LAPLACE_PRESSURE_IN_PARTICLES);
-        (1.0 - share) * surface_polygon::laplace_pressure(disc, particles)
+        1.0 - disc.numerics.laplace_pressure_in_particles.unwrap_or(LAPLACE_PRESSURE_IN_PARTICLES)
     }
 
     fn fluid_terms<T: PairTerm<Fluid>>(

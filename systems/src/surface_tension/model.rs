@@ -22,9 +22,10 @@ pub trait Model {
     fn has_boundary_polygon(&self) -> bool {
         false
     }
-    /// p_b (Pa) taken out of every particle's pressure term for a drop of `particles`
-    /// particles ([`Discretisation::background_pressure`]); zero unless the model carries it.
-    fn background_pressure(&self, _disc: &Discretisation, _particles: usize) -> f64 {
+    /// The share of each drop's Laplace pressure taken out of its particles' pressure term
+    /// and carried by its boundary polygon ([`crate::particles::drops::Drops::background`]);
+    /// zero unless the model carries it.
+    fn polygon_share(&self, _disc: &Discretisation) -> f64 {
         0.0
     }
     /// Appends the model's terms of the fluid pass to `terms` and goes on with `next`.

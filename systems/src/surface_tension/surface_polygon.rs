@@ -33,6 +33,7 @@
 use crate::pairs::neighbours::Neighbours;
 use crate::params::Discretisation;
 use crate::particles::components::{Acceleration, Position, PositionDivergence, single_table};
+use crate::particles::drops::Drops;
 use crate::terms::free_surface::SURFACE_REGION_DIV_R;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
@@ -110,23 +111,16 @@ pub struct Boundary {
 impl Boundary {
     const NONE: Self = Self { length: 0.0, area: 0.0, vertices: 0 };
 
-    /// Its energy sigma L - p_b (A + L Δs/2) (J/m), with the background p_b of `disc`.
-    pub fn energy(&self, disc: &Discretisation) -> f64 {
-        line_coefficient(disc) * self.length - disc.background_pressure * self.area
+    /// Its energy sigma L - p_b (A + L Δs/2) (J/m), for one drop of background `p_b`.
+    pub fn energy(&self, disc: &Discretisation, p_b: f64) -> f64 {
+        line_coefficient(disc, p_b) * self.length - p_b * self.area
     }
 }
 
 /// sigma - p_b Δs/2: p_b acts on the liquid's area, the polygon's plus the half row of the
 /// vertices outside it, A + L Δs/2.
-pub fn line_coefficient(disc: &Discretisation) -> f64 {
-    disc.fluid.surface_tension - 0.5 * disc.background_pressure * disc.spacing
-}
-
-/// The drop's Laplace pressure sigma / R_eq, R_eq the radius of the circle of the `count`
-/// particles' area (p_b is the polygon's share of it).
-pub fn laplace_pressure(disc: &Discretisation, count: usize) -> f64 {
-    let area = count as f64 * disc.mass / disc.initial_density;
-    disc.fluid.surface_tension / (area / std::f64::consts::PI).sqrt()
+pub fn line_coefficient(disc: &Discretisation, p_b: f64) -> f64 {
+    disc.fluid.surface_tension - 0.5 * p_b * disc.spacing
 }
 
 /// The boundary of the particles at `x` (div r and the neighbour lists of those positions).
@@ -154,24 +148,27 @@ pub fn boundary(x: &[Position], div_r: &[PositionDivergence], neighbours: &Neigh
 
 /// Adds -grad(sigma L - p_b (A + L Δs/2)) / m to every particle: (sigma - p_b Δs/2)
 /// (x_j - x_i)/|x_j - x_i| and p_b times half the outward normal -perp(x_q - x_p) of each of
-/// its edges.
+/// its edges, p_b the mean of the edge's ends' drops' (one drop's, but across a gap of under
+/// 2 alpha between two drops, which the alpha shape bridges).
 pub fn line_tension(
     mut query: Query<(&Position, &PositionDivergence, &mut Acceleration)>,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
+    drops: Res<Drops>,
 ) {
     let Some((x, div_r, acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
     let alpha = ALPHA_OVER_H * disc.h();
-    let sigma_over_m = line_coefficient(&disc) / disc.mass;
-    let half_pb_over_m = 0.5 * disc.background_pressure / disc.mass;
+    let m = disc.mass;
     ContiguousMut::bypass_change_detection_split(acc).0.par_iter_mut().enumerate().for_each(|(i, acc)| {
+        let p_i = drops.background_of(i);
         acc.0 += edges(i, x, div_r, &neighbours, alpha)
             .map(|(j, sides)| {
+                let p_b = 0.5 * (p_i + drops.background_of(j));
                 let pull = f64::from(sides.count_ones()) * (x[j].0 - x[i].0).normalize();
                 let push: DVec2 = directed(i, j, x, sides).map(|d| -d.perp()).sum();
-                sigma_over_m * pull + half_pb_over_m * push
+                line_coefficient(&disc, p_b) / m * pull + 0.5 * p_b / m * push
             })
             .sum::<DVec2>();
     });

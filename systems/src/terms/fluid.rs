@@ -11,6 +11,7 @@ use crate::params::Discretisation;
 use crate::particles::components::{
     Acceleration, Density, DensityRate, Position, PressureTerm, ShiftSums, Velocity, Volume, single_table,
 };
+use crate::particles::drops::Drops;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 use rayon::prelude::*;
@@ -116,18 +117,23 @@ impl super::Group for Fluid {
     }
 }
 
-/// p = B ((rho/rho0)^7 - 1), Eq. 3, less the background p_b that the surface polygon carries,
-/// stored as (p - p_b) / rho^2.
-pub fn equation_of_state(mut query: Query<(&Density, &mut PressureTerm)>, disc: Res<Discretisation>) {
+/// p = B ((rho/rho0)^7 - 1), Eq. 3, less the background p_b of the particle's drop that its
+/// surface polygon carries, stored as (p - p_b) / rho^2.
+pub fn equation_of_state(
+    mut query: Query<(&Density, &mut PressureTerm)>,
+    disc: Res<Discretisation>,
+    drops: Res<Drops>,
+) {
     let Some((rho, term)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
-    let (fluid, background) = (&disc.fluid, disc.background_pressure);
+    let fluid = &disc.fluid;
     ContiguousMut::bypass_change_detection_split(term)
         .0
         .par_iter_mut()
         .zip(rho.par_iter())
-        .for_each(|(t, rho)| t.0 = (fluid.pressure(rho.0) - background) / (rho.0 * rho.0));
+        .zip(drops.particle_backgrounds().par_iter())
+        .for_each(|((t, rho), p_b)| t.0 = (fluid.pressure(rho.0) - p_b) / (rho.0 * rho.0));
 }
 
 type InputQuery<'w, 's> = Query<

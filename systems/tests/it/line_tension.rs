@@ -11,6 +11,7 @@ use droplet_systems::Simulation;
 use droplet_systems::pairs::neighbours::Neighbours;
 use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics};
 use droplet_systems::particles::components::{Acceleration, Density, Position, PositionDivergence, Velocity};
+use droplet_systems::particles::drops::Drops;
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
 use droplet_systems::surface_tension::SurfaceTension;
 use droplet_systems::surface_tension::csf::{CsfDelta, CsfParams};
@@ -42,6 +43,13 @@ fn drop(theta: f64, dt: f64, in_particles: f64) -> Simulation {
     let layout = Layout { spacing: SPACING, area_per_particle, radius, initial_pressure };
     let model = SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents });
     Simulation::new(&x, Discretisation::new(fluid, numerics, layout), &model)
+}
+
+/// p_b of the one drop.
+fn background(sim: &Simulation) -> f64 {
+    let drops = sim.world.resource::<Drops>();
+    assert_eq!(drops.particles.len(), 1);
+    drops.background[0]
 }
 
 /// The boundary of the particles at the step the density holds (for Verlet, Position is
@@ -87,15 +95,14 @@ fn the_boundary_of_a_ring_drop_is_its_outer_ring() {
 #[test]
 fn the_polygon_of_a_circle_at_rest_balances_its_line_tension() {
     let (mut sim, acc) = at_rest(std::f64::consts::FRAC_PI_2);
-    let disc = sim.discretisation().clone();
+    let (disc, pb) = (sim.discretisation().clone(), background(&sim));
     let radius = SPACING * (RINGS - 1) as f64;
     // p_b = sigma / R_eq, R_eq = R + Δs/2 for the ring packing (docs/theory.md section 2).
-    assert!((disc.background_pressure * (radius + 0.5 * SPACING) / SIGMA - 1.0).abs() < 1e-12);
+    assert!((pb * (radius + 0.5 * SPACING) / SIGMA - 1.0).abs() < 1e-12);
     // Each vertex is pulled by 2 (sigma - p_b Δs/2) sin(pi/n) and pushed by p_b R sin(2 pi/n),
     // n = 6 (rings - 1) of them; nothing else moves (p - p_b is zero).
     let n = 6.0 * (RINGS - 1) as f64;
     let (sin, cos) = (std::f64::consts::PI / n).sin_cos();
-    let pb = disc.background_pressure;
     let residual = 2.0 * sin * (SIGMA - 0.5 * pb * SPACING - pb * radius * cos);
     let largest = acc.iter().map(|a| disc.mass * a.length()).fold(0.0, f64::max);
     assert!((largest / residual.abs() - 1.0).abs() < 1e-6, "a force of {largest:e} N/m against {residual:e}");
@@ -114,7 +121,7 @@ fn the_polygon_of_a_circle_at_rest_balances_its_line_tension() {
 #[test]
 fn the_force_is_minus_the_gradient_of_the_boundary_energy_with_no_net_force_or_torque() {
     let (mut sim, acc) = at_rest(0.55 * std::f64::consts::PI);
-    let disc = sim.discretisation().clone();
+    let (disc, pb) = (sim.discretisation().clone(), background(&sim));
     let (m, h) = (disc.mass, disc.kernel.h());
     let (_, x, div_r) = boundary_now(&mut sim, 0.0);
     let neighbours = sim.world.resource::<Neighbours>();
@@ -124,7 +131,7 @@ fn the_force_is_minus_the_gradient_of_the_boundary_energy_with_no_net_force_or_t
     let energy_at = |d: DVec2| {
         let mut moved = x.clone();
         moved[i].0 += d;
-        boundary(&moved, &div_r, neighbours, h).energy(&disc)
+        boundary(&moved, &div_r, neighbours, h).energy(&disc, pb)
     };
     let gradient = DVec2::new(
         (energy_at(DVec2::X * eps) - energy_at(-DVec2::X * eps)) / (2.0 * eps),
@@ -194,11 +201,11 @@ fn an_inviscid_drop_keeps_kinetic_internal_and_surface_energy() {
     // sigma L - p_b (A + L Δs/2).
     let energy = |sim: &mut Simulation| {
         let b = boundary_now(sim, dt).0;
-        let disc = sim.discretisation().clone();
+        let (disc, pb) = (sim.discretisation().clone(), background(sim));
         let w = &mut sim.world;
         let volume: f64 = w.query::<&Density>().iter(w).map(|rho| disc.mass / rho.0).sum();
         let internal = common::kinetic_and_internal(sim, Integrator::Verlet, dt);
-        (internal + disc.background_pressure * volume, b.energy(&disc))
+        (internal + pb * volume, b.energy(&disc, pb))
     };
     sim.step();
     let (k0, s0) = energy(&mut sim);
