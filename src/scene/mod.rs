@@ -23,8 +23,9 @@ use bodies::{Bodies, Body};
 use checks::Checker;
 use droplet_systems::integrate::time_step;
 use droplet_systems::params::{
-    Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE, LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics,
-    capillary_sound_speed, laplace_pressure_in_particles, shifting_for,
+    BODIES_DENSITY_DIFFUSION, Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE,
+    LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics, capillary_sound_speed, laplace_pressure_in_particles,
+    shifting_for,
 };
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
 use droplet_systems::surface_tension::SurfaceTension;
@@ -60,7 +61,8 @@ pub struct Scene {
 /// may leave it to [`capillary_sound_speed`]; shifting follows the liquid's Ohnesorge number
 /// ([`shifting_for`]); with the alpha-shape line tension the Laplace pressure's share in the
 /// particles follows it and the release's flattest side ([`laplace_pressure_in_particles`]) and
-/// a large release gets [`LARGE_RELEASE_DENSITY_DIFFUSION`], where the scene sets none of them.
+/// a large release gets [`LARGE_RELEASE_DENSITY_DIFFUSION`], a scene of bodies
+/// [`BODIES_DENSITY_DIFFUSION`], where the scene sets none of them.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SceneFile {
@@ -99,6 +101,9 @@ impl From<SceneFile> for Scene {
         let mut numerics = s.numerics;
         let oh = ohnesorge(&fluid, g.equivalent_radius());
         numerics.shifting.get_or_insert(shifting_for(oh));
+        if let Geometry::Bodies(_) = g {
+            numerics.density_diffusion.get_or_insert(BODIES_DENSITY_DIFFUSION);
+        }
         if s.surface_tension.has_boundary_polygon() {
             match g {
                 Geometry::Ring(ring) => {

@@ -97,7 +97,8 @@ pub struct Numerics {
     /// The viscous term of the momentum equation (Eq. 15).
     pub viscous_operator: ViscousOperator,
     /// delta of the delta-SPH density diffusion (Molteni & Colagrossi 2009); 0 for none.
-    /// Unset: none, except for a scene's large release (`LARGE_RELEASE_DENSITY_DIFFUSION`).
+    /// Unset: none, except for a scene's large release (`LARGE_RELEASE_DENSITY_DIFFUSION`)
+    /// and a scene of bodies (`BODIES_DENSITY_DIFFUSION`).
     pub density_diffusion: Option<f64>,
     /// Factor C on the particle shifting of [`crate::terms::shifting`] (Sun et al. 2017's, down
     /// the density gradient); 0 for none. Unset: [`SHIFTING`]; a scene resolves it from its
@@ -170,6 +171,12 @@ pub fn laplace_pressure_in_particles(least_curvature_times_req: f64, ohnesorge: 
 /// paper's small release it would double the damping (+101% against the exact theory), and
 /// the inviscid drop fails the density limit at 0.19 s.
 pub const LARGE_RELEASE_DENSITY_DIFFUSION: f64 = 0.03;
+
+/// The delta-SPH density diffusion of a scene of bodies, the literature's value: a body starts
+/// out of equilibrium (a square's corners, an impact), and without it the pressure noise of
+/// that start turns into particle noise (the 2 mm water square: clumped at 9.3 ms; with 0.1
+/// it runs 20 ms, its mode 4 decaying at 47 1/s, 55 with 0.03).
+pub const BODIES_DENSITY_DIFFUSION: f64 = 0.1;
 
 /// How a step advances the particles.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]

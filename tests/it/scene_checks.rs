@@ -392,7 +392,8 @@ fn the_share_of_the_laplace_pressure_is_refused_where_no_polygon_carries_the_res
 
 /// With the alpha-shape line tension the particles carry 1 - kappa_min R_eq of the Laplace
 /// pressure (at least 0.2), and a large release (eps >= 0.2) gets density diffusion 0.03; a
-/// scene's own values win, and no other surface force gets either.
+/// scene's own values win, and no other surface force gets either; bodies get density
+/// diffusion 0.1.
 #[test]
 fn the_numerics_defaults_follow_the_release() {
     let large = include_str!("../../scenarios/liquids/water_large_deformation.yaml");
@@ -415,6 +416,15 @@ fn the_numerics_defaults_follow_the_release() {
     let other = Scene::parse(large, &["surface_tension.delta=surface_spacing".into()]).unwrap();
     assert_eq!(other.numerics.laplace_pressure_in_particles, None);
     assert_eq!(other.numerics.density_diffusion, None);
+    // Bodies: every drop's whole Laplace pressure in its particles, and the literature's delta
+    // for any model; a scene's own delta wins.
+    let bodies = Scene::parse(BODIES, &[]).unwrap();
+    assert_eq!(bodies.numerics.laplace_pressure_in_particles, Some(1.0));
+    assert_eq!(bodies.numerics.density_diffusion, Some(0.1));
+    let iif = Scene::parse(BODIES, &["surface_tension={model: iif, strength: 0.001}".into()]).unwrap();
+    assert_eq!(iif.numerics.density_diffusion, Some(0.1));
+    let off = Scene::parse(BODIES, &["numerics.density_diffusion=0".into()]).unwrap();
+    assert_eq!(off.numerics.density_diffusion, Some(0.0));
 }
 
 /// The 100x-viscosity scene: a 2 mm water drop, R_eq = 2.05 mm at N = 1261.
