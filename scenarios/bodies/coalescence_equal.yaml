@@ -1,11 +1,13 @@
 # Two equal water drops at rest, touching, coalesce.
-# Shows: the neck between two 1 mm drops (N = 2 x 1256) widens under surface tension, the
+# Shows: the neck between two 1 mm drops (N = 2 x 1253) widens under surface tension, the
 #   merged drop swings in mode 2 about the circle of their joint area and settles.
 # Reference: the merged circle, r_eq = sqrt(2) mm = 1.414 mm; its Laplace pressure
 #   sigma / r_eq = 51.5 Pa; the exact linear viscous mode 2 at r_eq (docs/theory.md
 #   section 8): Rayleigh's T_2 = 2 pi sqrt(rho r_eq^3 / (6 sigma)) = 16.0 ms.
 # Target: one drop from the first samples on, its area constant to 0.5%.
-# Today: clumps at 6.9 ms (the neck starts one particle wide); not yet run through.
+# Today: the neck closes and the merged drop swings (a_2 0.40 at 10.5 ms, r_eq to 0.01%), then
+#   a pair clumps at 12.4 ms; with numerics.clump_fraction: 0 it runs its 60 ms, mode-2 half
+#   periods 8.1-9.3 ms (T about 17.6 ms at a_2 0.3-0.4, +10%), decaying 4-5 times too fast.
 geometry:
   spacing: 5.0e-5           # m: r/20
   bodies:

@@ -1,10 +1,10 @@
 # Two equal water drops collide head on.
-# Shows: two 0.5 mm drops (N = 2528) at 0.5 m/s each meet, merge and swing; the Weber number
+# Shows: two 0.5 mm drops (N = 2508) at 0.5 m/s each meet, merge and swing; the Weber number
 #   We = rho (2U)^2 (2r) / sigma = 13.7 on the relative speed and the diameter.
 # Reference: the total momentum (zero) and angular momentum (zero) are conserved exactly.
 # Target: momentum within 1% of one drop's initial momentum, one drop after contact.
-# Today: fails the density limit at 0.29 ms; with --set numerics.density_diffusion=0.1 it
-#   completes, one drop from 0.2 ms on.
+# Today: completes, one drop from 0.2 ms on; momentum zero to 1e-17 kg m/s per m, max
+#   |rho/rho0 - 1| 3.8%. Run time: about 12 s.
 geometry:
   spacing: 2.5e-5           # m: r/20
   bodies:

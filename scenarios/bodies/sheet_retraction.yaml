@@ -1,11 +1,11 @@
 # A flat sheet of water retracts from its ends: the Taylor-Culick test.
-# Shows: a sheet 0.5 mm thick and 10 mm long (20 thicknesses, N = 2000) gathers its ends into
+# Shows: a sheet 0.5 mm thick and 10 mm long (20 thicknesses, N = 1860) gathers its ends into
 #   rims that run inwards at a constant speed.
 # Reference: the Taylor-Culick speed V = sqrt(2 sigma / (rho h)) = 0.540 m/s, exact in 2D by
 #   the momentum balance of the rim, for any viscosity once the rim has formed.
 # Target: the ends' speed (drops.csv's xmax) within 5% of V once they have moved 5 h.
-# Today: fails the density limit at 2.9 ms; with --set numerics.density_diffusion=0.1 it
-#   completes, the ends at 0.44-0.47 m/s from 1 ms on (-13% to -18% of V).
+# Today: completes; the ends run at 0.45-0.50 m/s from 1 ms on (-8% to -17% of V); the
+#   drop count reads 3 for one sample at 5.0 ms. Run time: about 9 s.
 geometry:
   spacing: 5.0e-5           # m: h/10
   bodies:

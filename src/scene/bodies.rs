@@ -2,7 +2,8 @@
 //! scene's one hexagonal lattice, optionally moving (docs/scenes.md, Bodies).
 //!
 //! Every body samples the same lattice: rows [`ROW`] Δs apart, points [`PITCH`] Δs apart
-//! along a row, odd rows shifted by half a pitch, so that a particle stands for the cell
+//! along a row, every other row shifted by half a pitch and no point on either axis
+//! ([`lattice_point`]), so that a particle stands for the cell
 //! PITCH x ROW = Δs^2 around it and every particle has the one mass rho0 Δs^2. Hexagonal, not
 //! square: a square lattice is no state of rest of the pressure forces, and a lattice-filled
 //! circle at rest turned into particle noise of 1e-4 J/m and clumped within 3 ms, where the
@@ -215,7 +216,7 @@ impl Shape<'_> {
         let (lo, hi) = self.bounds();
         let (pitch, row) = (PITCH * spacing, ROW * spacing);
         let mut points = Vec::new();
-        for j in (lo.y / row).ceil() as i64..=(hi.y / row).floor() as i64 {
+        for j in (lo.y / row - 0.5).ceil() as i64..=(hi.y / row - 0.5).floor() as i64 {
             let shift = row_shift(j);
             for i in (lo.x / pitch - shift).ceil() as i64..=(hi.x / pitch - shift).floor() as i64 {
                 if self.contains(lattice_point((i, j), spacing)) {
@@ -240,15 +241,17 @@ pub const PITCH: f64 = 1.074_569_931_823_542;
 /// The lattice's row spacing, in Δs: sqrt(3)/2 of the pitch.
 pub const ROW: f64 = 0.930_604_859_102_099_6;
 
-/// The shift of row j along x, in pitches: half a pitch on even rows, so that rows j and -j
-/// match and a shape symmetric about both axes is filled symmetrically.
+/// The shift of row j along x, in pitches: a quarter on even rows, three quarters on odd ones,
+/// with the rows half a row off the x axis, so that no point lies on either axis (two bodies
+/// that touch on an axis meet between points, not at a row of points that neither holds) and
+/// the lattice is its own turn by half a turn about the origin.
 fn row_shift(j: i64) -> f64 {
-    if j.rem_euclid(2) == 0 { 0.5 } else { 0.0 }
+    if j.rem_euclid(2) == 0 { 0.25 } else { 0.75 }
 }
 
-/// The position of lattice point (i, j) (m): ((i + shift) PITCH Δs, j ROW Δs).
+/// The position of lattice point (i, j) (m): ((i + shift) PITCH Δs, (j + 1/2) ROW Δs).
 pub fn lattice_point((i, j): (i64, i64), spacing: f64) -> DVec2 {
-    DVec2::new((i as f64 + row_shift(j)) * PITCH * spacing, j as f64 * ROW * spacing)
+    DVec2::new((i as f64 + row_shift(j)) * PITCH * spacing, (j as f64 + 0.5) * ROW * spacing)
 }
 
 /// The signed area of a polygon (m^2): positive when its vertices run anticlockwise.
@@ -324,7 +327,7 @@ mod tests {
         assert!((PITCH * ROW - 1.0).abs() < 1e-15 && (ROW / PITCH - 0.75f64.sqrt()).abs() < 1e-15);
         let x = |i, j| lattice_point((i, j), dx);
         for (a, b) in
-            [((0, 0), (1, 0)), ((0, 0), (0, 1)), ((0, 0), (1, 1)), ((0, 1), (-1, 2)), ((0, 1), (0, 2))]
+            [((0, 0), (1, 0)), ((0, 0), (0, 1)), ((0, 0), (-1, 1)), ((0, 1), (0, 2)), ((0, 1), (1, 2))]
         {
             assert!(((x(a.0, a.1) - x(b.0, b.1)).length() - PITCH * dx).abs() < 1e-15, "{a:?} {b:?}");
         }

@@ -64,7 +64,7 @@ fn drops_are_the_connected_bodies() {
 }
 
 /// The hex square's initial |c_4| / r_eq at Δs = 1e-4, as its lattice points give it.
-const A4: f64 = 0.1321;
+const A4: f64 = 0.1341;
 
 /// The square's particles fill its area L^2 to within the half row at its edge, and keep their
 /// area as it rounds: r_eq = sqrt(sum m / rho / pi) moves by half the density's variation, a
