@@ -26,8 +26,8 @@ use integrate::SimClock;
 use integrate::density;
 use pairs::neighbours::{self, Neighbours};
 use params::{Discretisation, Integrator, ViscousOperator};
-use particles::components::ParticleBundle;
-use particles::drops::{self, Drops, PolygonShare};
+use particles::components::{ParticleBundle, Position, single_table};
+use particles::drops::{DROP_STEPS, Drops, LINK_SPACINGS, PolygonShare};
 use particles::packing;
 use surface_tension::{Model, ModelTerms, SurfaceTension, WithModel};
 use terms::continuity::Continuity;
@@ -119,7 +119,7 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
         add_stage(
             &mut schedule,
             SphSystems::NeighbourGrid,
-            (start_stage_clock, neighbours::build_neighbours, drops::search_drops).chain(),
+            (start_stage_clock, neighbours::build_neighbours, search_drops).chain(),
         );
     } else {
         add_stage(
@@ -154,6 +154,24 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
     }
     add_stage(&mut schedule, SphSystems::Diagnostics, diagnostics::diagnose);
     (schedule, terms)
+}
+
+/// Stage `NeighbourGrid`, after the neighbour search: finds the drops and their p_b every
+/// `DROP_STEPS` steps, scheduled only for a model whose polygon carries a share.
+fn search_drops(
+    query: Query<&Position>,
+    neighbours: Res<Neighbours>,
+    disc: Res<Discretisation>,
+    clock: Res<SimClock>,
+    share: Res<PolygonShare>,
+    mut drops: ResMut<Drops>,
+) {
+    if !clock.step.is_multiple_of(DROP_STEPS) {
+        return;
+    }
+    let x: &[Position] = single_table(query.contiguous_iter().expect("Position is dense")).unwrap_or(&[]);
+    drops.find(x.len(), |i| x[i].0, |i| neighbours.of(i), LINK_SPACINGS * disc.spacing);
+    drops.set_background(&disc, share.0);
 }
 
 /// The step schedule for the scene's model and the terms it runs.
@@ -240,9 +258,9 @@ impl Simulation {
         // when no polygon carries it.
         world.insert_resource(Drops::default());
         let mut start = new_schedule();
-        start.add_systems((neighbours::build_neighbours, drops::search_drops).chain());
+        start.add_systems((neighbours::build_neighbours, search_drops).chain());
         if verlet {
-            start.add_systems(density::initial_offsets.after(drops::search_drops));
+            start.add_systems(density::initial_offsets.after(search_drops));
         }
         start.run(&mut world);
         Self { world, step, terms, probe, sample: new_schedule() }

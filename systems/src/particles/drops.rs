@@ -4,10 +4,7 @@
 //! A drop's p_b follows its own size, so that drops of any size and number, and drops that
 //! merge or split, each carry their own Laplace pressure.
 
-use crate::integrate::SimClock;
-use crate::pairs::neighbours::Neighbours;
 use crate::params::Discretisation;
-use crate::particles::components::{Position, single_table};
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 
@@ -117,24 +114,7 @@ pub fn laplace_pressure(disc: &Discretisation, count: usize) -> f64 {
 }
 
 /// The share of a drop's Laplace pressure that its boundary polygon carries: what
-/// [`Drops::set_background`] is given, a resource so that the search system can read it.
+/// [`Drops::set_background`] is given, a resource so that the search system
+/// (`search_drops` in lib.rs) can read it.
 #[derive(Resource, Debug, Clone, Copy)]
 pub struct PolygonShare(pub f64);
-
-/// Stage `NeighbourGrid`, after the neighbour search: finds the drops and their p_b every
-/// [`DROP_STEPS`] steps, scheduled only for a model whose polygon carries a share.
-pub fn search_drops(
-    query: Query<&Position>,
-    neighbours: Res<Neighbours>,
-    disc: Res<Discretisation>,
-    clock: Res<SimClock>,
-    share: Res<PolygonShare>,
-    mut drops: ResMut<Drops>,
-) {
-    if !clock.step.is_multiple_of(DROP_STEPS) {
-        return;
-    }
-    let x: &[Position] = single_table(query.contiguous_iter().expect("Position is dense")).unwrap_or(&[]);
-    drops.find(x.len(), |i| x[i].0, |i| neighbours.of(i), LINK_SPACINGS * disc.spacing);
-    drops.set_background(&disc, share.0);
-}
