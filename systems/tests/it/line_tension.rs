@@ -221,3 +221,46 @@ fn an_inviscid_drop_keeps_kinetic_internal_and_surface_energy() {
     // Verlet's bounded O(dt^2) error: 1e-3 of the oscillation's energy is 4 times the measured.
     assert!(error < 1e-3 * motion, "energy error {error:e} J/m against an oscillation of {motion:e}");
 }
+
+/// Two drops of different sizes, apart: each is its own drop, found at the start and again
+/// in the run, and carries p_b = (1 - beta) sigma / R_eq of its own particles' area, not of
+/// the whole liquid's, and each of its particles reads that p_b.
+#[test]
+fn each_drop_carries_the_background_pressure_of_its_own_size() {
+    let (big, small) = (SPACING * (RINGS - 1) as f64, SPACING * 5.0);
+    let mut x = ring_packing(big, RINGS);
+    let n_big = x.len();
+    x.extend(ring_packing(small, 6).into_iter().map(|p| p + DVec2::new(big + small + 4.0 * SPACING, 0.0)));
+    let fluid = Fluid { density: 1000.0, viscosity: 1e-3, surface_tension: SIGMA, sound_speed: 5.0 };
+    let beta = 0.2;
+    let numerics = Numerics { laplace_pressure_in_particles: Some(beta), ..Default::default() };
+    let area_per_particle = ring_area_per_particle(big, SPACING, n_big);
+    let layout = Layout { spacing: SPACING, area_per_particle, radius: big, initial_pressure: 0.0 };
+    let model = SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents });
+    let mut sim = Simulation::new(&x, Discretisation::new(fluid, numerics, layout), &model);
+    let expected =
+        |n: usize| (1.0 - beta) * SIGMA / (n as f64 * area_per_particle / std::f64::consts::PI).sqrt();
+    let check = |sim: &Simulation| {
+        let drops = sim.world.resource::<Drops>();
+        let mut found: Vec<(u32, f64)> =
+            drops.particles.iter().zip(&drops.background).map(|(&n, &p)| (n, p)).collect();
+        found.sort_by_key(|&(n, _)| std::cmp::Reverse(n));
+        let n_small = (x.len() - n_big) as u32;
+        assert_eq!(found.iter().map(|f| f.0).collect::<Vec<_>>(), [n_big as u32, n_small]);
+        // Same float operations in the engine and here: equal to rounding.
+        for (n, p) in found {
+            assert!((p / expected(n as usize) - 1.0).abs() < 1e-12, "{n} particles: p_b {p}");
+        }
+        for (i, &label) in drops.label.iter().enumerate() {
+            assert_eq!(drops.background_of(i), drops.background[label as usize]);
+        }
+    };
+    check(&sim);
+    // The smaller drop's p_b is the larger's times sqrt(N_big / N_small): about 2.
+    let ratio = expected(x.len() - n_big) / expected(n_big);
+    assert!((ratio - (n_big as f64 / (x.len() - n_big) as f64).sqrt()).abs() < 1e-12);
+    for _ in 0..=droplet_systems::particles::drops::DROP_STEPS {
+        sim.step();
+    }
+    check(&sim);
+}
