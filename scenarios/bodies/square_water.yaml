@@ -6,10 +6,11 @@
 #   T_4 = 2 pi sqrt(rho r_eq^3 / (60 sigma)) = 3.59 ms, Oh = 3.5e-3.
 # Target: r_eq within 0.5% (drops.csv), a_4 from 0.137 (the square's own) decaying; the mode-4
 #   period within 2% of T_4 once a_4 < 0.05.
-# Today: the particles' r_eq 1.11204 mm (the lattice's half row at the edge), -0.02% at 20 ms;
-#   |a_4| has its maxima every 1.80-1.90 ms (a period of about 3.64 ms at a_4 0.06-0.13, the
-#   samples 0.1 ms apart) and decays at 49 1/s, 2.5 times the linear viscous 19.4 1/s at
-#   that r_eq: period and damping not yet validated. Run time: about 9 s.
+# Today: the particles' r_eq 1.11204 mm (the lattice's half row at the edge), -0.02% at 40 ms.
+#   Period from the maxima of |a_4| (parabola through each): 3.567 ms once a_4 < 0.05, +1.2%
+#   against Rayleigh's 3.524 ms at that r_eq (+0.9% below 0.03). Decay 63 1/s against the
+#   linear viscous 19.4 1/s; inviscid it decays at 80 1/s, so the loss is not viscous (energy
+#   leaving mode 4): damping not yet validated. Run time: about 14 s on 2 threads.
 geometry:
   spacing: 5.0e-5           # m: L/40
   bodies:
@@ -21,4 +22,6 @@ fluid:
 surface_tension:
   model: csf
 run:
-  end_time: 0.02            # s: about 5.5 periods of mode 4
+  end_time: 0.04            # s: about 11 periods of mode 4, a_4 from 0.136 to 0.014
+output:
+  sample_interval: 2.0e-5   # s: 180 samples a period, for the maxima of |a_4|

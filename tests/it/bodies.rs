@@ -1,6 +1,7 @@
 //! Scenes of bodies against what is exact for them: a uniform body force accelerates the
 //! centre of mass at g, bodies apart stay apart drops and touching ones are one, and a
-//! square's particles keep the area of the circle it relaxes to.
+//! square's particles keep the area of the circle it relaxes to and it swings at Rayleigh's
+//! mode-4 period once small.
 
 use droplet::analysis::drops::Drop;
 use droplet::run::RunRecord;
@@ -85,4 +86,48 @@ fn a_square_keeps_the_area_of_its_circle() {
     let least = drops.iter().map(|d| d.a4).fold(f64::INFINITY, f64::min);
     assert!(least < 0.25 * drops[0].a4, "least a_4 {least}");
     assert!(drops.iter().all(|d| d.drop == 0));
+}
+
+/// The mode-4 period of the square once |a_4| < 0.05 and Rayleigh's 2D
+/// T_4 = 2 pi sqrt(rho r_eq^3 / (60 sigma)) (docs/theory.md section 8) at the particles' r_eq:
+/// twice the mean spacing of the maxima of |a_4|, each placed by the parabola through its
+/// sample and the two beside it.
+fn square_period(drops: &[Drop]) -> (f64, f64) {
+    let (t, a): (Vec<f64>, Vec<f64>) = drops.iter().map(|d| (d.time, d.a4)).unzip();
+    let mut maxima: Vec<(f64, f64)> = Vec::new();
+    for i in 1..a.len() - 1 {
+        if a[i] > a[i - 1] && a[i] >= a[i + 1] {
+            let curve = a[i - 1] - 2.0 * a[i] + a[i + 1];
+            let offset = 0.5 * (a[i - 1] - a[i + 1]) / curve;
+            // Noise makes maxima closer than a seventh of a period; the swing's are T_4/2 apart.
+            if maxima.last().is_none_or(|m| t[i] - m.0 > 5e-4) {
+                maxima.push((t[i] + offset * (t[i + 1] - t[i]), a[i]));
+            }
+        }
+    }
+    let late: Vec<f64> = maxima.iter().filter(|m| m.1 < 0.05).map(|m| m.0).collect();
+    assert!(late.len() >= 3, "maxima {maxima:?}");
+    let period = 2.0 * (late[late.len() - 1] - late[0]) / (late.len() - 1) as f64;
+    let r = drops[drops.len() - 1].r_eq;
+    (period, 2.0 * std::f64::consts::PI * (1000.0 * r.powi(3) / (60.0 * 0.0728)).sqrt())
+}
+
+/// The square swings at Rayleigh's mode-4 period once small: within 2% (the bodies' target) at
+/// the scene's N = 1554, where the coarse N = 418 is +5.9% and this resolution +1.2%: the
+/// error falls about five times as Δs halves.
+#[test]
+#[ignore = "40 ms at N = 1554: about 15 s"]
+fn the_square_swings_at_rayleighs_mode_4_period() {
+    let (_, drops) = run(SQUARE, &[]);
+    let (period, rayleigh) = square_period(&drops);
+    assert!((period / rayleigh - 1.0).abs() < 0.02, "T_4 {period} s against {rayleigh} s");
+}
+
+/// The same at the coarse N = 418 (3 s): within 8%, its measured +5.9% and room for the
+/// samples' scatter; a surface force off by 20% would move the period by 10%.
+#[test]
+fn the_coarse_square_swings_near_rayleighs_mode_4_period() {
+    let (_, drops) = run(SQUARE, &["geometry.spacing=1.0e-4"]);
+    let (period, rayleigh) = square_period(&drops);
+    assert!((period / rayleigh - 1.0).abs() < 0.08, "T_4 {period} s against {rayleigh} s");
 }
