@@ -1,9 +1,11 @@
 # Two equal water drops collide head on.
 # Shows: two 0.5 mm drops (N = 2508) at 0.5 m/s each meet, merge and swing; the Weber number
 #   We = rho (2U)^2 (2r) / sigma = 13.7 on the relative speed and the diameter.
-# Reference: the total momentum (zero) and angular momentum (zero) are conserved exactly.
+# Reference: the total momentum (zero) is conserved exactly; the angular momentum is the
+#   lattice fill's (not zero: the fill is not mirror-symmetric) and shifting changes it.
 # Target: momentum within 1% of one drop's initial momentum, one drop after contact.
-# Today: completes, one drop from 0.2 ms on; momentum zero to 1e-17 kg m/s per m, max
+# Today: completes, one drop from 0.2 ms on; momentum zero to 1e-17 kg m/s per m; angular
+#   momentum 9.3e-10 at the start, moving by 8e-10 (0.3% of one drop's p r); max
 #   |rho/rho0 - 1| 3.8%. Run time: about 12 s.
 geometry:
   spacing: 2.5e-5           # m: r/20

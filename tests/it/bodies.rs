@@ -1,7 +1,7 @@
 //! Scenes of bodies against what is exact for them: a uniform body force accelerates the
 //! centre of mass at g, bodies apart stay apart drops and touching ones are one, and a
 //! square's particles keep the area of the circle it relaxes to and it swings at Rayleigh's
-//! mode-4 period once small.
+//! mode-4 period once small, and colliding drops merge with zero momentum.
 
 use droplet::analysis::drops::Drop;
 use droplet::run::RunRecord;
@@ -10,6 +10,7 @@ use droplet::scene::Scene;
 const FREE_FALL: &str = include_str!("../../scenarios/bodies/free_fall.yaml");
 const COALESCENCE: &str = include_str!("../../scenarios/bodies/coalescence_equal.yaml");
 const SQUARE: &str = include_str!("../../scenarios/bodies/square_water.yaml");
+const COLLISION: &str = include_str!("../../scenarios/bodies/collision_head_on.yaml");
 
 /// Runs `text` with `overrides`; the record and drops.csv's rows.
 fn run(text: &str, overrides: &[&str]) -> (RunRecord, Vec<Drop>) {
@@ -130,4 +131,18 @@ fn the_coarse_square_swings_near_rayleighs_mode_4_period() {
     let (_, drops) = run(SQUARE, &["geometry.spacing=1.0e-4"]);
     let (period, rayleigh) = square_period(&drops);
     assert!((period / rayleigh - 1.0).abs() < 0.08, "T_4 {period} s against {rayleigh} s");
+}
+
+/// Two drops meeting head on (N = 630, 0.6 ms): they are one drop from contact on, and the
+/// total momentum stays zero: every pair force is antisymmetric and shifting moves positions
+/// only, so 1e-12 of one drop's momentum bounds round-off.
+#[test]
+fn colliding_drops_merge_and_keep_zero_momentum() {
+    let (r, _) = run(COLLISION, &["geometry.spacing=5.0e-5", "run.end_time=6.0e-4"]);
+    assert_eq!((r.summary.drops.start, r.summary.drops.end), (2, 1));
+    let contact = r.summary.drops.changes[0].0;
+    assert!(contact < 3.0e-4, "one drop from {contact} s");
+    let one_drop = 0.5 * r.summary.particles as f64 * 1000.0 * 2.5e-9 * 0.5;
+    let worst = r.samples.iter().map(|s| s.momentum_x.hypot(s.momentum_y)).fold(0.0, f64::max);
+    assert!(worst < 1e-12 * one_drop, "momentum {worst} against {one_drop}");
 }
