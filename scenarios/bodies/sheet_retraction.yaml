@@ -5,7 +5,8 @@
 #   the momentum balance of the rim, for any viscosity once the rim has formed.
 # Target: the ends' speed (drops.csv's xmax) within 5% of V once they have moved 5 h.
 # Today: completes; the ends run at 0.45-0.50 m/s from 1 ms on (-8% to -17% of V); the
-#   drop count reads 3 for one sample at 5.0 ms. Run time: about 9 s.
+#   drop count reads 3 for one sample at 5.0 ms. At half the spacing (N = 8184) they run at
+#   0.42-0.44 m/s and a pair clumps at 7.2 ms: not converging to V. Run time: about 9 s.
 geometry:
   spacing: 5.0e-5           # m: h/10
   bodies:
