@@ -200,10 +200,12 @@ fn build_probe(disc: &Discretisation) -> Schedule {
     let curvature = surface::Compile.then(CurvatureTerm);
     let mut schedule = staged_schedule();
     schedule.add_systems(neighbours::build_neighbours.in_set(SphSystems::NeighbourGrid));
-    if disc.numerics.integrator == Integrator::Verlet {
-        // The density of the probed positions, as the next step's Density stage sums it.
-        schedule.add_systems(density::summation_density.in_set(SphSystems::Density));
-    }
+    // The density of the probed positions, as the next step's Density stage sums it.
+    match (disc.numerics.integrator == Integrator::Verlet, disc.numerics.shifting_factor() > 0.0) {
+        (true, false) => schedule.add_systems(density::summation_density.in_set(SphSystems::Density)),
+        (true, true) => schedule.add_systems(density::shifted_summation_density.in_set(SphSystems::Density)),
+        (false, _) => &mut schedule,
+    };
     schedule.add_systems(detect.system.in_set(SphSystems::Interactions));
     schedule.add_systems(curvature.system.in_set(SphSystems::SurfaceTension));
     schedule.add_systems(diagnostics::diagnose.in_set(SphSystems::Diagnostics));

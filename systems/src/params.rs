@@ -175,7 +175,7 @@ pub const LARGE_RELEASE_DENSITY_DIFFUSION: f64 = 0.03;
 /// The delta-SPH density diffusion of a scene of bodies, the literature's value: a body starts
 /// out of equilibrium (a square's corners, an impact), and without it the pressure noise of
 /// that start turns into particle noise (the 2 mm water square: clumped at 9.3 ms; with 0.1
-/// it runs 20 ms, its mode 4 decaying at 47 1/s, 55 with 0.03).
+/// its mode 4 decays at 23-30 1/s over 40 ms, with 0.03 at 28-47 and with none at 29-65).
 pub const BODIES_DENSITY_DIFFUSION: f64 = 0.1;
 
 /// How a step advances the particles.

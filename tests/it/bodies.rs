@@ -1,7 +1,7 @@
 //! Scenes of bodies against what is exact for them: a uniform body force accelerates the
 //! centre of mass at g, bodies apart stay apart drops and touching ones are one, and a
-//! square's particles keep the area of the circle it relaxes to and it swings at Rayleigh's
-//! mode-4 period once small, and colliding drops merge with zero momentum.
+//! square's particles keep the area of the circle it relaxes to, a viscous square swings and
+//! decays as the exact viscous mode 4 once small, and colliding drops merge with zero momentum.
 
 use droplet::analysis::drops::Drop;
 use droplet::run::RunRecord;
@@ -10,6 +10,7 @@ use droplet::scene::Scene;
 const FREE_FALL: &str = include_str!("../../scenarios/bodies/free_fall.yaml");
 const COALESCENCE: &str = include_str!("../../scenarios/bodies/coalescence_equal.yaml");
 const SQUARE: &str = include_str!("../../scenarios/bodies/square_water.yaml");
+const SQUARE_VISCOUS: &str = include_str!("../../scenarios/bodies/square_viscous.yaml");
 const COLLISION: &str = include_str!("../../scenarios/bodies/collision_head_on.yaml");
 
 /// Runs `text` with `overrides`; the record and drops.csv's rows.
@@ -89,11 +90,11 @@ fn a_square_keeps_the_area_of_its_circle() {
     assert!(drops.iter().all(|d| d.drop == 0));
 }
 
-/// The mode-4 period of the square once |a_4| < 0.05 and Rayleigh's 2D
-/// T_4 = 2 pi sqrt(rho r_eq^3 / (60 sigma)) (docs/theory.md section 8) at the particles' r_eq:
-/// twice the mean spacing of the maxima of |a_4|, each placed by the parabola through its
-/// sample and the two beside it.
-fn square_period(drops: &[Drop]) -> (f64, f64) {
+/// The mode-4 period and damping of the square once |a_4| < 0.05: twice the mean spacing of
+/// the maxima of |a_4|, each placed by the parabola through its sample and the two beside it,
+/// and the least-squares decay rate of their logarithm; and the exact viscous mode 4 of the
+/// liquid at the particles' r_eq (docs/theory.md section 8).
+fn square_mode(drops: &[Drop], viscosity: f64) -> (f64, f64, droplet::analysis::theory::Mode) {
     let (t, a): (Vec<f64>, Vec<f64>) = drops.iter().map(|d| (d.time, d.a4)).unzip();
     let mut maxima: Vec<(f64, f64)> = Vec::new();
     for i in 1..a.len() - 1 {
@@ -102,35 +103,50 @@ fn square_period(drops: &[Drop]) -> (f64, f64) {
             let offset = 0.5 * (a[i - 1] - a[i + 1]) / curve;
             // Noise makes maxima closer than a seventh of a period; the swing's are T_4/2 apart.
             if maxima.last().is_none_or(|m| t[i] - m.0 > 5e-4) {
-                maxima.push((t[i] + offset * (t[i + 1] - t[i]), a[i]));
+                maxima
+                    .push((t[i] + offset * (t[i + 1] - t[i]), a[i] - 0.25 * (a[i - 1] - a[i + 1]) * offset));
             }
         }
     }
-    let late: Vec<f64> = maxima.iter().filter(|m| m.1 < 0.05).map(|m| m.0).collect();
+    let late: Vec<(f64, f64)> = maxima.iter().copied().filter(|m| m.1 < 0.05).collect();
     assert!(late.len() >= 3, "maxima {maxima:?}");
-    let period = 2.0 * (late[late.len() - 1] - late[0]) / (late.len() - 1) as f64;
-    let r = drops[drops.len() - 1].r_eq;
-    (period, 2.0 * std::f64::consts::PI * (1000.0 * r.powi(3) / (60.0 * 0.0728)).sqrt())
+    let period = 2.0 * (late[late.len() - 1].0 - late[0].0) / (late.len() - 1) as f64;
+    let n = late.len() as f64;
+    let (mt, ml) =
+        (late.iter().map(|m| m.0).sum::<f64>() / n, late.iter().map(|m| m.1.ln()).sum::<f64>() / n);
+    let slope = late.iter().map(|m| (m.0 - mt) * (m.1.ln() - ml)).sum::<f64>()
+        / late.iter().map(|m| (m.0 - mt).powi(2)).sum::<f64>();
+    let fluid = droplet_systems::params::Fluid {
+        density: 1000.0,
+        viscosity,
+        surface_tension: 0.0728,
+        sound_speed: 1.0,
+    };
+    let exact = droplet::analysis::theory::viscous_mode(4, &fluid, drops[drops.len() - 1].r_eq).unwrap();
+    (period, -slope, exact)
 }
 
-/// The square swings at Rayleigh's mode-4 period once small: within 2% (the bodies' target) at
-/// the scene's N = 1554, where the coarse N = 418 is +5.9% and this resolution +1.2%: the
-/// error falls about five times as Δs halves.
+/// The viscous square (Oh = 0.035) swings in mode 4 at the exact viscous period and damping
+/// once small: within 2% and 25% (the bodies' targets) at the scene's N = 1554.
 #[test]
-#[ignore = "40 ms at N = 1554: about 15 s"]
-fn the_square_swings_at_rayleighs_mode_4_period() {
-    let (_, drops) = run(SQUARE, &[]);
-    let (period, rayleigh) = square_period(&drops);
-    assert!((period / rayleigh - 1.0).abs() < 0.02, "T_4 {period} s against {rayleigh} s");
+#[ignore = "25 ms at N = 1554: about 10 s"]
+fn the_viscous_square_swings_and_decays_as_the_exact_mode_4() {
+    let (_, drops) = run(SQUARE_VISCOUS, &[]);
+    let (period, gamma, exact) = square_mode(&drops, 0.01);
+    let (t, g) = (exact.period().unwrap(), exact.decay_rate());
+    assert!((period / t - 1.0).abs() < 0.02, "T_4 {period} s against {t} s");
+    assert!((gamma / g - 1.0).abs() < 0.25, "gamma {gamma} 1/s against {g} 1/s");
 }
 
-/// The same at the coarse N = 418 (3 s): within 8%, its measured +5.9% and room for the
-/// samples' scatter; a surface force off by 20% would move the period by 10%.
+/// The same at the coarse N = 418 (3 s), where the curvature's kernel spans a larger share of
+/// the mode's wavelength: the period within 8% and the damping within 25%.
 #[test]
-fn the_coarse_square_swings_near_rayleighs_mode_4_period() {
-    let (_, drops) = run(SQUARE, &["geometry.spacing=1.0e-4"]);
-    let (period, rayleigh) = square_period(&drops);
-    assert!((period / rayleigh - 1.0).abs() < 0.08, "T_4 {period} s against {rayleigh} s");
+fn the_coarse_viscous_square_swings_and_decays_near_the_exact_mode_4() {
+    let (_, drops) = run(SQUARE_VISCOUS, &["geometry.spacing=1.0e-4"]);
+    let (period, gamma, exact) = square_mode(&drops, 0.01);
+    let (t, g) = (exact.period().unwrap(), exact.decay_rate());
+    assert!((period / t - 1.0).abs() < 0.08, "T_4 {period} s against {t} s");
+    assert!((gamma / g - 1.0).abs() < 0.25, "gamma {gamma} 1/s against {g} 1/s");
 }
 
 /// Two drops meeting head on (N = 630, 0.6 ms): they are one drop from contact on, and the
