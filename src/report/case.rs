@@ -47,7 +47,7 @@ pub enum Technique {
     LaplaceInParticles,
     LaplaceOnPolygon,
     NoShifting,
-    DensityDiffusion,
+    NoDensityDiffusion,
     TensileControl,
 }
 
@@ -59,7 +59,7 @@ impl Technique {
         Self::LaplaceInParticles,
         Self::LaplaceOnPolygon,
         Self::NoShifting,
-        Self::DensityDiffusion,
+        Self::NoDensityDiffusion,
         Self::TensileControl,
     ];
 
@@ -73,7 +73,7 @@ impl Technique {
             Self::LaplaceInParticles => "numerics.laplace_pressure_in_particles=1",
             Self::LaplaceOnPolygon => "numerics.laplace_pressure_in_particles=0",
             Self::NoShifting => "numerics.shifting=0",
-            Self::DensityDiffusion => "numerics.density_diffusion=0.1",
+            Self::NoDensityDiffusion => "numerics.density_diffusion=0",
             Self::TensileControl => "numerics.tensile_control=true",
         }
     }
@@ -87,7 +87,7 @@ impl Technique {
             Self::LaplaceInParticles => "laplace_in_particles",
             Self::LaplaceOnPolygon => "laplace_on_polygon",
             Self::NoShifting => "no_shifting",
-            Self::DensityDiffusion => "diffusion",
+            Self::NoDensityDiffusion => "no_diffusion",
             Self::TensileControl => "tensile",
         }
     }

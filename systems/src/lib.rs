@@ -88,10 +88,9 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
         MonaghanClearyViscosity { k_mu: monaghan_cleary_viscosity::K * mu, eta2: 0.01 * h * h }
     });
     let numerics = &disc.numerics;
-    let diffusion = numerics
-        .density_diffusion
-        .filter(|&delta| delta > 0.0)
-        .map(|delta| DensityDiffusion { coefficient: -2.0 * delta * disc.h() * disc.fluid.sound_speed });
+    let delta = numerics.density_diffusion_delta();
+    let diffusion = (delta > 0.0)
+        .then(|| DensityDiffusion { coefficient: -2.0 * delta * disc.h() * disc.fluid.sound_speed });
     let shifting = (numerics.shifting_factor() > 0.0).then(|| Shifting {
         h: disc.h(),
         surface_threshold: numerics.surface_threshold,
