@@ -14,7 +14,6 @@ fluid:
   surface_tension: 0.0728   # N/m
   sound_speed: 5.0          # m/s
 numerics:
-  density_diffusion: 0    # none in the paper (the engine's default is 0.1)
   viscous_operator: morris  # the paper's Eq. 15 (the engine's default is monaghan_cleary)
   integrator: leapfrog      # the paper's Eqs. 16-20 (the engine's default is verlet)
   shifting: 0               # none in the paper (the engine's default is 1 below Oh = 0.1)

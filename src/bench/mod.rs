@@ -30,9 +30,9 @@ const WARMUP_STEPS: usize = 3;
 const SPACING: f64 = 1.0e-4;
 
 /// The models measured, each a label and its overrides of the paper's scene: the paper's
-/// CSF (leapfrog, Morris viscosity, surface spacing, no shifting, no δ-SPH), CSF with
+/// CSF (leapfrog, Morris viscosity, surface spacing, no shifting), CSF with
 /// the engine's defaults for a physics-only scene (Verlet, Monaghan-Cleary, tangents,
-/// shifting, δ-SPH 0.1), and IIF at a strength that keeps the
+/// shifting), and IIF at a strength that keeps the
 /// larger droplets stable (the cost does not depend on the strength; at the calibrated one
 /// they clump within a few thousand steps).
 const MODELS: [(&str, &[&str]); 3] = [
@@ -44,7 +44,6 @@ const MODELS: [(&str, &[&str]); 3] = [
             "numerics.viscous_operator=monaghan_cleary",
             "surface_tension.delta=tangents",
             "numerics.shifting=1",
-            "numerics.density_diffusion=0.1",
         ],
     ),
     (

@@ -47,7 +47,7 @@ pub enum Technique {
     LaplaceInParticles,
     LaplaceOnPolygon,
     NoShifting,
-    NoDensityDiffusion,
+    DensityDiffusion,
     TensileControl,
 }
 
@@ -59,7 +59,7 @@ impl Technique {
         Self::LaplaceInParticles,
         Self::LaplaceOnPolygon,
         Self::NoShifting,
-        Self::NoDensityDiffusion,
+        Self::DensityDiffusion,
         Self::TensileControl,
     ];
 
@@ -73,7 +73,7 @@ impl Technique {
             Self::LaplaceInParticles => "numerics.laplace_pressure_in_particles=1",
             Self::LaplaceOnPolygon => "numerics.laplace_pressure_in_particles=0",
             Self::NoShifting => "numerics.shifting=0",
-            Self::NoDensityDiffusion => "numerics.density_diffusion=0",
+            Self::DensityDiffusion => "numerics.density_diffusion=0.1",
             Self::TensileControl => "numerics.tensile_control=true",
         }
     }
@@ -87,7 +87,7 @@ impl Technique {
             Self::LaplaceInParticles => "laplace_in_particles",
             Self::LaplaceOnPolygon => "laplace_on_polygon",
             Self::NoShifting => "no_shifting",
-            Self::NoDensityDiffusion => "no_diffusion",
+            Self::DensityDiffusion => "diffusion",
             Self::TensileControl => "tensile",
         }
     }

@@ -17,14 +17,15 @@ pub use checks::MAX_PARTICLES;
 pub use error::{Origin, Problem, SceneError};
 pub use limits::{MAX_BYTES, MAX_DEPTH, check_text};
 
-use crate::analysis::theory::ohnesorge;
+use crate::analysis::theory::{ohnesorge, stretch_amplitude};
 use anyhow::{Context, Result};
 use bodies::{Bodies, Body};
 use checks::Checker;
 use droplet_systems::integrate::time_step;
 use droplet_systems::params::{
-    DENSITY_DIFFUSION, Discretisation, Fluid, Layout, Numerics, capillary_sound_speed,
-    laplace_pressure_in_particles, shifting_for,
+    BODIES_DENSITY_DIFFUSION, Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE,
+    LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics, capillary_sound_speed, laplace_pressure_in_particles,
+    shifting_for,
 };
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
 use droplet_systems::surface_tension::SurfaceTension;
@@ -59,8 +60,9 @@ pub struct Scene {
 /// A scene as written: the artificial sound speed is numerics, not the liquid's, so a scene
 /// may leave it to [`capillary_sound_speed`]; shifting follows the liquid's Ohnesorge number
 /// ([`shifting_for`]); with the alpha-shape line tension the Laplace pressure's share in the
-/// particles follows it and the release's flattest side ([`laplace_pressure_in_particles`]);
-/// the density diffusion is [`DENSITY_DIFFUSION`], written out, where the scene sets none.
+/// particles follows it and the release's flattest side ([`laplace_pressure_in_particles`]) and
+/// a large release gets [`LARGE_RELEASE_DENSITY_DIFFUSION`], a scene of bodies
+/// [`BODIES_DENSITY_DIFFUSION`], where the scene sets none of them.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SceneFile {
@@ -99,7 +101,9 @@ impl From<SceneFile> for Scene {
         let mut numerics = s.numerics;
         let oh = ohnesorge(&fluid, g.equivalent_radius());
         numerics.shifting.get_or_insert(shifting_for(oh));
-        numerics.density_diffusion.get_or_insert(DENSITY_DIFFUSION);
+        if let Geometry::Bodies(_) = g {
+            numerics.density_diffusion.get_or_insert(BODIES_DENSITY_DIFFUSION);
+        }
         if s.surface_tension.has_boundary_polygon() {
             match g {
                 Geometry::Ring(ring) => {
@@ -107,6 +111,9 @@ impl From<SceneFile> for Scene {
                     numerics
                         .laplace_pressure_in_particles
                         .get_or_insert(laplace_pressure_in_particles(flattest, oh));
+                    if ring.is_large_release() {
+                        numerics.density_diffusion.get_or_insert(LARGE_RELEASE_DENSITY_DIFFUSION);
+                    }
                 }
                 // Bodies keep each drop's whole Laplace pressure in the particles, as Eq. 3 has
                 // it: with 0.8 of it in the polygons the square's mode 4 decayed faster still.
@@ -318,6 +325,11 @@ impl RingDrop {
     pub fn least_curvature(&self) -> f64 {
         let (a, b) = self.semi_axes();
         b / (a * a * self.radius)
+    }
+
+    /// A release from rest whose Eq. 33 amplitude reaches [`LARGE_RELEASE_AMPLITUDE`].
+    pub fn is_large_release(&self) -> bool {
+        self.stretch_theta.is_some_and(|theta| stretch_amplitude(theta).abs() >= LARGE_RELEASE_AMPLITUDE)
     }
 }
 

@@ -88,9 +88,10 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
         MonaghanClearyViscosity { k_mu: monaghan_cleary_viscosity::K * mu, eta2: 0.01 * h * h }
     });
     let numerics = &disc.numerics;
-    let delta = numerics.density_diffusion_delta();
-    let diffusion = (delta > 0.0)
-        .then(|| DensityDiffusion { coefficient: -2.0 * delta * disc.h() * disc.fluid.sound_speed });
+    let diffusion = numerics
+        .density_diffusion
+        .filter(|&delta| delta > 0.0)
+        .map(|delta| DensityDiffusion { coefficient: -2.0 * delta * disc.h() * disc.fluid.sound_speed });
     let shifting = (numerics.shifting_factor() > 0.0).then(|| Shifting {
         h: disc.h(),
         surface_threshold: numerics.surface_threshold,
@@ -199,12 +200,10 @@ fn build_probe(disc: &Discretisation) -> Schedule {
     let curvature = surface::Compile.then(CurvatureTerm);
     let mut schedule = staged_schedule();
     schedule.add_systems(neighbours::build_neighbours.in_set(SphSystems::NeighbourGrid));
-    // The density of the probed positions, as the next step's Density stage sums it.
-    match (disc.numerics.integrator == Integrator::Verlet, disc.numerics.shifting_factor() > 0.0) {
-        (true, false) => schedule.add_systems(density::summation_density.in_set(SphSystems::Density)),
-        (true, true) => schedule.add_systems(density::shifted_summation_density.in_set(SphSystems::Density)),
-        (false, _) => &mut schedule,
-    };
+    if disc.numerics.integrator == Integrator::Verlet {
+        // The density of the probed positions, as the next step's Density stage sums it.
+        schedule.add_systems(density::summation_density.in_set(SphSystems::Density));
+    }
     schedule.add_systems(detect.system.in_set(SphSystems::Interactions));
     schedule.add_systems(curvature.system.in_set(SphSystems::SurfaceTension));
     schedule.add_systems(diagnostics::diagnose.in_set(SphSystems::Diagnostics));

@@ -97,7 +97,8 @@ pub struct Numerics {
     /// The viscous term of the momentum equation (Eq. 15).
     pub viscous_operator: ViscousOperator,
     /// delta of the delta-SPH density diffusion (Molteni & Colagrossi 2009); 0 for none.
-    /// Unset: [`DENSITY_DIFFUSION`].
+    /// Unset: none, except for a scene's large release (`LARGE_RELEASE_DENSITY_DIFFUSION`)
+    /// and a scene of bodies (`BODIES_DENSITY_DIFFUSION`).
     pub density_diffusion: Option<f64>,
     /// Factor C on the particle shifting of [`crate::terms::shifting`] (Sun et al. 2017's, down
     /// the density gradient); 0 for none. Unset: [`SHIFTING`]; a scene resolves it from its
@@ -120,6 +121,12 @@ pub struct Numerics {
 /// inviscid drop at N = 4921 runs 20 periods with 0.2 and fails at 0.18 s with 0.1 and at
 /// 42.7 ms with 0 (docs/liquids.md).
 pub const LAPLACE_PRESSURE_IN_PARTICLES: f64 = 0.2;
+
+/// The release amplitude eps = (a - b)/(a + b) of Eq. 33 from which a scene is a large release
+/// (theta >= 0.626 pi): its lattice is strained by eps, so that particles change between the
+/// surface and the interior as the drop swings, and its flat sides go concave (theta = 0.75 pi:
+/// kappa R_eq -0.9 at 5 ms). The paper's release has eps = 0.079.
+pub const LARGE_RELEASE_AMPLITUDE: f64 = 0.2;
 
 /// The Ohnesorge number mu / sqrt(rho0 sigma R_eq) from which a drop gets no stabilisation of
 /// its lattice, neither a share of its Laplace pressure in its particles nor shifting:
@@ -157,15 +164,19 @@ pub fn laplace_pressure_in_particles(least_curvature_times_req: f64, ohnesorge: 
     (1.0 - least_curvature_times_req).clamp(LAPLACE_PRESSURE_IN_PARTICLES, 1.0)
 }
 
-/// The delta-SPH density diffusion unless a scene sets it, the literature's value: with a shift
-/// that keeps each particle's density ([`crate::integrate::density`]) nothing else damps the
-/// pressure noise of the weakly compressible scheme. Measured at N = 1261: the inviscid drop
-/// clumps at 0.35 s without it, fails the density limit at 0.38 s with 0.03 and runs its 20
-/// periods with 0.05 and 0.1; the release from theta = 0.75 pi clumps at 77 ms with 0.03 and
-/// runs 5 periods with 0.1; the 2 mm water square clumps at 7 ms without it, and its mode 4
-/// decays at 23-30 1/s with 0.1 (18.5 exact), at 28-47 with 0.03. The paper's drop damps
-/// within 1.1% of the exact theory with it and 2.9% without.
-pub const DENSITY_DIFFUSION: f64 = 0.1;
+/// The delta-SPH density diffusion of a large release: the offsets of particles that move
+/// between the surface and the interior follow their new neighbourhood, where without it
+/// the second swing turns to particle noise (theta = 0.75 pi: clumped at 41-54 ms with the
+/// share 0.73 to 1 alone; 5 periods at N = 1261 and 4921 with 0.03; docs/liquids.md). On the
+/// paper's small release it would double the damping (+101% against the exact theory), and
+/// the inviscid drop fails the density limit at 0.19 s.
+pub const LARGE_RELEASE_DENSITY_DIFFUSION: f64 = 0.03;
+
+/// The delta-SPH density diffusion of a scene of bodies, the literature's value: a body starts
+/// out of equilibrium (a square's corners, an impact), and without it the pressure noise of
+/// that start turns into particle noise (the 2 mm water square: clumped at 9.3 ms; with 0.1
+/// it runs 20 ms, its mode 4 decaying at 47 1/s, 55 with 0.03).
+pub const BODIES_DENSITY_DIFFUSION: f64 = 0.1;
 
 /// How a step advances the particles.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -210,11 +221,6 @@ impl ViscousOperator {
 }
 
 impl Numerics {
-    /// The density diffusion's delta: the scene's, or [`DENSITY_DIFFUSION`].
-    pub fn density_diffusion_delta(&self) -> f64 {
-        self.density_diffusion.unwrap_or(DENSITY_DIFFUSION)
-    }
-
     /// The shifting factor C: the scene's, or [`SHIFTING`].
     pub fn shifting_factor(&self) -> f64 {
         self.shifting.unwrap_or(SHIFTING)

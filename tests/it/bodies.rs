@@ -1,7 +1,8 @@
 //! Scenes of bodies against what is exact for them: a uniform body force accelerates the
 //! centre of mass at g, bodies apart stay apart drops and touching ones are one, and a
-//! square's particles keep the area of the circle it relaxes to, a viscous square swings and
-//! decays as the exact viscous mode 4 once small, and colliding drops merge with zero momentum.
+//! square's particles keep the area of the circle it relaxes to and it swings at the exact
+//! mode-4 period once small, a viscous square decays as the exact mode too, and colliding drops
+//! merge with zero momentum.
 
 use droplet::analysis::drops::Drop;
 use droplet::run::RunRecord;
@@ -126,8 +127,32 @@ fn square_mode(drops: &[Drop], viscosity: f64) -> (f64, f64, droplet::analysis::
     (period, -slope, exact)
 }
 
+/// The water square swings at the exact mode-4 period once small: within 2% (the bodies'
+/// target) at the scene's N = 1554, where the coarse N = 418 is +5.9% and this resolution
+/// +1.2%: the error falls about five times as Δs halves. Its damping is not yet the exact one
+/// (scenarios/bodies/square_water.yaml).
+#[test]
+#[ignore = "40 ms at N = 1554: about 15 s"]
+fn the_square_swings_at_the_exact_mode_4_period() {
+    let (_, drops) = run(SQUARE, &[]);
+    let (period, _, exact) = square_mode(&drops, 0.001);
+    let t = exact.period().unwrap();
+    assert!((period / t - 1.0).abs() < 0.02, "T_4 {period} s against {t} s");
+}
+
+/// The same at the coarse N = 418 (3 s): within 8%, its measured +5.9% and room for the
+/// samples' scatter; a surface force off by 20% would move the period by 10%.
+#[test]
+fn the_coarse_square_swings_near_the_exact_mode_4_period() {
+    let (_, drops) = run(SQUARE, &["geometry.spacing=1.0e-4"]);
+    let (period, _, exact) = square_mode(&drops, 0.001);
+    let t = exact.period().unwrap();
+    assert!((period / t - 1.0).abs() < 0.08, "T_4 {period} s against {t} s");
+}
+
 /// The viscous square (Oh = 0.035) swings in mode 4 at the exact viscous period and damping
-/// once small: within 2% and 25% (the bodies' targets) at the scene's N = 1554.
+/// once small: within 2% and 25% (the bodies' targets) at the scene's N = 1554 (measured +1.3%
+/// and -3.9%).
 #[test]
 #[ignore = "25 ms at N = 1554: about 10 s"]
 fn the_viscous_square_swings_and_decays_as_the_exact_mode_4() {
@@ -139,7 +164,8 @@ fn the_viscous_square_swings_and_decays_as_the_exact_mode_4() {
 }
 
 /// The same at the coarse N = 418 (3 s), where the curvature's kernel spans a larger share of
-/// the mode's wavelength: the period within 8% and the damping within 25%.
+/// the mode's wavelength: the period within 8% (measured +4.5%) and the damping within 25%
+/// (measured -4.2%).
 #[test]
 fn the_coarse_viscous_square_swings_and_decays_near_the_exact_mode_4() {
     let (_, drops) = run(SQUARE_VISCOUS, &["geometry.spacing=1.0e-4"]);

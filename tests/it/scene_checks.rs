@@ -391,8 +391,9 @@ fn the_share_of_the_laplace_pressure_is_refused_where_no_polygon_carries_the_res
 }
 
 /// With the alpha-shape line tension the particles carry 1 - kappa_min R_eq of the Laplace
-/// pressure (at least 0.2), and no other surface force gets a share; every scene gets density
-/// diffusion 0.1, the large release, the paper's and bodies alike; a scene's own values win.
+/// pressure (at least 0.2), and a large release (eps >= 0.2) gets density diffusion 0.03; a
+/// scene's own values win, and no other surface force gets either; bodies get density
+/// diffusion 0.1.
 #[test]
 fn the_numerics_defaults_follow_the_release() {
     let large = include_str!("../../scenarios/liquids/water_large_deformation.yaml");
@@ -401,22 +402,22 @@ fn the_numerics_defaults_follow_the_release() {
     // 1.55377^2 x 2.05 / 2 = 0.27325.
     let share = scene.numerics.laplace_pressure_in_particles.unwrap();
     assert!((share - 0.72675).abs() < 1e-5, "{share}");
-    assert_eq!(scene.numerics.density_diffusion, Some(0.1));
+    assert_eq!(scene.numerics.density_diffusion, Some(0.03));
     let written = serde_yaml::to_string(&scene).unwrap();
     assert_eq!(Scene::parse(&written, &[]).unwrap(), scene, "{written}");
-    // The paper's release, kappa_min R_eq = 0.809: the floor, and the same diffusion.
+    // The paper's release, kappa_min R_eq = 0.809: the floor, and no diffusion.
     let small = Scene::parse(large, &["geometry.stretch_theta=1.7278759594743864".into()]).unwrap();
     assert_eq!(small.numerics.laplace_pressure_in_particles, Some(0.2));
-    assert_eq!(small.numerics.density_diffusion, Some(0.1));
+    assert_eq!(small.numerics.density_diffusion, None);
     let set = ["numerics.laplace_pressure_in_particles=0.5".into(), "numerics.density_diffusion=0".into()];
     let set = Scene::parse(large, &set).unwrap();
     assert_eq!(set.numerics.laplace_pressure_in_particles, Some(0.5));
     assert_eq!(set.numerics.density_diffusion, Some(0.0));
     let other = Scene::parse(large, &["surface_tension.delta=surface_spacing".into()]).unwrap();
     assert_eq!(other.numerics.laplace_pressure_in_particles, None);
-    assert_eq!(other.numerics.density_diffusion, Some(0.1));
-    // Bodies: every drop's whole Laplace pressure in its particles, and the same delta for any
-    // model; a scene's own delta wins.
+    assert_eq!(other.numerics.density_diffusion, None);
+    // Bodies: every drop's whole Laplace pressure in its particles, and the literature's delta
+    // for any model; a scene's own delta wins.
     let bodies = Scene::parse(BODIES, &[]).unwrap();
     assert_eq!(bodies.numerics.laplace_pressure_in_particles, Some(1.0));
     assert_eq!(bodies.numerics.density_diffusion, Some(0.1));

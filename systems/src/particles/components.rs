@@ -77,11 +77,6 @@ pub struct NearestNeighbour(pub f64);
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct ShiftDirection(pub DVec2);
 
-/// The displacement (m) of the particle's last shift, which the Verlet density takes out of
-/// its summed density (see [`crate::integrate::density`]).
-#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
-pub struct Shifted(pub DVec2);
-
 /// Shifting's sums over the neighbours that read positions only (see `terms::shifting`),
 /// summed by the Density stage: sum_j grad_i W_ij and sum_j (W_ij/W(Δs))^4 grad_i W_ij (1/m^3).
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
@@ -110,7 +105,6 @@ pub struct ParticleBundle {
     pub nearest: NearestNeighbour,
     pub shift: ShiftDirection,
     pub shift_sums: ShiftSums,
-    pub shifted: Shifted,
 }
 
 impl ParticleBundle {

@@ -10,8 +10,8 @@
 //! support, uniform at rest: grad c moved the ring packing's tight centre apart, whose
 //! particles carried their offsets with them and failed the inviscid drop (docs/liquids.md);
 //! the density gradient moves nothing at rest and particles down a density peak, so a closing
-//! pair parts (density diffusion smooths the peak away and clumps). A shifted particle keeps
-//! its density under either integrator ([`crate::integrate::density`]). At the free surface only the component along it is kept: the shift is split
+//! pair parts and the mass moves with the particles (density diffusion smooths the peak away
+//! and clumps). At the free surface only the component along it is kept: the shift is split
 //! along the normal n_i = grad c_i / |grad c_i| (Eq. 28) and its normal part tapered by
 //! (div r_i - 1.5)/(2 - 1.5), zero at and outside the surface threshold and whole inside (the
 //! taper of DualSPHysics' JSphShifting on div r), so the surface does not move outward.
@@ -38,13 +38,11 @@ const BULK_DIV_R: f64 = 2.0;
 pub const MAX_SHIFT: f64 = 0.05;
 
 /// [`ShiftSums`] in lanes without their constant factors, as the Density stage adds its pairs:
-/// sum_j t^3 r_ij and sum_j W_ij^4 t^3 r_ij, with F_ij = c t^3 (t = max(1 - r/(3h), 0)); and
-/// for the Verlet density sum_j t^3 r_ij . dr_j over the neighbours' last shifts dr_j.
+/// sum_j t^3 r_ij and sum_j W_ij^4 t^3 r_ij, with F_ij = c t^3 (t = max(1 - r/(3h), 0)).
 #[derive(Clone, Copy, Default)]
 pub struct PositionLanes {
     grad_w: Vector,
     tensile: Vector,
-    shifted: Scalar,
 }
 
 impl PositionLanes {
@@ -57,20 +55,10 @@ impl PositionLanes {
         self.grad_w += g;
     }
 
-    /// Adds the pairs' t^3 r_ij . dr_j.
-    #[inline(always)]
-    pub fn add_shifted(&mut self, r_ij: &Vector, t3: Scalar, dr_j: &Vector) {
-        self.shifted += t3 * r_ij.dot(*dr_j);
-    }
-
-    /// The sums with c and 1/W(Δs)^4, for `kernel` at spacing `dx`, and sum_j grad_i W_ij . dr_j.
-    pub fn total(&self, kernel: crate::kernel::Wendland2D, dx: f64) -> (ShiftSums, f64) {
+    /// The sums with c and 1/W(Δs)^4, for `kernel` at spacing `dx`.
+    pub fn total(&self, kernel: crate::kernel::Wendland2D, dx: f64) -> ShiftSums {
         let (c, inv_w_dx) = (kernel.factor_constants().0, 1.0 / kernel.w(dx));
-        let sums = ShiftSums {
-            grad_w: c * self.grad_w.total(),
-            tensile: c * inv_w_dx.powi(4) * self.tensile.total(),
-        };
-        (sums, c * self.shifted.total())
+        ShiftSums { grad_w: c * self.grad_w.total(), tensile: c * inv_w_dx.powi(4) * self.tensile.total() }
     }
 }
 

@@ -5,7 +5,7 @@ use droplet_systems::integrate::density::*;
 use droplet_systems::kernel::Wendland2D;
 use droplet_systems::pairs::neighbours::Neighbours;
 use droplet_systems::params::Discretisation;
-use droplet_systems::particles::components::{Position, Shifted};
+use droplet_systems::particles::components::Position;
 use glam::DVec2;
 
 /// An inviscid liquid on a lattice of spacing `dx` (h = Δs, a particle per dx^2).
@@ -62,7 +62,7 @@ fn the_shift_sums_are_the_pairwise_sums_of_the_kernel() {
     let disc = lattice_discretisation(dx);
     let w_dx = kernel.w(dx);
     for i in [0, 84, 100] {
-        let (rho, sums, _) = position_sums::<true>(&x, None, &neighbours, i, &disc);
+        let (rho, sums) = position_sums::<true>(&x, &neighbours, i, &disc);
         assert_eq!(rho, kernel_sum(&x, &neighbours, i, &disc));
         let (mut grad_w, mut tensile) = (DVec2::ZERO, DVec2::ZERO);
         for (_, x_j) in x.iter().enumerate().filter(|&(j, _)| j != i) {
@@ -76,35 +76,6 @@ fn the_shift_sums_are_the_pairwise_sums_of_the_kernel() {
         assert!((sums.grad_w - grad_w).length() < 1e-12 * scale, "{i}: {:?} {grad_w:?}", sums.grad_w);
         assert!((sums.tensile - tensile).length() < 1e-12 * scale, "{i}: {:?} {tensile:?}", sums.tensile);
         assert!(grad_w.length() > 1e-3 * scale && tensile.length() > 1e-4 * scale, "{i}: sums near zero");
-    }
-}
-
-/// What the Verlet density takes out of the offsets after a shift, m sum_j grad_i W_ij .
-/// (dr_i - dr_j) at the shifted positions, is the change of the kernel sum that the shift
-/// made, to first order in the shift.
-#[test]
-fn the_shifts_change_of_the_kernel_sum_is_what_the_offsets_take_out() {
-    let dx = 1e-4;
-    let jittered = |k: usize| {
-        let (a, b) = ((k % 13) as f64 - 6.0, (k / 13) as f64 - 6.0);
-        let jitter = |m: usize| 0.2 * ((k * m % 97) as f64 / 48.5 - 1.0);
-        DVec2::new((a + jitter(31)) * dx, (b + jitter(57)) * dx)
-    };
-    // Shifts of up to 1e-3 dx in pseudo-random directions, so that their differences count.
-    let shifts: Vec<Shifted> =
-        (0..169).map(|k| Shifted(1e-3 * dx * DVec2::from_angle(k as f64 * 2.399))).collect();
-    let before: Vec<Position> = (0..169).map(|k| Position(jittered(k))).collect();
-    let after: Vec<Position> = (0..169).map(|k| Position(jittered(k) + shifts[k].0)).collect();
-    let kernel = Wendland2D::new(dx);
-    let mut neighbours = Neighbours::default();
-    neighbours.rebuild(&after, &kernel);
-    let disc = lattice_discretisation(dx);
-    for i in [0, 84, 100] {
-        let (_, sums, grad_w_dr) = position_sums::<true>(&after, Some(&shifts), &neighbours, i, &disc);
-        let predicted = disc.mass * (sums.grad_w.dot(shifts[i].0) - grad_w_dr);
-        let exact = kernel_sum(&after, &neighbours, i, &disc) - kernel_sum(&before, &neighbours, i, &disc);
-        // The second-order term against the first is of the shift over the spacing, 1e-3.
-        assert!((predicted - exact).abs() < 1e-2 * exact.abs(), "{i}: {predicted} against {exact}");
     }
 }
 

@@ -29,12 +29,10 @@ fn drop(theta: f64, dt: f64, in_particles: f64) -> Simulation {
     let mut x = ring_packing(radius, RINGS);
     stretch(&mut x, theta);
     let fluid = Fluid { density: 1000.0, viscosity: 0.0, surface_tension: SIGMA, sound_speed: 5.0 };
-    // No shifting: it moves particles outside the equations of motion, so it is no energy's;
-    // no density diffusion: it is a dissipation.
+    // No shifting: it moves particles outside the equations of motion, so it is no energy's.
     let numerics = Numerics {
         fixed_dt: Some(dt),
         shifting: Some(0.0),
-        density_diffusion: Some(0.0),
         laplace_pressure_in_particles: Some(in_particles),
         ..Default::default()
     };

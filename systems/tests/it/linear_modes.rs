@@ -31,7 +31,7 @@ fn relaxed_drop(rings: usize, sound_speed: f64, relax: usize) -> (Simulation, f6
     let model = SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents });
     let build = |x: &[DVec2], viscosity: f64| {
         let fluid = Fluid { density: 1000.0, viscosity, surface_tension: SIGMA, sound_speed };
-        let numerics = Numerics { shifting: Some(0.0), density_diffusion: Some(0.0), ..Default::default() };
+        let numerics = Numerics { shifting: Some(0.0), ..Default::default() };
         Simulation::new(x, Discretisation::new(fluid, numerics, layout), &model)
     };
     let mut viscous = build(&x, 0.05);

@@ -12,13 +12,13 @@ use droplet_systems::surface_tension::SurfaceTension;
 use droplet_systems::surface_tension::csf::{CsfDelta, CsfParams};
 use droplet_systems::surface_tension::iif::IifParams;
 
-/// The model's and the viscosity's terms: the defaults with shifting and density diffusion off.
+/// The model's and the viscosity's terms: the defaults with shifting off.
 fn terms(model: SurfaceTension, viscosity: f64) -> Vec<&'static str> {
-    terms_with(model, viscosity, unstabilised())
+    terms_with(model, viscosity, unshifted())
 }
 
-fn unstabilised() -> Numerics {
-    Numerics { shifting: Some(0.0), density_diffusion: Some(0.0), ..Default::default() }
+fn unshifted() -> Numerics {
+    Numerics { shifting: Some(0.0), ..Default::default() }
 }
 
 fn terms_with(model: SurfaceTension, viscosity: f64, numerics: Numerics) -> Vec<&'static str> {
@@ -68,14 +68,13 @@ fn csf_runs_free_surface_curvature_and_its_force() {
 }
 
 /// What a scene that names only geometry, fluid, model and run gets: Monaghan-Cleary viscosity,
-/// density diffusion, shifting and the tangent CSF force (docs/liquids.md, how the defaults are
-/// chosen).
+/// shifting and the tangent CSF force (docs/liquids.md, how the defaults are chosen).
 #[test]
 fn a_physics_only_csf_scene_gets_the_defaults() {
     let csf = SurfaceTension::Csf(CsfParams { delta: CsfDelta::default() });
     assert_eq!(
         terms_with(csf, 1e-3, Numerics::default()),
-        with(&["monaghan_cleary_viscosity", "density_diffusion", "free_surface", "shifting", "line_tension"])
+        with(&["monaghan_cleary_viscosity", "free_surface", "shifting", "line_tension"])
     );
 }
 
@@ -89,7 +88,7 @@ fn iif_runs_its_pair_force_and_no_free_surface() {
 #[test]
 fn each_stabilisation_term_runs_only_when_asked() {
     let numerics = |f: fn(&mut Numerics)| {
-        let mut n = unstabilised();
+        let mut n = unshifted();
         f(&mut n);
         n
     };
@@ -110,11 +109,11 @@ fn each_stabilisation_term_runs_only_when_asked() {
 
 #[test]
 fn the_leapfrog_runs_continuity_and_verlet_the_density_stage() {
-    let leapfrog = Numerics { integrator: Integrator::Leapfrog, ..unstabilised() };
+    let leapfrog = Numerics { integrator: Integrator::Leapfrog, ..unshifted() };
     let (terms, stages) = schedule_of(SurfaceTension::None {}, 0.0, leapfrog);
     assert_eq!(terms, ["continuity", "pressure_gradient", "nearest_pair"]);
     assert!(!stages.contains(&SphSystems::Density), "{stages:?}");
-    let (terms, stages) = schedule_of(SurfaceTension::None {}, 0.0, unstabilised());
+    let (terms, stages) = schedule_of(SurfaceTension::None {}, 0.0, unshifted());
     assert_eq!(terms, FLUID);
     assert!(stages.contains(&SphSystems::Density), "{stages:?}");
 }

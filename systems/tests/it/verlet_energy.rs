@@ -24,15 +24,8 @@ fn fluid() -> Fluid {
 fn simulation(integrator: Integrator) -> Simulation {
     let radius = SPACING * (RINGS - 1) as f64;
     let x = ring_packing(radius, RINGS);
-    // No shifting: it moves particles outside the equations of motion, so it is no energy's;
-    // no density diffusion: it is a dissipation.
-    let numerics = Numerics {
-        integrator,
-        fixed_dt: Some(DT),
-        shifting: Some(0.0),
-        density_diffusion: Some(0.0),
-        ..Default::default()
-    };
+    // No shifting: it moves particles outside the equations of motion, so it is no energy's.
+    let numerics = Numerics { integrator, fixed_dt: Some(DT), shifting: Some(0.0), ..Default::default() };
     let area_per_particle = ring_area_per_particle(radius, SPACING, x.len());
     let layout = Layout { spacing: SPACING, area_per_particle, radius, initial_pressure: 0.0 };
     let mut sim =
