@@ -156,11 +156,7 @@ fn the_coarse_square_swings_near_the_exact_mode_4_period() {
 #[test]
 #[ignore = "25 ms at N = 1554: about 10 s"]
 fn the_viscous_square_swings_and_decays_as_the_exact_mode_4() {
-    let (_, drops) = run(SQUARE_VISCOUS, &[]);
-    let (period, gamma, exact) = square_mode(&drops, 0.01);
-    let (t, g) = (exact.period().unwrap(), exact.decay_rate());
-    assert!((period / t - 1.0).abs() < 0.02, "T_4 {period} s against {t} s");
-    assert!((gamma / g - 1.0).abs() < 0.25, "gamma {gamma} 1/s against {g} 1/s");
+    viscous_square_within(&[], 0.02, 0.25);
 }
 
 /// The same at the coarse N = 418 (3 s), where the curvature's kernel spans a larger share of
@@ -168,11 +164,17 @@ fn the_viscous_square_swings_and_decays_as_the_exact_mode_4() {
 /// (measured -4.2%).
 #[test]
 fn the_coarse_viscous_square_swings_and_decays_near_the_exact_mode_4() {
-    let (_, drops) = run(SQUARE_VISCOUS, &["geometry.spacing=1.0e-4"]);
-    let (period, gamma, exact) = square_mode(&drops, 0.01);
+    viscous_square_within(&["geometry.spacing=1.0e-4"], 0.08, 0.25);
+}
+
+/// Runs the viscous square with `overrides` and holds its mode 4 to the exact viscous period
+/// and damping within the relative `period` and `damping`.
+fn viscous_square_within(overrides: &[&str], period: f64, damping: f64) {
+    let (_, drops) = run(SQUARE_VISCOUS, overrides);
+    let (measured, gamma, exact) = square_mode(&drops, 0.01);
     let (t, g) = (exact.period().unwrap(), exact.decay_rate());
-    assert!((period / t - 1.0).abs() < 0.08, "T_4 {period} s against {t} s");
-    assert!((gamma / g - 1.0).abs() < 0.25, "gamma {gamma} 1/s against {g} 1/s");
+    assert!((measured / t - 1.0).abs() < period, "T_4 {measured} s against {t} s");
+    assert!((gamma / g - 1.0).abs() < damping, "gamma {gamma} 1/s against {g} 1/s");
 }
 
 /// Two drops meeting head on (N = 630, 0.6 ms): they are one drop from contact on, and the
