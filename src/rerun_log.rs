@@ -3,7 +3,7 @@
 //! normals, the droplet outline and the scalar series go to a `.rrd` file or a running
 //! viewer, on a `sim_time` timeline (s) and a `step` sequence; the scene and the run's
 //! summary go as text documents. The system only reads the simulation: Position,
-//! SurfaceFlag, Normal, Curvature, Density, the Diagnostics and SimClock resources, and the
+//! SurfaceFlag, Normal, Curvature, Density, the Diagnostics, SimClock and Neighbours resources, and the
 //! logger resource that holds the recording stream; a frame's error goes into a resource
 //! that the run loop checks after each sample ([`take_error`]).
 //!
@@ -12,7 +12,8 @@
 //!   (viridis over [0.5, 1.5]), interior ones by rho/rho0 - 1 (blue through white to red
 //!   over ±1%), both fixed scales so that colours compare across frames and runs;
 //! - `droplet/normals`: the inward normals of the surface particles as arrows of length Δs;
-//! - `droplet/outline`: the surface particles ordered by angle about the centre of mass, closed;
+//! - `droplet/outline`: a closed line per drop (the drops of drops.csv, found again at the
+//!   sample), through its surface particles ordered by angle about the drop's centroid;
 //! - `series/<name>`: r_x, r_y (m), kinetic_energy (J/m), max_density_deviation, dt (s),
 //!   surface_count;
 //! - `scene` (YAML of the scene as run) and `summary` (summary.json), static.
@@ -30,7 +31,9 @@ mod with_sdk {
     use droplet_systems::Simulation;
     use droplet_systems::diagnostics::Diagnostics;
     use droplet_systems::integrate::SimClock;
+    use droplet_systems::pairs::neighbours::Neighbours;
     use droplet_systems::particles::components::{Curvature, Density, Normal, Position, SurfaceFlag};
+    use droplet_systems::particles::drops::{Drops, LINK_SPACINGS};
     use glam::DVec2;
     use plotters::style::colors::colormaps::ViridisRGB;
     use rerun::{
@@ -136,29 +139,26 @@ mod with_sdk {
             &self,
             clock: SimClock,
             d: &Diagnostics,
+            neighbours: &Neighbours,
             particles: &Query<(&Position, &Density, &SurfaceFlag, &Normal, &Curvature)>,
         ) -> Result<()> {
             let mut points = Vec::new();
             let mut colours = Vec::new();
-            let (mut origins, mut normals, mut outline) = (Vec::new(), Vec::new(), Vec::new());
-            for (x, rho, surface, n, kappa) in particles {
-                points.push(f32x2(x.0));
-                if surface.0 {
+            let (mut origins, mut normals) = (Vec::new(), Vec::new());
+            let (mut x, mut surface) = (Vec::new(), Vec::new());
+            for (p, rho, s, n, kappa) in particles {
+                points.push(f32x2(p.0));
+                x.push(p.0);
+                surface.push(s.0);
+                if s.0 {
                     colours.push(kappa_colour(kappa.0 * self.radius));
-                    origins.push(f32x2(x.0));
+                    origins.push(f32x2(p.0));
                     normals.push(f32x2(n.0 * self.spacing));
-                    let r = x.0 - d.centre;
-                    outline.push((r.y.atan2(r.x), f32x2(x.0)));
                 } else {
                     colours.push(density_colour(rho.0 / self.rest_density - 1.0));
                 }
             }
-            outline.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let mut strip: Vec<[f32; 2]> = outline.into_iter().map(|(_, p)| p).collect();
-            // Closed: the last segment joins the largest angle to the smallest.
-            if let Some(&first) = strip.first() {
-                strip.push(first);
-            }
+            let strips = outlines(&x, &surface, neighbours, self.spacing);
             let surface_count = normals.len();
 
             let rec = &self.rec;
@@ -174,7 +174,7 @@ mod with_sdk {
                     .with_origins(origins)
                     .with_colors([Color::from_rgb(230, 230, 230)]),
             )?;
-            rec.log(OUTLINE, &LineStrips2D::new([strip]).with_colors([Color::from_rgb(255, 140, 0)]))?;
+            rec.log(OUTLINE, &LineStrips2D::new(strips).with_colors([Color::from_rgb(255, 140, 0)]))?;
             // The engine's max_density_error is the application's max_density_deviation.
             let values =
                 [d.r_x, d.r_y, d.kinetic_energy, d.max_density_error, clock.dt, surface_count as f64];
@@ -185,16 +185,44 @@ mod with_sdk {
         }
     }
 
+    /// A closed line per drop of the particles at `x` (the engine's drops, linked below
+    /// [`LINK_SPACINGS`] Δs, from the probe's neighbour lists): its surface particles ordered by
+    /// angle about the centroid of all its particles, the last segment back to the first.
+    fn outlines(x: &[DVec2], surface: &[bool], neighbours: &Neighbours, spacing: f64) -> Vec<Vec<[f32; 2]>> {
+        let mut drops = Drops::default();
+        drops.find(x.len(), |i| x[i], |i| neighbours.of(i), LINK_SPACINGS * spacing);
+        let mut centroid = vec![DVec2::ZERO; drops.particles.len()];
+        for (p, &label) in x.iter().zip(&drops.label) {
+            centroid[label as usize] += *p / f64::from(drops.particles[label as usize]);
+        }
+        let mut rings: Vec<Vec<(f64, [f32; 2])>> = vec![Vec::new(); centroid.len()];
+        for ((p, &label), _) in x.iter().zip(&drops.label).zip(surface).filter(|(_, s)| **s) {
+            let r = *p - centroid[label as usize];
+            rings[label as usize].push((r.y.atan2(r.x), f32x2(*p)));
+        }
+        rings
+            .into_iter()
+            .filter(|ring| !ring.is_empty())
+            .map(|mut ring| {
+                ring.sort_by(|a, b| a.0.total_cmp(&b.0));
+                let mut strip: Vec<[f32; 2]> = ring.into_iter().map(|(_, p)| p).collect();
+                strip.push(strip[0]);
+                strip
+            })
+            .collect()
+    }
+
     /// The sample system: one frame of the probed state; its error is kept for the run loop.
     fn log_frame(
         logger: Res<Logger>,
         clock: Res<SimClock>,
         diagnostics: Res<Diagnostics>,
+        neighbours: Res<Neighbours>,
         particles: Query<(&Position, &Density, &SurfaceFlag, &Normal, &Curvature)>,
         mut error: ResMut<FrameError>,
     ) {
         if error.0.is_none() {
-            error.0 = logger.frame(*clock, &diagnostics, &particles).err();
+            error.0 = logger.frame(*clock, &diagnostics, &neighbours, &particles).err();
         }
     }
 

@@ -72,20 +72,20 @@ def main(rrd, expected_path):
         "/droplet/particles:Points2D:positions": [n] * frames,
         "/droplet/normals:Arrows2D:vectors": [int(c) for c in want["surface_counts"]],
         "/droplet/normals:Arrows2D:origins": [int(c) for c in want["surface_counts"]],
-        # Closed: the first surface particle again at the end.
-        "/droplet/outline:LineStrips2D:strips": [1] * frames,
+        # One closed line per drop: its first surface particle again at its end.
+        "/droplet/outline:LineStrips2D:strips": [int(d) for d in want["drops"]],
     }
     for column, expected in counts.items():
         got = lengths(table, column)
         if got != expected:
             fail(f"{column}: {got} instances per frame, expected {expected}")
     strips = table.column("/droplet/outline:LineStrips2D:strips").to_pylist()
-    points = [len(s[0]) for s in strips]
-    closed = [int(c) + 1 for c in want["surface_counts"]]
+    points = [sum(len(s) for s in frame) for frame in strips]
+    closed = [int(c) + int(d) for c, d in zip(want["surface_counts"], want["drops"])]
     if points != closed:
         fail(f"outline points per frame {points}, expected {closed}")
-    if any(s[0][0] != s[0][-1] for s in strips):
-        fail("the outline is not closed")
+    if any(s[0] != s[-1] for frame in strips for s in frame):
+        fail("an outline is not closed")
 
     scalars = {
         "surface_count": want["surface_counts"],

@@ -10,9 +10,14 @@ const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/paper/static
 
 /// Runs the static N = 331 droplet with extra arguments, writing its outputs to `out`.
 fn droplet(out: &Path, extra: &[std::ffi::OsString]) -> Output {
+    droplet_scene(SCENE, out, extra)
+}
+
+/// Runs `scene` for 40 steps with extra arguments, writing its outputs to `out`.
+fn droplet_scene(scene: &str, out: &Path, extra: &[std::ffi::OsString]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_droplet"))
         // 40 steps of about 5 us with a sample every 50 us: a handful of frames.
-        .args(["run", SCENE, "--set", "run={steps: 40}", "--set", "output.sample_interval=5.0e-5", "--out"])
+        .args(["run", scene, "--set", "run={steps: 40}", "--set", "output.sample_interval=5.0e-5", "--out"])
         .arg(out)
         .args(extra)
         .output()
@@ -44,6 +49,7 @@ mod with_feature {
             "steps": field("step"),
             "times": field("time"),
             "surface_counts": field("surface_count"),
+            "drops": field("drops"),
             "r_x": field("r_x"),
             "entities": [
                 "/droplet/particles", "/droplet/normals", "/droplet/outline",
@@ -67,6 +73,28 @@ mod with_feature {
             String::from_utf8_lossy(&check.stdout),
             String::from_utf8_lossy(&check.stderr)
         );
+    }
+
+    /// Two drops apart: an outline each, every frame.
+    #[test]
+    fn a_recording_outlines_every_drop() {
+        let dir = tempfile::tempdir().unwrap();
+        let rrd = dir.path().join("run.rrd");
+        let out = dir.path().join("out");
+        let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/bodies/coalescence_equal.yaml");
+        let apart = "geometry={spacing: 1.0e-4, bodies: [{circle: {center: [-1.2e-3, 0.0], radius: 1.0e-3}}, \
+                     {circle: {center: [1.2e-3, 0.0], radius: 1.0e-3}}]}";
+        // The coarser spacing's longer steps: a sample every 20 us for a few frames.
+        let extra = ["--set", apart, "--set", "output.sample_interval=2.0e-5", "--rerun"];
+        let mut extra: Vec<std::ffi::OsString> = extra.iter().map(Into::into).collect();
+        extra.push(rrd.clone().into());
+        let run = droplet_scene(scene, &out, &extra);
+        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        let series = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+        let mut lines = series.lines();
+        let column = lines.next().unwrap().split(',').position(|h| h == "drops").unwrap();
+        assert!(lines.all(|l| l.split(',').nth(column) == Some("2")), "{series}");
+        check_recording(&out, &rrd);
     }
 
     #[test]
