@@ -3,9 +3,9 @@
 //! normals, the droplet outline and the scalar series go to a `.rrd` file or a running
 //! viewer, on a `sim_time` timeline (s) and a `step` sequence; the scene and the run's
 //! summary go as text documents. The system only reads the simulation: Position,
-//! SurfaceFlag, Normal, Curvature, Density, the Diagnostics, SimClock and Neighbours resources, and the
-//! logger resource that holds the recording stream; a frame's error goes into a resource
-//! that the run loop checks after each sample ([`take_error`]).
+//! SurfaceFlag, Normal, Curvature, Density, the Diagnostics, SimClock and Neighbours
+//! resources, and the logger resource that holds the recording stream; a frame's error goes
+//! into a resource that the run loop checks after each sample ([`take_error`]).
 //!
 //! Entity paths:
 //! - `droplet/particles`: points at radius Δs/2; surface particles coloured by kappa R
