@@ -1,8 +1,10 @@
 //! Measured quantities of docs/theory.md section 4 from a run's samples: the sample itself, the
 //! theory it is compared with, the mode-2 Fourier amplitude of the surface; oscillation
 //! period and damping from maxima ([`peaks`]); the settled surface ([`settled`]); the exact
-//! linear theory of a viscous 2D drop (docs/theory.md section 8, [`theory`]).
+//! linear theory of a viscous 2D drop (docs/theory.md section 8, [`theory`]); Hopper's exact
+//! coalescence and the neck a run's particles give ([`coalescence`]).
 
+pub mod coalescence;
 pub mod drops;
 mod peaks;
 #[cfg(test)]
