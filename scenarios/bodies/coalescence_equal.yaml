@@ -5,9 +5,10 @@
 #   sigma / r_eq = 51.5 Pa; the exact linear viscous mode 2 at r_eq (docs/theory.md
 #   section 8): Rayleigh's T_2 = 2 pi sqrt(rho r_eq^3 / (6 sigma)) = 16.0 ms.
 # Target: one drop from the first samples on, its area constant to 0.5%.
-# Today: the neck closes and the merged drop swings (a_2 0.40 at 10.5 ms, r_eq to 0.01%), then
-#   a pair clumps at 12.4 ms; with numerics.clump_fraction: 0 it runs its 60 ms, mode-2 half
-#   periods 8.1-9.3 ms (T about 17.6 ms at a_2 0.3-0.4, +10%), decaying 4-5 times too fast.
+# Today: it runs its 60 ms: the area within 0.05%, the final r_eq 1.4119 mm (the fill,
+#   -0.16%), max |rho/rho0 - 1| 1.4%. The maxima of a_2 come 8.7-8.9 ms apart (T about
+#   17.6 ms at a_2 0.3-0.4, +10%, most of it the amplitude's lengthening, 7-12%); a_2 falls
+#   from 0.395 at 10.6 ms to 0.278 at 54.5 ms, 8 1/s against water's 2.0 1/s.
 geometry:
   spacing: 5.0e-5           # m: r/20
   bodies:

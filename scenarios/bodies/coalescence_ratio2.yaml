@@ -6,10 +6,11 @@
 #   sigma / r_eq = 65.1 Pa; the exact linear viscous mode 2 at r_eq (docs/theory.md
 #   section 8): Rayleigh's T_2 = 2 pi sqrt(rho r_eq^3 / (6 sigma)) = 11.2 ms.
 # Target: one drop from the first samples on, its area constant to 0.5%.
-# Today: one drop from 0.4 ms on; a pair clumps at the neck at 0.85 ms. With
-#   numerics.clump_fraction: 0 it runs its 30 ms: the area within 0.47%, the final r_eq
-#   1.1169 mm (the lattice's fill, -0.1%), a_2 still 0.15 at 30 ms (water's mode 2 damps at
-#   3.2 1/s), max |rho/rho0 - 1| 4.1%.
+# Today: one drop from 0.4 ms on; it runs its 30 ms: the area within 0.03%, the final r_eq
+#   1.1169 mm (the lattice's fill, -0.1%), max |rho/rho0 - 1| 1.5%. The maxima of a_2 come
+#   6 ms apart at a_2 about 0.2 (T about 12 ms, +7%, of which the amplitude's lengthening is
+#   about 3%); a_2 falls from 0.20 to 0.165 between 12.5 and 24.4 ms, 15 1/s against water's
+#   3.2 1/s.
 geometry:
   spacing: 5.0e-5           # m: the small drop's r/10
   bodies:

@@ -6,12 +6,11 @@
 #   tau = 0.2, 0.3, 0.5, 0.75, 1, 1.5, 2, where r_n / a = 0.266, 0.364, 0.529, 0.694, 0.826,
 #   1.017, 1.144.
 # Target: r_n within 10% of Hopper's over 0.2 <= tau <= 2, closer at finer spacing.
-# Today: within 10% from tau = 0.75 on (+6.1%, +1.8%, +0.2%, +1.5% at 0.75, 1, 1.5, 2), but
-#   ahead before (+73% at 0.2, +43% at 0.3, +18% at 0.5): the line tension bridges the gap
-#   between the drops where it is under 3h, so the neck opens to about 0.4 a at once and
-#   closes a pocket of vacuum behind the bridge. At a / Δs = 10: +75% to +4.7%; at 40
-#   (Oh = 1.0): +53%, +12% at 0.5, within 1% from tau = 1. IIF (strength 0.017) stalls at
-#   0.5 a (-54% at tau = 2).
+# Today: within 10% from tau = 0.75 on (+4.2%, +0.2%, -0.5%, +1.1% at 0.75, 1, 1.5, 2), but
+#   ahead before (+65% at 0.2, +37% at 0.3, +14% at 0.5): the line tension bridges the gap
+#   between the drops where it is under 2.5h, so the neck opens to about 0.4 a at once,
+#   closing pockets of vacuum behind the bridge. At a / Δs = 10: +74% at 0.2, then within 5%
+#   from 0.75. IIF (strength 0.017) stalls at 0.5 a (-54% at tau = 2).
 geometry:
   spacing: 5.0e-5           # m: a/20
   bodies:

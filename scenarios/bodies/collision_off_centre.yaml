@@ -6,10 +6,9 @@
 #   -1.963e-7 kg m^2/s per m of depth (m one drop's mass, U = 0.5 m/s, b = 0.5 mm), are
 #   conserved exactly by the equations.
 # Target: momentum within 1% of one drop's initial momentum, angular momentum within 2%.
-# Today: the fill's angular momentum is -1.9587e-7 (-0.2%); one drop from 0.4 ms on; a pair
-#   clumps at 0.75 ms, where the drops meet at lattice points off the axis. With
-#   numerics.clump_fraction: 0 it runs its 5 ms: momentum zero to 2e-18 kg m/s per m, angular
-#   momentum within 1.3% of its start (shifting moves it), max |rho/rho0 - 1| 4.1%.
+# Today: the fill's angular momentum is -1.9587e-7 (-0.2%); one drop from 0.4 ms on; it runs
+#   its 5 ms: momentum zero to 2e-18 kg m/s per m, angular momentum within 1.0% of its start
+#   (shifting moves it), max |rho/rho0 - 1| 3.9%.
 geometry:
   spacing: 2.5e-5           # m: r/20
   bodies:

@@ -5,7 +5,7 @@
 #   viscous mode 4 at the particles' r_eq = 1.1120 mm (docs/theory.md section 8): period
 #   3.585 ms, damping 164 1/s, Oh = 0.035.
 # Target: once |a_4| < 0.05, the mode-4 period within 2% and its damping within 25%.
-# Today: period +1.3% and damping -3.9% (158.0 1/s) at N = 1554; +4.5% and -4.2% at N = 418
+# Today: period +1.2% and damping -2.7% (160.1 1/s) at N = 1554; +4.8% and -12.6% at N = 418
 #   (tests/it/bodies.rs). Run time: about 9 s on 2 threads.
 geometry:
   spacing: 5.0e-5           # m: L/40

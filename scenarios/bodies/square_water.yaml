@@ -7,11 +7,11 @@
 # Target: r_eq within 0.5% (drops.csv), a_4 from 0.137 (the square's own) decaying; the mode-4
 #   period within 2% of T_4 once a_4 < 0.05.
 # Today: the particles' r_eq 1.11204 mm (the lattice's half row at the edge), -0.02% at 40 ms.
-#   Period from the maxima of |a_4| (parabola through each): 3.567 ms once a_4 < 0.05, +1.2%
-#   against Rayleigh's 3.524 ms at that r_eq (+0.9% below 0.03). Decay 63 1/s against the
+#   Period from the maxima of |a_4| (parabola through each): 3.566 ms once a_4 < 0.05, +1.1%
+#   against the exact viscous 3.526 ms at that r_eq. Decay 63 1/s against the
 #   exact 18.5 1/s: shifting moves the Verlet density with the kernel sum, which draws the
 #   swing's energy into the lattice (docs/liquids.md, tried and not kept); ten times as viscous
-#   (square_viscous.yaml) the damping is exact to 4%. Run time: about 14 s on 2 threads.
+#   (square_viscous.yaml) the damping is exact to 3%. Run time: about 14 s on 2 threads.
 geometry:
   spacing: 5.0e-5           # m: L/40
   bodies:

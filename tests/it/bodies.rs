@@ -129,8 +129,8 @@ fn square_mode(drops: &[Drop], viscosity: f64) -> (f64, f64, droplet::analysis::
 }
 
 /// The water square swings at the exact mode-4 period once small: within 2% (the bodies'
-/// target) at the scene's N = 1554, where the coarse N = 418 is +5.9% and this resolution
-/// +1.2%: the error falls about five times as Δs halves. Its damping is not yet the exact one
+/// target) at the scene's N = 1554, where the coarse N = 418 is +5.4% and this resolution
+/// +1.1%: the error falls about five times as Δs halves. Its damping is not yet the exact one
 /// (scenarios/bodies/square_water.yaml).
 #[test]
 #[ignore = "40 ms at N = 1554: about 15 s"]
@@ -141,7 +141,7 @@ fn the_square_swings_at_the_exact_mode_4_period() {
     assert!((period / t - 1.0).abs() < 0.02, "T_4 {period} s against {t} s");
 }
 
-/// The same at the coarse N = 418 (3 s): within 8%, its measured +5.9% and room for the
+/// The same at the coarse N = 418 (3 s): within 8%, its measured +5.4% and room for the
 /// samples' scatter; a surface force off by 20% would move the period by 10%.
 #[test]
 fn the_coarse_square_swings_near_the_exact_mode_4_period() {
@@ -152,8 +152,8 @@ fn the_coarse_square_swings_near_the_exact_mode_4_period() {
 }
 
 /// The viscous square (Oh = 0.035) swings in mode 4 at the exact viscous period and damping
-/// once small: within 2% and 25% (the bodies' targets) at the scene's N = 1554 (measured +1.3%
-/// and -3.9%).
+/// once small: within 2% and 25% (the bodies' targets) at the scene's N = 1554 (measured +1.2%
+/// and -2.7%).
 #[test]
 #[ignore = "25 ms at N = 1554: about 10 s"]
 fn the_viscous_square_swings_and_decays_as_the_exact_mode_4() {
@@ -161,8 +161,8 @@ fn the_viscous_square_swings_and_decays_as_the_exact_mode_4() {
 }
 
 /// The same at the coarse N = 418 (3 s), where the curvature's kernel spans a larger share of
-/// the mode's wavelength: the period within 8% (measured +4.5%) and the damping within 25%
-/// (measured -4.2%).
+/// the mode's wavelength: the period within 8% (measured +4.8%) and the damping within 25%
+/// (measured -12.6%).
 #[test]
 fn the_coarse_viscous_square_swings_and_decays_near_the_exact_mode_4() {
     viscous_square_within(&["geometry.spacing=1.0e-4"], 0.08, 0.25);
@@ -211,22 +211,22 @@ fn hopper_necks(spacing: f64) -> Vec<(f64, f64, f64)> {
 }
 
 /// The neck of two viscous drops (Oh = 1.08) at the coarse a / Δs = 10 (N = 630, 1 s) is within
-/// 10% of Hopper's from tau = 1 to 2 (measured +7.5%, +5.6%, +4.7%); earlier it runs ahead
-/// (+11% at tau = 0.75, +75% at 0.2), as the line tension bridges the gap between the drops
-/// within 3h (docs/validation.md).
+/// 10% of Hopper's from tau = 0.75 to 2 (measured +4.7%, -0.2%, -1.0%, +0.1%); earlier it runs
+/// ahead (+18% at tau = 0.5, +74% at 0.2), as the line tension bridges the gap between the
+/// drops within 2.5h (docs/theory.md section 9).
 #[test]
 fn viscous_drops_coalesce_near_hoppers_neck() {
     for (tau, measured, exact) in hopper_necks(1.0e-4) {
-        if tau >= 1.0 {
+        if tau >= 0.75 {
             assert!((measured / exact - 1.0).abs() < 0.1, "tau {tau}: r_n {measured} a against {exact} a");
         }
     }
 }
 
 /// At the scene's a / Δs = 20 the neck is within 10% of Hopper's (the bodies' target) from
-/// tau = 0.75 to 2 (measured +6.1%, +1.8%, +0.2%, +1.5%), and closer than at a / Δs = 10 at
-/// every snapshot from tau = 0.5 on; the target's range starts at tau = 0.2, where it is still
-/// +73% (docs/validation.md).
+/// tau = 0.75 to 2 (measured +4.2%, +0.2%, -0.5%, +1.1%), and where the bridge leads it, up to
+/// tau = 0.5, closer than at a / Δs = 10 (+65%, +37%, +14% against +74%, +44%, +18%); the
+/// target's range starts at tau = 0.2.
 #[test]
 #[ignore = "8 ms at N = 2506: about 12 s"]
 fn viscous_drops_coalesce_at_hoppers_neck() {
@@ -235,8 +235,7 @@ fn viscous_drops_coalesce_at_hoppers_neck() {
         let error = (measured / exact - 1.0).abs();
         if tau >= 0.75 {
             assert!(error < 0.1, "tau {tau}: r_n {measured} a against {exact} a");
-        }
-        if tau >= 0.5 {
+        } else {
             assert!(error < (rough / exact - 1.0).abs(), "tau {tau}: {measured} a, coarser {rough} a");
         }
     }

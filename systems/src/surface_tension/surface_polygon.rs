@@ -39,9 +39,13 @@ use bevy_ecs::prelude::*;
 use glam::DVec2;
 use rayon::prelude::*;
 
-/// alpha / h: the largest radius whose discs lie in every neighbour list (2 alpha = 3h, the
-/// support), for the smallest energy jumps (the sagitta falls as 1/alpha).
-pub const ALPHA_OVER_H: f64 = 1.5;
+/// alpha / h. The alpha shape fills a gap between two surfaces narrower than 2 alpha, and its
+/// line tension across the gap's mouth pulls the two sides together: at 1.5h (2 alpha = 3h,
+/// the support) touching drops clumped there (docs/theory.md section 9). A smaller alpha makes
+/// larger energy jumps (the sagitta falls as 1/alpha) and must keep every vertex in the
+/// surface region (`VERTEX_DIV_R`): at h an empty disc leaves a lattice particle div r 1.84,
+/// and the coarse water square clumped.
+pub const ALPHA_OVER_H: f64 = 1.25;
 
 /// Which sides of the edge a, b (a < b, so that both ends see the same discs) are open, looking
 /// for particles among `others` (positions, a and b among them or not): bit 0 for the disc
@@ -74,8 +78,8 @@ fn directed(i: usize, j: usize, x: &[Position], sides: u32) -> impl Iterator<Ite
 }
 
 /// div r (Eq. 27) at and above which a particle is no vertex: an empty disc of radius alpha
-/// touching it takes its div r to about 1.33 or less (measured on a lattice with the disc
-/// cut out), so the free-surface region of [`SURFACE_REGION_DIV_R`] holds every vertex.
+/// touching it takes its div r to 1.52 or less (a hex lattice at h = Δs with the disc cut out,
+/// every direction), so the free-surface region of [`SURFACE_REGION_DIV_R`] holds every vertex.
 const VERTEX_DIV_R: f64 = SURFACE_REGION_DIV_R;
 
 /// The boundary edges of particle i: (j, open sides) for each neighbour j.
