@@ -24,8 +24,8 @@ use checks::Checker;
 use droplet_systems::integrate::time_step;
 use droplet_systems::params::{
     BODIES_DENSITY_DIFFUSION, Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE,
-    LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics, capillary_sound_speed, laplace_pressure_in_particles,
-    shifting_for,
+    LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics, capillary_sound_speed, capillary_velocity,
+    laplace_pressure_in_particles, shifting_for,
 };
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
 use droplet_systems::surface_tension::SurfaceTension;
@@ -95,7 +95,9 @@ impl From<SceneFile> for Scene {
         let g = &s.geometry;
         let length = g.length_scale();
         let sound_speed = sound_speed.unwrap_or_else(|| {
-            capillary_sound_speed(density, surface_tension, length).max(g.speed_differences() / FLOW_MACH)
+            capillary_sound_speed(density, surface_tension, length)
+                .max(g.speed_differences() / FLOW_MACH)
+                .max(g.contact_speed(density, surface_tension) / CONTACT_MACH)
         });
         let fluid = Fluid { density, viscosity, surface_tension, sound_speed };
         let mut numerics = s.numerics;
@@ -138,6 +140,13 @@ impl From<SceneFile> for Scene {
 /// two bodies (or a body and rest): the density of a collision then varies by about that
 /// much, within the density limit of 0.1.
 pub const FLOW_MACH: f64 = 0.05;
+
+/// The Mach number of the default sound speed against [`Geometry::contact_speed`], where bodies
+/// meet. Measured on two touching 1 mm water drops at Δs = 25 µm: at 0.127 (c_s 13.5 m/s)
+/// their surfaces met at 1.8 m/s in the neck and clumped at 0.17 ms, at 0.1 they ran 20 ms;
+/// two 0.5 mm drops colliding off centre at Δs = 12.5 µm passed the density limit at 0.12 and
+/// ran their 3 ms at 0.1.
+pub const CONTACT_MACH: f64 = 0.1;
 
 /// What a scene starts from: the paper's ring-packed drop (`radius`, `stretch_theta`,
 /// `laplace_start`) or bodies of any shape (`bodies`), at one spacing.
@@ -241,6 +250,15 @@ impl Geometry {
                 .flat_map(Body::shape)
                 .map(|shape| (shape.area() / std::f64::consts::PI).sqrt())
                 .fold(f64::INFINITY, f64::min),
+        }
+    }
+
+    /// Where two or more bodies may meet, the capillary velocity sqrt(sigma / (rho0 Δs)) of the
+    /// spacing (m/s), the speed at which the rows of a closing neck meet; 0 for one body.
+    pub fn contact_speed(&self, density: f64, surface_tension: f64) -> f64 {
+        match self {
+            Self::Bodies(b) if b.bodies.len() > 1 => capillary_velocity(density, surface_tension, b.spacing),
+            _ => 0.0,
         }
     }
 

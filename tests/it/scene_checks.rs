@@ -500,6 +500,22 @@ fn a_scene_without_a_sound_speed_gets_the_capillary_default() {
 /// A scene of two touching circles, at rest.
 const BODIES: &str = include_str!("../../scenarios/bodies/coalescence_equal.yaml");
 
+/// Where bodies may meet, the default sound speed is at least the spacing's capillary velocity
+/// sqrt(sigma / (rho0 Δs)) over 0.1: 17.06 m/s for two touching water drops at Δs = 25 µm;
+/// at 50 µm that is 12.07 and the drops' own capillary 13.49 m/s holds; one body has no contact.
+#[test]
+fn bodies_that_may_meet_get_the_sound_speed_of_their_contact() {
+    let at = |text: &str, dx: &str| {
+        Scene::parse(text, &[format!("geometry.spacing={dx}")]).unwrap().fluid.sound_speed
+    };
+    let contact = (0.0728f64 / (1000.0 * 2.5e-5)).sqrt() / droplet::scene::CONTACT_MACH;
+    assert!((at(BODIES, "2.5e-5") - contact).abs() < 1e-12, "{}", at(BODIES, "2.5e-5"));
+    assert!((at(BODIES, "5.0e-5") - 13.4907).abs() < 1e-4, "{}", at(BODIES, "5.0e-5"));
+    let one = BODIES.replace("    - circle: {center: [1.0e-3, 0.0], radius: 1.0e-3}\n", "");
+    assert_ne!(one, BODIES);
+    assert!((at(&one, "2.5e-5") - 13.4907).abs() < 1e-4, "{}", at(&one, "2.5e-5"));
+}
+
 /// `message`'s rejection names `field` and its line in the text, and says `what`.
 fn check_message(text: &str, field: &str, line: &str, what: &str) {
     let e = rejection(text, &[]);
