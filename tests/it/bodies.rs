@@ -14,6 +14,7 @@ const SQUARE: &str = include_str!("../../scenarios/bodies/square_water.yaml");
 const SQUARE_VISCOUS: &str = include_str!("../../scenarios/bodies/square_viscous.yaml");
 const COLLISION: &str = include_str!("../../scenarios/bodies/collision_head_on.yaml");
 const COALESCENCE_VISCOUS: &str = include_str!("../../scenarios/bodies/coalescence_viscous.yaml");
+const COALESCENCE_TENFOLD: &str = include_str!("../../scenarios/bodies/coalescence_equal_viscous.yaml");
 
 /// Runs `text` with `overrides`; the record and drops.csv's rows.
 fn run(text: &str, overrides: &[&str]) -> (RunRecord, Vec<Drop>) {
@@ -92,18 +93,19 @@ fn a_square_keeps_the_area_of_its_circle() {
     assert!(drops.iter().all(|d| d.drop == 0));
 }
 
-/// The mode-4 period and damping of the square once |a_4| < 0.05: twice the mean spacing of
-/// the maxima of |a_4|, each placed by the parabola through its sample and the two beside it,
-/// and the least-squares decay rate of their logarithm; and the exact viscous mode 4 of the
-/// liquid at the particles' r_eq (docs/theory.md section 8).
-fn square_mode(drops: &[Drop], viscosity: f64) -> (f64, f64, droplet::analysis::theory::Mode) {
-    let (t, a): (Vec<f64>, Vec<f64>) = drops.iter().map(|d| (d.time, d.a4)).unzip();
+/// The period and damping of drop 0's mode n = `mode` (2 or 4) once |a_n| < 0.05: twice the mean
+/// spacing of the maxima of |a_n|, each placed by the parabola through its sample and the two
+/// beside it, and the least-squares decay rate of their logarithm; and the exact viscous mode n
+/// of the liquid at the particles' r_eq (docs/theory.md section 8).
+fn late_mode(drops: &[Drop], mode: u32, viscosity: f64) -> (f64, f64, droplet::analysis::theory::Mode) {
+    let (t, a): (Vec<f64>, Vec<f64>) =
+        drops.iter().filter(|d| d.drop == 0).map(|d| (d.time, if mode == 2 { d.a2 } else { d.a4 })).unzip();
     let mut maxima: Vec<(f64, f64)> = Vec::new();
     for i in 1..a.len() - 1 {
         if a[i] > a[i - 1] && a[i] >= a[i + 1] {
             let curve = a[i - 1] - 2.0 * a[i] + a[i + 1];
             let offset = 0.5 * (a[i - 1] - a[i + 1]) / curve;
-            // Noise makes maxima closer than a seventh of a period; the swing's are T_4/2 apart.
+            // Noise makes maxima closer than 0.5 ms, a seventh of mode 4's period; the swing's are T_n/2 apart.
             if maxima.last().is_none_or(|m| t[i] - m.0 > 5e-4) {
                 maxima
                     .push((t[i] + offset * (t[i + 1] - t[i]), a[i] - 0.25 * (a[i - 1] - a[i + 1]) * offset));
@@ -124,7 +126,7 @@ fn square_mode(drops: &[Drop], viscosity: f64) -> (f64, f64, droplet::analysis::
         surface_tension: 0.0728,
         sound_speed: 1.0,
     };
-    let exact = droplet::analysis::theory::viscous_mode(4, &fluid, drops[drops.len() - 1].r_eq).unwrap();
+    let exact = droplet::analysis::theory::viscous_mode(mode, &fluid, drops[drops.len() - 1].r_eq).unwrap();
     (period, -slope, exact)
 }
 
@@ -136,7 +138,7 @@ fn square_mode(drops: &[Drop], viscosity: f64) -> (f64, f64, droplet::analysis::
 #[ignore = "40 ms at N = 1554: about 15 s"]
 fn the_square_swings_at_the_exact_mode_4_period() {
     let (_, drops) = run(SQUARE, &[]);
-    let (period, _, exact) = square_mode(&drops, 0.001);
+    let (period, _, exact) = late_mode(&drops, 4, 0.001);
     let t = exact.period().unwrap();
     assert!((period / t - 1.0).abs() < 0.02, "T_4 {period} s against {t} s");
 }
@@ -146,7 +148,7 @@ fn the_square_swings_at_the_exact_mode_4_period() {
 #[test]
 fn the_coarse_square_swings_near_the_exact_mode_4_period() {
     let (_, drops) = run(SQUARE, &["geometry.spacing=1.0e-4"]);
-    let (period, _, exact) = square_mode(&drops, 0.001);
+    let (period, _, exact) = late_mode(&drops, 4, 0.001);
     let t = exact.period().unwrap();
     assert!((period / t - 1.0).abs() < 0.08, "T_4 {period} s against {t} s");
 }
@@ -172,9 +174,40 @@ fn the_coarse_viscous_square_swings_and_decays_near_the_exact_mode_4() {
 /// and damping within the relative `period` and `damping`.
 fn viscous_square_within(overrides: &[&str], period: f64, damping: f64) {
     let (_, drops) = run(SQUARE_VISCOUS, overrides);
-    let (measured, gamma, exact) = square_mode(&drops, 0.01);
+    let (measured, gamma, exact) = late_mode(&drops, 4, 0.01);
     let (t, g) = (exact.period().unwrap(), exact.decay_rate());
     assert!((measured / t - 1.0).abs() < period, "T_4 {measured} s against {t} s");
+    assert!((gamma / g - 1.0).abs() < damping, "gamma {gamma} 1/s against {g} 1/s");
+}
+
+/// Two touching drops ten times as viscous as water merge into one drop whose mode 2, once
+/// |a_2| < 0.05, swings and decays as the exact viscous mode at the particles' r_eq: within 2%
+/// and 25% (the bodies' targets) at the scene's N = 2506 (measured +0.67% and +22%), and the
+/// area stays within 0.5% (the bodies' target; measured 0.04%).
+#[test]
+#[ignore = "160 ms at N = 2506: about 85 s"]
+fn merged_viscous_drops_swing_and_decay_as_the_exact_mode_2() {
+    merged_within(&[], 0.02, 0.25);
+}
+
+/// The same at the coarse N = 630 (160 ms, 14 s): the period within 4% (measured +1.9%) and the
+/// damping within 40% (measured +29%: the coarse lattice's own dissipation, as in the square's).
+#[test]
+fn coarse_merged_viscous_drops_swing_and_decay_near_the_exact_mode_2() {
+    merged_within(&["geometry.spacing=1.0e-4"], 0.04, 0.4);
+}
+
+/// Runs the tenfold viscous coalescence with `overrides`: one drop throughout, its area within
+/// 0.5%, and its mode 2 within the relative `period` and `damping` of the exact.
+fn merged_within(overrides: &[&str], period: f64, damping: f64) {
+    let (r, drops) = run(COALESCENCE_TENFOLD, overrides);
+    assert!(r.samples.iter().all(|s| s.drops == 1));
+    let area = drops[0].area;
+    let worst = drops.iter().map(|d| (d.area / area - 1.0).abs()).fold(0.0, f64::max);
+    assert!(worst < 5e-3, "area off by {worst}");
+    let (measured, gamma, exact) = late_mode(&drops, 2, 0.01);
+    let (t, g) = (exact.period().unwrap(), exact.decay_rate());
+    assert!((measured / t - 1.0).abs() < period, "T_2 {measured} s against {t} s");
     assert!((gamma / g - 1.0).abs() < damping, "gamma {gamma} 1/s against {g} 1/s");
 }
 
