@@ -174,9 +174,15 @@ fn the_coarse_viscous_square_swings_and_decays_near_the_exact_mode_4() {
 /// and damping within the relative `period` and `damping`.
 fn viscous_square_within(overrides: &[&str], period: f64, damping: f64) {
     let (_, drops) = run(SQUARE_VISCOUS, overrides);
-    let (measured, gamma, exact) = late_mode(&drops, 4, 0.01);
+    mode_within(&drops, 4, period, damping);
+}
+
+/// Holds the mode `mode` of drops of a liquid ten times as viscous as water to the exact viscous
+/// period and damping within the relative `period` and `damping`.
+fn mode_within(drops: &[Drop], mode: u32, period: f64, damping: f64) {
+    let (measured, gamma, exact) = late_mode(drops, mode, 0.01);
     let (t, g) = (exact.period().unwrap(), exact.decay_rate());
-    assert!((measured / t - 1.0).abs() < period, "T_4 {measured} s against {t} s");
+    assert!((measured / t - 1.0).abs() < period, "T_{mode} {measured} s against {t} s");
     assert!((gamma / g - 1.0).abs() < damping, "gamma {gamma} 1/s against {g} 1/s");
 }
 
@@ -205,10 +211,7 @@ fn merged_within(overrides: &[&str], period: f64, damping: f64) {
     let area = drops[0].area;
     let worst = drops.iter().map(|d| (d.area / area - 1.0).abs()).fold(0.0, f64::max);
     assert!(worst < 5e-3, "area off by {worst}");
-    let (measured, gamma, exact) = late_mode(&drops, 2, 0.01);
-    let (t, g) = (exact.period().unwrap(), exact.decay_rate());
-    assert!((measured / t - 1.0).abs() < period, "T_2 {measured} s against {t} s");
-    assert!((gamma / g - 1.0).abs() < damping, "gamma {gamma} 1/s against {g} 1/s");
+    mode_within(&drops, 2, period, damping);
 }
 
 /// Two drops meeting head on (N = 630, 0.6 ms): they are one drop from contact on, and the
