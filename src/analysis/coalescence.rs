@@ -94,8 +94,9 @@ pub fn neck_half_width(x: &[DVec2], spacing: f64) -> f64 {
 mod tests {
     use super::*;
 
-    /// r_n / a from the reference's quadrature (scipy, 1e-13; shared/reference/hopper_2d.py's
-    /// table) at tau = 0.05, 0.2, 0.5, 1, 2, 10: 1e-8, the Simpson sum's error and more.
+    /// r_n / a from an adaptive quadrature of T29 and its inversion to 1e-13 (scipy, checked
+    /// there against a direct plane-Stokes solve) at tau = 0.05, 0.2, 0.5, 1, 2, 10: 1e-8, the
+    /// Simpson sum's error and more.
     #[test]
     fn the_neck_follows_hoppers_exact_solution() {
         let exact = [
