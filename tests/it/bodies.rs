@@ -1,8 +1,9 @@
 //! Scenes of bodies against what is exact for them: a uniform body force accelerates the
 //! centre of mass at g, bodies apart stay apart drops and touching ones are one, and a
 //! square's particles keep the area of the circle it relaxes to and it swings at the exact
-//! mode-4 period once small, a viscous square decays as the exact mode too, and colliding drops
-//! merge with zero momentum, and viscous drops coalesce with Hopper's neck.
+//! mode-4 period once small, a viscous square decays as the exact mode too; colliding drops
+//! merge with zero momentum; viscous drops coalesce with Hopper's neck, and a merged viscous
+//! drop swings and decays as the exact mode 2.
 
 use droplet::analysis::drops::Drop;
 use droplet::run::RunRecord;
