@@ -59,3 +59,28 @@ pub const LIQUID_PERIOD_ERROR: f64 = 0.003;
 /// The liquids matrix: with no viscosity all damping is numerical; at most 0.5% of the amplitude lost
 /// per period at N = 4921 (about 13% over the 20 periods the drop must run).
 pub const INVISCID_LOSS_PER_PERIOD: f64 = 0.005;
+
+/// The bodies (issue's targets): a merged or relaxed drop's final r_eq within 0.5% of the circle
+/// of the scene's joint area; the lattice fills each body to within its edge's half row.
+pub const BODY_RADIUS: f64 = 0.005;
+/// The bodies: the joint area of coalescing drops constant to 0.5%, as the final r_eq.
+pub const BODY_AREA: f64 = 0.005;
+/// The bodies: a merged drop's interior pressure within 2% of sigma / r_eq.
+pub const BODY_LAPLACE: f64 = 0.02;
+/// The bodies: a mode's period within 2% of the exact once its amplitude is below 0.05.
+pub const BODY_PERIOD: f64 = 0.02;
+/// The bodies: its decay rate within 25% of the exact where Oh >= 0.02 (below, the numerical
+/// damping weighs more against a weak viscous one).
+pub const BODY_DAMPING: f64 = 0.25;
+pub const BODY_DAMPING_OHNESORGE: f64 = 0.02;
+/// Viscous coalescence: the neck within 10% of Hopper's from tau = 0.2 to 2.
+pub const HOPPER_NECK: f64 = 0.1;
+pub const HOPPER_FROM: f64 = 0.2;
+/// Collisions: the total momentum's drift within 1% of one drop's, the angular momentum within
+/// 2% of its start.
+pub const COLLISION_MOMENTUM: f64 = 0.01;
+pub const COLLISION_ANGULAR: f64 = 0.02;
+/// The sheet's ends within 5% of the Taylor-Culick speed once each has travelled 5 h.
+pub const SHEET_SPEED: f64 = 0.05;
+/// Free fall: the centroid's acceleration within 0.1% of g.
+pub const FREE_FALL: f64 = 0.001;

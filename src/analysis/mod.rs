@@ -2,8 +2,10 @@
 //! theory it is compared with, the mode-2 Fourier amplitude of the surface; oscillation
 //! period and damping from maxima ([`peaks`]); the settled surface ([`settled`]); the exact
 //! linear theory of a viscous 2D drop (docs/theory.md section 8, [`theory`]); Hopper's exact
-//! coalescence and the neck a run's particles give ([`coalescence`]).
+//! coalescence and the neck a run's particles give ([`coalescence`]); what the bodies'
+//! validations read from the drops ([`bodies`]).
 
+pub mod bodies;
 pub mod coalescence;
 pub mod drops;
 mod peaks;

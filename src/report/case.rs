@@ -7,9 +7,10 @@ use crate::run::{Ending, ModeTwo, Oscillation, Outcome, RunRecord, TroughPeriod}
 use crate::scene::{RingDrop, Scene};
 use anyhow::{Context, Result};
 
-/// The paper's ring-packed drop of a report scene: every scene the report runs is one.
+/// The paper's ring-packed drop of a report scene: every scene of the paper's sections and the
+/// Liquids section is one (the Bodies section's are not).
 pub(super) fn ring(scene: &Scene) -> &RingDrop {
-    scene.ring().expect("the report runs the paper's ring-packed drop only")
+    scene.ring().expect("the paper's sections and the liquids run the paper's ring-packed drop")
 }
 
 /// How much the report runs.
@@ -121,6 +122,11 @@ pub enum Role {
         ohnesorge: f64,
         theta: f64,
     },
+    /// A scene of the Bodies section (its file stem), its bodies' speeds times `speed`.
+    Body {
+        scene: &'static str,
+        speed: f64,
+    },
 }
 
 /// A case to run: its directory under `cases/`, what it is for, and its scene.
@@ -139,7 +145,7 @@ impl Case {
     /// A case named `<prefix>_<N>` after its particle count.
     pub(super) fn counted(prefix: &str, role: Role, base: &str, overrides: &[String]) -> Result<Self> {
         let scene = Scene::parse(base, overrides).with_context(|| format!("case {prefix}"))?;
-        Ok(Self { name: format!("{prefix}_{}", ring(&scene).particles()), role, scene })
+        Ok(Self { name: format!("{prefix}_{}", scene.geometry.particles()), role, scene })
     }
 }
 
@@ -167,7 +173,8 @@ impl CaseResult {
     pub fn new(case: &Case, record: &RunRecord) -> Self {
         let s = &record.summary;
         let end = record.samples.last().map_or(0.0, |x| x.time);
-        let start = if ring(&s.scene).stretch_theta.is_some() { 0.0 } else { 0.5 * end };
+        let released = s.scene.ring().is_some_and(|g| g.stretch_theta.is_some());
+        let start = if released { 0.0 } else { 0.5 * end };
         let window: Vec<f64> =
             record.samples.iter().filter(|x| x.time >= start).map(|x| x.close_pair_fraction).collect();
         Self {
@@ -191,7 +198,7 @@ impl CaseResult {
 
     /// Δs (m).
     pub fn spacing(&self) -> f64 {
-        ring(&self.scene).spacing
+        self.scene.geometry.spacing()
     }
 
     pub fn completed(&self) -> bool {

@@ -2,7 +2,8 @@
 //! as the markdown lines that show it.
 
 use super::CaseRun;
-use super::case::Technique;
+use super::bodies::{self, BODY_SCENES};
+use super::case::{Role, Technique};
 use super::liquids::{LiquidKind, LiquidRow, LiquidsResults, configuration};
 use super::plan::PAPER_WORST_DENSITY_TIME;
 use super::results::Results;
@@ -30,6 +31,8 @@ pub(super) struct Figures {
     /// The Liquids section's damping error against Oh, and its stability map.
     pub liquids_damping: String,
     pub liquids_map: String,
+    /// The Bodies section's shapes, by scene.
+    pub bodies: Vec<(&'static str, String)>,
 }
 
 /// Writes a figure with `draw` and returns its markdown image line.
@@ -49,6 +52,7 @@ pub(super) fn draw(
     results: &Results,
     statics: &[&CaseRun],
     oscillating: &[&CaseRun],
+    bodies: &[&CaseRun],
 ) -> Result<Figures> {
     Ok(Figures {
         static_curvature: static_curvature(out, statics)?,
@@ -64,7 +68,54 @@ pub(super) fn draw(
         } else {
             liquids_map(out, &results.liquids)?
         },
+        bodies: body_shapes(out, bodies)?,
     })
+}
+
+/// The Bodies section's figures, one per scene: the finest CSF run at the scene's speeds at its
+/// start and end, and IIF at its end, coloured by drop.
+fn body_shapes(out: &Path, runs: &[&CaseRun]) -> Result<Vec<(&'static str, String)>> {
+    let mut figures = Vec::new();
+    for b in &BODY_SCENES {
+        let of = |model: &str| {
+            runs.iter()
+                .filter(|r| {
+                    r.result.role == Role::Body { scene: b.name, speed: 1.0 } && r.result.model() == model
+                })
+                .max_by_key(|r| r.result.particles)
+        };
+        let mut panels = Vec::new();
+        for (run, snaps) in [(of(csf::LABEL), true), (of(iif::LABEL), false)] {
+            let Some(run) = run else { continue };
+            let shown = bodies::shown(&run.record);
+            let shown = if snaps { shown } else { shown.into_iter().skip(1).collect() };
+            for snap in shown {
+                panels.push(Particles {
+                    title: format!("{} t={:.2} ms", label(run), 1e3 * snap.time),
+                    points: snap.particles.iter().map(|p| (p.x.x, p.x.y, p.drop as f64)).collect(),
+                });
+            }
+        }
+        if panels.is_empty() {
+            continue;
+        }
+        let stem = format!("fig_bodies_{}", b.name);
+        let caption =
+            format!("{}: the particles at the start and end, coloured by drop (0 the largest)", b.label);
+        let md = figure(out, &stem, &caption, |stem| {
+            ParticleMaps {
+                title: b.label,
+                panels: &panels,
+                columns: panels.len(),
+                range: (0.0, 3.0),
+                value_label: "drop",
+                marker_px: 2,
+            }
+            .write(stem)
+        })?;
+        figures.push((b.name, md));
+    }
+    Ok(figures)
 }
 
 /// Figure 2: the settled static droplets coloured by kappa R.

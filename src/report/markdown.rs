@@ -3,7 +3,8 @@
 //! budget of the period. Writes no number it did not get from [`Results`].
 
 use super::Report;
-use super::case::{CaseResult, Target};
+use super::bodies::BODY_SCENES;
+use super::case::{CaseResult, Depth, Target};
 use super::figures::Figures;
 use super::liquids::{LiquidKind, LiquidRow, configuration};
 use super::plan::{
@@ -32,11 +33,21 @@ pub(super) fn render(report: &Report, figures: &Figures) -> String {
     convergence_section(&mut md, r, figures);
     budget_section(&mut md, r);
     liquids_section(&mut md, r, figures);
+    bodies_section(&mut md, report, figures);
     md
 }
 
 fn pct(x: f64) -> String {
     if x.is_finite() { format!("{:+.2}%", 100.0 * x) } else { "—".into() }
+}
+
+/// A percentage that keeps its first digit when below 0.01%.
+fn fine_pct(x: f64) -> String {
+    if x.is_finite() && x != 0.0 && (100.0 * x).abs() < 0.01 {
+        format!("{:+.1e}%", 100.0 * x)
+    } else {
+        pct(x)
+    }
 }
 
 fn num(x: f64, digits: usize) -> String {
@@ -495,4 +506,54 @@ fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
     }
     md.push('\n');
     md.push_str(&figures.liquids_map);
+}
+
+fn bodies_section(md: &mut String, report: &Report, figures: &Figures) {
+    let r = &report.results;
+    let _ = writeln!(md, "## Bodies\n");
+    let _ = writeln!(
+        md,
+        "The scenes of `scenarios/bodies/` with the engine's defaults (CSF), at twice the scene's Δs and at \
+         its own (the sheet at its own and half of it; {}); the collisions also at half and twice their speeds (a quarter and four times their \
+         Weber number) at the coarser Δs; IIF at the coarser Δs, at the strength calibrated at the nearest \
+         calibrated Δs. Each is set against its exact reference, read as docs/theory.md section 3 says (*Scenes of bodies*): the circle of the \
+         scene's joint area and its Laplace pressure σ/r_eq, the exact viscous mode n (section 8) at the \
+         final r_eq once |a_n| < 0.05, Hopper's neck (T30), the conservation of momentum and angular \
+         momentum, the Taylor-Culick speed √(2σ/(ρh)) (T32) and g. A run that fails is reported with what it \
+         measured until then.\n",
+        match report.depth {
+            Depth::Quick => "`--quick`: the coarser Δs only, a quarter of each scene's time",
+            Depth::Default => "the three long coalescences and the sheet at the finer Δs only with `--full`",
+            Depth::Full => "every scene at both",
+        }
+    );
+    for b in &BODY_SCENES {
+        let rows: Vec<_> = r.bodies.of(b.name).collect();
+        if rows.is_empty() {
+            continue;
+        }
+        let _ = writeln!(md, "### {} (`scenarios/bodies/{}.yaml`)\n", b.label, b.name);
+        let _ = writeln!(md, "| model | N | speed × | quantity | measured | exact | error | target | met |");
+        let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|");
+        for row in rows {
+            let c = &row.case;
+            let head = format!("| {} | {} | {} |", c.model(), c.particles, row.speed);
+            let _ = writeln!(md, "{head} outcome | {} | — | — | — | — |", outcome(&c.ending));
+            for m in &row.measures {
+                let (text, met) = target(&m.target);
+                let _ = writeln!(
+                    md,
+                    "{head} {} | {} | {} | {} | {text} | {met} |",
+                    m.quantity,
+                    m.measured,
+                    m.exact,
+                    m.error.map_or_else(|| "—".into(), fine_pct)
+                );
+            }
+        }
+        md.push('\n');
+        if let Some((_, figure)) = figures.bodies.iter().find(|(name, _)| *name == b.name) {
+            md.push_str(figure);
+        }
+    }
 }

@@ -7,6 +7,7 @@
 //! and [`liquids`] turn their records into typed numbers and claims, and only then
 //! [`figures`] and [`markdown`] write them out.
 
+pub mod bodies;
 mod cache;
 pub mod case;
 mod figures;
@@ -20,9 +21,9 @@ pub use results::{Calibration, ClaimRow, Claims, Results};
 
 use crate::jobs::Runner;
 use crate::output::{note, write_atomic};
-use crate::report::case::ring;
 use crate::run::{self, RunRecord};
 use anyhow::{Context, Result, ensure};
+use bodies::BodiesResults;
 use case::{Case, Depth, Role};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use liquids::LiquidsResults;
@@ -157,7 +158,7 @@ fn cost(case: &Case) -> f64 {
         (None, Some(end)) => end / scene.stability_limit(),
         (None, None) => 0.0,
     };
-    ring(scene).particles() as f64 * steps
+    scene.geometry.particles() as f64 * steps
 }
 
 /// Runs everything `jobs` cases at a time and writes the report into `out`, reusing the cases
@@ -168,10 +169,12 @@ pub fn report(depth: Depth, jobs: usize, out: &Path, rerun: bool) -> Result<Repo
     let cases_dir = out.join("cases");
     fs::create_dir_all(&cases_dir).with_context(|| format!("cannot create {}", out.display()))?;
     let sigma = Plan::static_scene()?.fluid.surface_tension;
-    let independent = plan.independent_cases()?;
+    let mut independent = plan.independent_cases()?;
+    independent.extend(plan.bodies.csf_cases()?);
     // The IIF cases cost the same at any strength: the bar knows them before the calibration.
     let mut dependent = plan.iif_cases(|_| plan::IIF_REFERENCE_STRENGTH)?;
     dependent.extend(plan.liquids.cases()?);
+    dependent.extend(plan.bodies.iif_cases(|_| plan::IIF_REFERENCE_STRENGTH)?);
     let progress = Progress::new(independent.iter().chain(&dependent).map(cost).sum());
 
     progress.say("calibration and the cases that need none".into());
@@ -199,6 +202,7 @@ pub fn report(depth: Depth, jobs: usize, out: &Path, rerun: bool) -> Result<Repo
     progress.say("IIF at the calibrated strengths, and the liquids".into());
     let mut cases = plan.iif_cases(strength_for)?;
     cases.extend(plan.liquids.cases()?);
+    cases.extend(plan.bodies.iif_cases(strength_for)?);
     let (_, second) = run_cases(&cases, jobs, &cases_dir, rerun, &progress)?;
     progress.finish();
 
@@ -223,6 +227,7 @@ pub fn report(depth: Depth, jobs: usize, out: &Path, rerun: bool) -> Result<Repo
         |runs: &[&CaseRun]| -> Vec<CaseResult> { runs.iter().map(|r| r.result.clone()).collect() };
     let claims = Claims::new(&results_of(&statics), &results_of(&oscillating));
     let liquids = LiquidsResults::new(&plan.liquids, &second.iter().map(|r| &r.result).collect::<Vec<_>>());
+    let bodies = BodiesResults::new(&first.iter().chain(&second).collect::<Vec<_>>());
     let results = Results {
         calibrations,
         failed_calibrations,
@@ -233,13 +238,16 @@ pub fn report(depth: Depth, jobs: usize, out: &Path, rerun: bool) -> Result<Repo
         budget,
         claims,
         liquids,
+        bodies,
     };
 
     note(format_args!("figures"));
     let wall_seconds = started.elapsed().as_secs_f64();
     let cached = first.iter().chain(&second).filter(|r| r.cached).count();
     let report = Report { depth, runner, wall_seconds, cached, cases: first.len() + second.len(), results };
-    let figures = figures::draw(out, &report.results, &statics, &oscillating)?;
+    let body_runs: Vec<&CaseRun> =
+        first.iter().chain(&second).filter(|r| matches!(r.result.role, Role::Body { .. })).collect();
+    let figures = figures::draw(out, &report.results, &statics, &oscillating, &body_runs)?;
     let md = markdown::render(&report, &figures);
     write_atomic(&out.join("report.md"), md.as_bytes())?;
     note(format_args!("report written to {} in {:.0} s", out.join("report.md").display(), wall_seconds));

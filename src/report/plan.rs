@@ -1,10 +1,11 @@
 //! What the report runs: the paper's cases for both models as the shipped scenes with
 //! overrides (so the report and the scenes cannot drift apart), the IIF calibration runs,
 //! the one-factor-at-a-time error budget of the period; the Liquids section's cases are
-//! [`LiquidsPlan`]'s. The default report runs the paper's tables to N = 2791 and the liquids
+//! [`LiquidsPlan`]'s and the Bodies section's [`BodiesPlan`]'s. The default report runs the paper's tables to N = 2791 and the liquids
 //! at N = 1261; `--full` adds N = 4921, the liquids at N = 4921, their ablation and stability
 //! map; `--quick` runs the same sections as `--full` on the coarsest cases and shorter times.
 
+use super::bodies::BodiesPlan;
 use super::case::{Case, Depth, Role};
 use super::liquids::LiquidsPlan;
 use crate::analysis::rayleigh_period;
@@ -55,11 +56,12 @@ pub struct Plan {
     /// Run the one-factor-at-a-time error budget of the period.
     pub budget: bool,
     pub liquids: LiquidsPlan,
+    pub bodies: BodiesPlan,
 }
 
 impl Plan {
     pub fn new(depth: Depth) -> Self {
-        let liquids = LiquidsPlan::new(depth);
+        let (liquids, bodies) = (LiquidsPlan::new(depth), BodiesPlan::new(depth));
         match depth {
             Depth::Quick => Self {
                 depth,
@@ -71,6 +73,7 @@ impl Plan {
                 calibration_end: 0.03,
                 budget: false,
                 liquids,
+                bodies,
             },
             Depth::Default => Self {
                 depth,
@@ -82,6 +85,7 @@ impl Plan {
                 calibration_end: 0.08,
                 budget: true,
                 liquids,
+                bodies,
             },
             Depth::Full => Self {
                 depth,
@@ -93,6 +97,7 @@ impl Plan {
                 calibration_end: 0.08,
                 budget: true,
                 liquids,
+                bodies,
             },
         }
     }

@@ -2,6 +2,7 @@
 //! IIF calibration, and the claims against the paper and the [`targets`](crate::targets),
 //! so that tests can assert what report.md states.
 
+use super::bodies::BodiesResults;
 use super::case::{CaseResult, Role, Target, percent};
 use super::liquids::LiquidsResults;
 use super::plan::IIF_REFERENCE_STRENGTH;
@@ -63,6 +64,7 @@ pub struct Results {
     pub budget: Vec<CaseResult>,
     pub claims: Claims,
     pub liquids: LiquidsResults,
+    pub bodies: BodiesResults,
 }
 
 /// The worst numbers over the resolutions run, CSF unless named: what the report's table

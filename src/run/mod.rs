@@ -12,6 +12,7 @@ pub use sampling::{ParticleState, Snapshot};
 pub use summary::{Ending, ExactMode, FailureClass, ModeTwo, Oscillation, Outcome, Summary, TroughPeriod};
 
 use crate::analysis::Sample;
+use crate::analysis::drops::Drop;
 use crate::output::write_atomic;
 use crate::rerun_log::{self, Logger};
 use crate::scene::Scene;
@@ -40,6 +41,8 @@ pub fn build(scene: &Scene) -> Simulation {
 pub struct RunRecord {
     pub summary: Summary,
     pub samples: Vec<Sample>,
+    /// drops.csv's rows.
+    pub drops: Vec<Drop>,
     pub snapshots: Vec<Snapshot>,
 }
 
@@ -65,6 +68,7 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
     let mut series = SeriesWriter::create(&out.join("timeseries.csv"))?;
     let mut drop_rows = SeriesWriter::create(&out.join("drops.csv"))?;
     let mut drop_counts: Vec<(f64, usize)> = Vec::new();
+    let mut all_drops = Vec::new();
     let mut snapshots: Vec<f64> = scene.output.snapshot_times.clone();
     snapshots.sort_by(f64::total_cmp);
     let mut snapshots = snapshots.into_iter().peekable();
@@ -105,6 +109,7 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
             if drop_counts.last().is_none_or(|&(_, n)| n != drops.len()) {
                 drop_counts.push((s.time, drops.len()));
             }
+            all_drops.extend(drops);
             samples.push(s);
             progress.set_position((1000.0 * fraction(clock)) as u64);
             progress.set_message(format!("t = {:.4} s", clock.time));
@@ -136,5 +141,5 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
     let json = serde_json::to_string_pretty(&summary)?;
     write_atomic(&out.join("summary.json"), (json + "\n").as_bytes())?;
     rerun_log::finish(&mut sim, &summary)?;
-    Ok(RunRecord { summary, samples, snapshots: taken })
+    Ok(RunRecord { summary, samples, drops: all_drops, snapshots: taken })
 }

@@ -17,18 +17,20 @@ const COLLISION: &str = include_str!("../../scenarios/bodies/collision_head_on.y
 const COALESCENCE_VISCOUS: &str = include_str!("../../scenarios/bodies/coalescence_viscous.yaml");
 const COALESCENCE_TENFOLD: &str = include_str!("../../scenarios/bodies/coalescence_equal_viscous.yaml");
 
-/// Runs `text` with `overrides`; the record and drops.csv's rows.
+/// Runs `text` with `overrides`; the record and its drops' rows, which drops.csv holds.
 fn run(text: &str, overrides: &[&str]) -> (RunRecord, Vec<Drop>) {
     let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
     let scene = Scene::parse(text, &overrides).unwrap();
     let out = tempfile::tempdir().unwrap();
     let record = droplet::run::run(&scene, out.path()).unwrap();
     assert!(record.summary.completed(), "{:?}", record.summary.ending);
-    let drops = csv::Reader::from_path(out.path().join("drops.csv"))
+    let file = csv::Reader::from_path(out.path().join("drops.csv"))
         .unwrap()
         .deserialize()
         .collect::<Result<Vec<Drop>, _>>()
         .unwrap();
+    assert_eq!(file, record.drops, "drops.csv holds the record's rows");
+    let drops = record.drops.clone();
     (record, drops)
 }
 
@@ -94,33 +96,11 @@ fn a_square_keeps_the_area_of_its_circle() {
     assert!(drops.iter().all(|d| d.drop == 0));
 }
 
-/// The period and damping of drop 0's mode n = `mode` (2 or 4) once |a_n| < 0.05: twice the mean
-/// spacing of the maxima of |a_n|, each placed by the parabola through its sample and the two
-/// beside it, and the least-squares decay rate of their logarithm; and the exact viscous mode n
-/// of the liquid at the particles' r_eq (docs/theory.md section 8).
+/// The period and damping of drop 0's mode n = `mode` (2 or 4) once |a_n| < 0.05
+/// ([`late_swing`](droplet::analysis::bodies::late_swing), its maxima a quarter of the exact
+/// period apart at least), and the exact viscous mode n of the liquid at the particles' r_eq
+/// (docs/theory.md section 8).
 fn late_mode(drops: &[Drop], mode: u32, viscosity: f64) -> (f64, f64, droplet::analysis::theory::Mode) {
-    let (t, a): (Vec<f64>, Vec<f64>) =
-        drops.iter().filter(|d| d.drop == 0).map(|d| (d.time, if mode == 2 { d.a2 } else { d.a4 })).unzip();
-    let mut maxima: Vec<(f64, f64)> = Vec::new();
-    for i in 1..a.len() - 1 {
-        if a[i] > a[i - 1] && a[i] >= a[i + 1] {
-            let curve = a[i - 1] - 2.0 * a[i] + a[i + 1];
-            let offset = 0.5 * (a[i - 1] - a[i + 1]) / curve;
-            // Noise makes maxima closer than 0.5 ms, a seventh of mode 4's period; the swing's are T_n/2 apart.
-            if maxima.last().is_none_or(|m| t[i] - m.0 > 5e-4) {
-                maxima
-                    .push((t[i] + offset * (t[i + 1] - t[i]), a[i] - 0.25 * (a[i - 1] - a[i + 1]) * offset));
-            }
-        }
-    }
-    let late: Vec<(f64, f64)> = maxima.iter().copied().filter(|m| m.1 < 0.05).collect();
-    assert!(late.len() >= 3, "maxima {maxima:?}");
-    let period = 2.0 * (late[late.len() - 1].0 - late[0].0) / (late.len() - 1) as f64;
-    let n = late.len() as f64;
-    let (mt, ml) =
-        (late.iter().map(|m| m.0).sum::<f64>() / n, late.iter().map(|m| m.1.ln()).sum::<f64>() / n);
-    let slope = late.iter().map(|m| (m.0 - mt) * (m.1.ln() - ml)).sum::<f64>()
-        / late.iter().map(|m| (m.0 - mt).powi(2)).sum::<f64>();
     let fluid = droplet_systems::params::Fluid {
         density: 1000.0,
         viscosity,
@@ -128,7 +108,10 @@ fn late_mode(drops: &[Drop], mode: u32, viscosity: f64) -> (f64, f64, droplet::a
         sound_speed: 1.0,
     };
     let exact = droplet::analysis::theory::viscous_mode(mode, &fluid, drops[drops.len() - 1].r_eq).unwrap();
-    (period, -slope, exact)
+    let gap = 0.25 * exact.period().unwrap();
+    let swing =
+        droplet::analysis::bodies::late_swing(drops, mode, gap, 0.05).expect("three maxima below 0.05");
+    (swing.period, swing.decay_rate, exact)
 }
 
 /// The water square swings at the exact mode-4 period once small: within 2% (the bodies'

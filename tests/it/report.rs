@@ -1,8 +1,11 @@
 //! `droplet report --quick`: its numbers meet the targets the report claims as met (static
 //! curvature and Laplace pressure, the mode-2 period against T(R_eq), the density deviation),
 //! its Liquids section states each liquid against the liquids targets as the numbers say, it
-//! writes every figure it names, and its results do not depend on the number of jobs.
+//! its Bodies section runs every body scene by both models and states each against its target as
+//! the numbers say, it writes every figure it names, and its results do not depend on the number
+//! of jobs.
 
+use droplet::report::bodies::BODY_SCENES;
 use droplet::report::case::{Depth, Role, Technique};
 use droplet::report::liquids::{Claimed, LIQUIDS, LiquidKind};
 use droplet::report::plan::Plan;
@@ -76,6 +79,7 @@ fn quick_report_writes_every_figure_it_names() {
         "## Convergence",
         "## Liquids",
         "### Stability map",
+        "## Bodies",
     ] {
         assert!(md.contains(section), "missing {section}");
     }
@@ -246,4 +250,45 @@ fn a_second_report_into_the_same_directory_reads_every_case_back() {
     assert_eq!(again.results.statics, first.results.statics);
     assert_eq!(again.results.oscillating, first.results.oscillating);
     assert_eq!(again.results.liquids, first.results.liquids);
+}
+
+/// Every body scene ran by both models; the free fall meets its 0.1% of g and every collision
+/// its momentum target (exact conservation: these fail only if the engine breaks it); and each
+/// measure's row in report.md says met or not as its target does.
+#[test]
+fn quick_report_states_the_bodies_against_their_targets() {
+    let (out, report) = quick();
+    let md = std::fs::read_to_string(out.path().join("report.md")).unwrap();
+    let bodies = &report.results.bodies;
+    for b in &BODY_SCENES {
+        let models: Vec<&str> = bodies.of(b.name).map(|r| r.case.model()).collect();
+        assert!(models.contains(&"CSF") && models.contains(&"IIF"), "{}: {models:?}", b.name);
+    }
+    for row in &bodies.rows {
+        for m in &row.measures {
+            let met =
+                |quantity: &str| (m.quantity.starts_with(quantity)).then(|| m.target.as_ref().map(|t| t.met));
+            if let Some(met) = met("centroid acceleration").or(met("momentum drift")) {
+                assert_eq!(met, Some(true), "{} {}: {m:?}", row.case.name, m.quantity);
+            }
+            let Some(target) = &m.target else { continue };
+            let label = BODY_SCENES.iter().find(|b| b.name == row.scene).unwrap().label;
+            let section = md.split(&format!("### {label} (")).nth(1).expect("the scene's section");
+            let section = section.split("\n### ").next().unwrap();
+            let line = section
+                .lines()
+                .find(|l| {
+                    l.starts_with(&format!(
+                        "| {} | {} | {} | {} |",
+                        row.case.model(),
+                        row.case.particles,
+                        row.speed,
+                        m.quantity
+                    ))
+                })
+                .unwrap_or_else(|| panic!("no row for {} {}", row.case.name, m.quantity));
+            assert!(line.contains(&m.measured), "{line}");
+            assert_eq!(line.ends_with("| **no** |"), !target.met, "{line}");
+        }
+    }
 }
