@@ -17,15 +17,13 @@ pub use checks::MAX_PARTICLES;
 pub use error::{Origin, Problem, SceneError};
 pub use limits::{MAX_BYTES, MAX_DEPTH, check_text};
 
-use crate::analysis::theory::{ohnesorge, stretch_amplitude};
+use crate::analysis::theory::stretch_amplitude;
 use anyhow::{Context, Result};
 use bodies::{Bodies, Body};
 use checks::Checker;
 use droplet_systems::integrate::time_step;
 use droplet_systems::params::{
-    BODIES_DENSITY_DIFFUSION, Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE,
-    LARGE_RELEASE_DENSITY_DIFFUSION, Layout, Numerics, capillary_sound_speed, capillary_velocity,
-    laplace_pressure_in_particles, shifting_for,
+    Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE, Layout, Numerics, Scales, Start,
 };
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
 use droplet_systems::surface_tension::SurfaceTension;
@@ -58,11 +56,8 @@ pub struct Scene {
 }
 
 /// A scene as written: the artificial sound speed is numerics, not the liquid's, so a scene
-/// may leave it to [`capillary_sound_speed`]; shifting follows the liquid's Ohnesorge number
-/// ([`shifting_for`]); with the alpha-shape line tension the Laplace pressure's share in the
-/// particles follows it and the release's flattest side ([`laplace_pressure_in_particles`]) and
-/// a large release gets [`LARGE_RELEASE_DENSITY_DIFFUSION`], a scene of bodies
-/// [`BODIES_DENSITY_DIFFUSION`], where the scene sets none of them.
+/// may leave it to [`Scales::sound_speed`], and every numerics option it leaves unset to
+/// [`Numerics::resolve`], from the geometry's [`Geometry::scales`].
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SceneFile {
@@ -93,37 +88,12 @@ impl From<SceneFile> for Scene {
     fn from(s: SceneFile) -> Self {
         let FluidFile { density, viscosity, surface_tension, sound_speed } = s.fluid;
         let g = &s.geometry;
-        let length = g.length_scale();
-        let sound_speed = sound_speed.unwrap_or_else(|| {
-            capillary_sound_speed(density, surface_tension, length)
-                .max(g.speed_differences() / FLOW_MACH)
-                .max(g.contact_speed(density, surface_tension) / CONTACT_MACH)
-        });
+        let scales = g.scales();
+        let sound_speed =
+            sound_speed.unwrap_or_else(|| scales.sound_speed(density, surface_tension, g.spacing()));
         let fluid = Fluid { density, viscosity, surface_tension, sound_speed };
         let mut numerics = s.numerics;
-        let oh = ohnesorge(&fluid, g.equivalent_radius());
-        numerics.shifting.get_or_insert(shifting_for(oh));
-        if let Geometry::Bodies(_) = g {
-            numerics.density_diffusion.get_or_insert(BODIES_DENSITY_DIFFUSION);
-        }
-        if s.surface_tension.has_boundary_polygon() {
-            match g {
-                Geometry::Ring(ring) => {
-                    let flattest = ring.least_curvature() * ring.equivalent_radius();
-                    numerics
-                        .laplace_pressure_in_particles
-                        .get_or_insert(laplace_pressure_in_particles(flattest, oh));
-                    if ring.is_large_release() {
-                        numerics.density_diffusion.get_or_insert(LARGE_RELEASE_DENSITY_DIFFUSION);
-                    }
-                }
-                // Bodies keep each drop's whole Laplace pressure in the particles, as Eq. 3 has
-                // it: with 0.8 of it in the polygons the square's mode 4 decayed faster still.
-                Geometry::Bodies(_) => {
-                    numerics.laplace_pressure_in_particles.get_or_insert(1.0);
-                }
-            }
-        }
+        numerics.resolve(&fluid, &scales, s.surface_tension.has_boundary_polygon());
         Self {
             geometry: s.geometry,
             body_force: s.body_force,
@@ -135,18 +105,6 @@ impl From<SceneFile> for Scene {
         }
     }
 }
-
-/// The Mach number of the default sound speed against the largest speed difference between
-/// two bodies (or a body and rest): the density of a collision then varies by about that
-/// much, within the density limit of 0.1.
-pub const FLOW_MACH: f64 = 0.05;
-
-/// The Mach number of the default sound speed against [`Geometry::contact_speed`], where bodies
-/// meet. Measured on two touching 1 mm water drops at Δs = 25 µm: at 0.127 (c_s 13.5 m/s)
-/// their surfaces met at 1.8 m/s in the neck and clumped at 0.17 ms, at 0.1 they ran 20 ms;
-/// two 0.5 mm drops colliding off centre at Δs = 12.5 µm passed the density limit at 0.12 and
-/// ran their 3 ms at 0.1.
-pub const CONTACT_MACH: f64 = 0.1;
 
 /// What a scene starts from: the paper's ring-packed drop (`radius`, `stretch_theta`,
 /// `laplace_start`) or bodies of any shape (`bodies`), at one spacing.
@@ -253,12 +211,22 @@ impl Geometry {
         }
     }
 
-    /// Where two or more bodies may meet, the capillary velocity sqrt(sigma / (rho0 Δs)) of the
-    /// spacing (m/s), the speed at which the rows of a closing neck meet; 0 for one body.
-    pub fn contact_speed(&self, density: f64, surface_tension: f64) -> f64 {
-        match self {
-            Self::Bodies(b) if b.bodies.len() > 1 => capillary_velocity(density, surface_tension, b.spacing),
-            _ => 0.0,
+    /// What the defaults are chosen from: the length, Oh's radius, the speed differences,
+    /// whether bodies may meet, and the ring's release or bodies.
+    pub fn scales(&self) -> Scales {
+        let start = match self {
+            Self::Ring(ring) => Start::Ring {
+                least_curvature_times_req: ring.least_curvature() * ring.equivalent_radius(),
+                large_release: ring.is_large_release(),
+            },
+            Self::Bodies(_) => Start::Bodies,
+        };
+        Scales {
+            length: self.length_scale(),
+            equivalent_radius: self.equivalent_radius(),
+            speed_differences: self.speed_differences(),
+            contacts: matches!(self, Self::Bodies(b) if b.bodies.len() > 1),
+            start,
         }
     }
 
@@ -497,7 +465,7 @@ impl Scene {
             Geometry::Ring(ring) => Layout {
                 spacing: ring.spacing,
                 area_per_particle: ring_area_per_particle(ring.radius, ring.spacing, ring.particles()),
-                radius: ring.radius,
+                scales: g.scales(),
                 // The Laplace start holds the interior at sigma / R_eq from the first step, so
                 // that no breathing mode is excited by the surface force switching on.
                 initial_pressure: if ring.laplace_start {
@@ -510,8 +478,8 @@ impl Scene {
             Geometry::Bodies(b) => Layout {
                 spacing: b.spacing,
                 area_per_particle: b.spacing * b.spacing,
-                radius: g.length_scale(),
                 initial_pressure: 0.0,
+                scales: g.scales(),
             },
         };
         let mut disc = Discretisation::new(self.fluid.clone(), self.numerics.clone(), layout);

@@ -237,6 +237,8 @@ impl Simulation {
         model: &SurfaceTension,
     ) -> Self {
         assert_eq!(positions.len(), velocities.len(), "a velocity for every particle");
+        let scales = disc.scales;
+        disc.numerics.resolve(&disc.fluid, &scales, model.has_boundary_polygon());
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho) = (disc.mass, disc.initial_density);

@@ -30,6 +30,71 @@ pub fn capillary_sound_speed(density: f64, surface_tension: f64, radius: f64) ->
     capillary_velocity(density, surface_tension, radius) / CAPILLARY_MACH
 }
 
+/// The Mach number of the default sound speed against the largest speed difference between
+/// two bodies (or a body and rest): the density of a collision then varies by about that
+/// much, within the density limit of 0.1.
+pub const FLOW_MACH: f64 = 0.05;
+
+/// The Mach number of the default sound speed against the capillary velocity of the spacing,
+/// sqrt(sigma / (rho0 Δs)), the speed at which the rows of a closing neck meet where bodies
+/// meet (T31). Measured on two touching 1 mm water drops at Δs = 25 µm: at 0.127 (c_s
+/// 13.5 m/s) their surfaces met at 1.8 m/s in the neck and clumped at 0.17 ms, at 0.1 they ran
+/// 20 ms; two 0.5 mm drops colliding off centre at Δs = 12.5 µm passed the density limit at
+/// 0.12 and ran their 3 ms at 0.1.
+pub const CONTACT_MACH: f64 = 0.1;
+
+/// How a scene's liquid starts, as far as its defaults need to know.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    /// The paper's ring-packed drop, released from its Eq. 33 ellipse: the least curvature of
+    /// the release times R_eq (T27) and whether its amplitude is large (T28).
+    Ring { least_curvature_times_req: f64, large_release: bool },
+    /// Bodies of any shape, at any speeds.
+    Bodies,
+}
+
+/// The scales a scene's defaults are chosen from (docs/theory.md section 10).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scales {
+    /// The length R (m) of the capillary velocity of the default sound speed and of the escape
+    /// box: a drop's radius, or the smallest body's 2A/P.
+    pub length: f64,
+    /// The radius of the circle of the liquid's area (m), the smallest body's: Oh's (T14).
+    pub equivalent_radius: f64,
+    /// The largest speed difference between two bodies, or a body and rest (m/s).
+    pub speed_differences: f64,
+    /// Whether two or more bodies may meet.
+    pub contacts: bool,
+    pub start: Start,
+}
+
+impl Scales {
+    /// A circular drop of radius `radius` at rest, its particles filling the circle of
+    /// `equivalent_radius`.
+    pub fn drop(radius: f64, equivalent_radius: f64) -> Self {
+        Self {
+            length: radius,
+            equivalent_radius,
+            speed_differences: 0.0,
+            contacts: false,
+            start: Start::Ring {
+                least_curvature_times_req: equivalent_radius / radius,
+                large_release: false,
+            },
+        }
+    }
+
+    /// The default sound speed (m/s): [`capillary_sound_speed`] of the length (T25), at least
+    /// the speed differences over [`FLOW_MACH`] and, where bodies meet, the spacing's capillary
+    /// velocity over [`CONTACT_MACH`] (T31).
+    pub fn sound_speed(&self, density: f64, surface_tension: f64, spacing: f64) -> f64 {
+        let contact = if self.contacts { capillary_velocity(density, surface_tension, spacing) } else { 0.0 };
+        capillary_sound_speed(density, surface_tension, self.length)
+            .max(self.speed_differences / FLOW_MACH)
+            .max(contact / CONTACT_MACH)
+    }
+}
+
 /// The fluid (SI units).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -97,12 +162,10 @@ pub struct Numerics {
     /// The viscous term of the momentum equation (Eq. 15).
     pub viscous_operator: ViscousOperator,
     /// delta of the delta-SPH density diffusion (Molteni & Colagrossi 2009); 0 for none.
-    /// Unset: none, except for a scene's large release (`LARGE_RELEASE_DENSITY_DIFFUSION`)
-    /// and a scene of bodies (`BODIES_DENSITY_DIFFUSION`).
+    /// Unset: [`Numerics::resolve`]'s.
     pub density_diffusion: Option<f64>,
     /// Factor C on the particle shifting of [`crate::terms::shifting`] (Sun et al. 2017's, down
-    /// the density gradient); 0 for none. Unset: [`SHIFTING`]; a scene resolves it from its
-    /// liquid ([`shifting_for`]).
+    /// the density gradient); 0 for none. Unset: [`Numerics::resolve`]'s.
     pub shifting: Option<f64>,
     /// Sun et al. (2018)'s tensile-instability control of the pressure gradient.
     pub tensile_control: bool,
@@ -112,8 +175,7 @@ pub struct Numerics {
     /// surface force does (a scene may set the share only with the tangent delta). In the
     /// particles p_b is the lattice's stiffness against pairing, but also a shear elasticity
     /// of d2/3 of mode 2's capillary stiffness, damped as the lattice relaxes. Unset:
-    /// [`LAPLACE_PRESSURE_IN_PARTICLES`]; a scene resolves it from its liquid and release
-    /// ([`laplace_pressure_in_particles`]).
+    /// [`Numerics::resolve`]'s.
     pub laplace_pressure_in_particles: Option<f64>,
 }
 
@@ -221,9 +283,40 @@ impl ViscousOperator {
 }
 
 impl Numerics {
-    /// The shifting factor C: the scene's, or [`SHIFTING`].
+    /// Fills every option left unset from the fluid, the scene's scales and whether the model
+    /// carries a boundary polygon: the one place the defaults are chosen (docs/theory.md
+    /// section 10), called by a scene loader and again by [`crate::Simulation`], so that a
+    /// program that builds the engine directly gets the same physics. Shifting follows Oh
+    /// ([`shifting_for`]); bodies get [`BODIES_DENSITY_DIFFUSION`]; with the polygon, the share
+    /// of the Laplace pressure in the particles follows the ring's release
+    /// ([`laplace_pressure_in_particles`], a large release also
+    /// [`LARGE_RELEASE_DENSITY_DIFFUSION`]) and is 1 for bodies.
+    pub fn resolve(&mut self, fluid: &Fluid, scales: &Scales, polygon: bool) {
+        let oh = fluid.viscosity / (fluid.density * fluid.surface_tension * scales.equivalent_radius).sqrt();
+        self.shifting.get_or_insert(shifting_for(oh));
+        match scales.start {
+            Start::Bodies => {
+                self.density_diffusion.get_or_insert(BODIES_DENSITY_DIFFUSION);
+                // Each drop's whole Laplace pressure in the particles, as Eq. 3 has it: with
+                // 0.8 of it in the polygons the square's mode 4 decayed faster still.
+                if polygon {
+                    self.laplace_pressure_in_particles.get_or_insert(1.0);
+                }
+            }
+            Start::Ring { least_curvature_times_req, large_release } if polygon => {
+                self.laplace_pressure_in_particles
+                    .get_or_insert(laplace_pressure_in_particles(least_curvature_times_req, oh));
+                if large_release {
+                    self.density_diffusion.get_or_insert(LARGE_RELEASE_DENSITY_DIFFUSION);
+                }
+            }
+            Start::Ring { .. } => {}
+        }
+    }
+
+    /// The shifting factor C, once resolved; none before.
     pub fn shifting_factor(&self) -> f64 {
-        self.shifting.unwrap_or(SHIFTING)
+        self.shifting.unwrap_or(0.0)
     }
 }
 
@@ -260,6 +353,8 @@ pub struct Discretisation {
     pub mass: f64,
     /// The length scale R (m) of the escape box: the drop's radius.
     pub radius: f64,
+    /// What the defaults are chosen from.
+    pub scales: Scales,
     /// Initial centre of mass (m), the centre of the escape box.
     pub centre: DVec2,
     /// A uniform body force per unit mass g (m/s^2), gravity say; zero for none.
@@ -276,10 +371,10 @@ pub struct Layout {
     pub spacing: f64,
     /// Area each particle fills (m^2).
     pub area_per_particle: f64,
-    /// The length scale R (m) of the escape box: the drop's radius.
-    pub radius: f64,
     /// Uniform initial pressure (Pa); the density follows from Eq. 3 and the mass from it.
     pub initial_pressure: f64,
+    /// What the defaults are chosen from; its length is the escape box's R.
+    pub scales: Scales,
 }
 
 impl Discretisation {
@@ -292,7 +387,8 @@ impl Discretisation {
             fluid,
             numerics,
             spacing: layout.spacing,
-            radius: layout.radius,
+            radius: layout.scales.length,
+            scales: layout.scales,
             centre: DVec2::ZERO,
             body_force: DVec2::ZERO,
             kernel,

@@ -508,7 +508,7 @@ fn bodies_that_may_meet_get_the_sound_speed_of_their_contact() {
     let at = |text: &str, dx: &str| {
         Scene::parse(text, &[format!("geometry.spacing={dx}")]).unwrap().fluid.sound_speed
     };
-    let contact = (0.0728f64 / (1000.0 * 2.5e-5)).sqrt() / droplet::scene::CONTACT_MACH;
+    let contact = (0.0728f64 / (1000.0 * 2.5e-5)).sqrt() / droplet_systems::params::CONTACT_MACH;
     assert!((at(BODIES, "2.5e-5") - contact).abs() < 1e-12, "{}", at(BODIES, "2.5e-5"));
     assert!((at(BODIES, "5.0e-5") - 13.4907).abs() < 1e-4, "{}", at(BODIES, "5.0e-5"));
     let one = BODIES.replace("    - circle: {center: [1.0e-3, 0.0], radius: 1.0e-3}\n", "");

@@ -10,7 +10,7 @@
 
 use super::model::Model;
 use crate::pairs::lanes::LANES;
-use crate::params::{Discretisation, LAPLACE_PRESSURE_IN_PARTICLES};
+use crate::params::Discretisation;
 use crate::particles::components::Acceleration;
 use crate::surface_tension::surface_polygon;
 use crate::terms::curvature::CurvatureTerm;
@@ -73,7 +73,8 @@ impl Model for CsfParams {
         if !self.has_boundary_polygon() {
             return 0.0;
         }
-        1.0 - disc.numerics.laplace_pressure_in_particles.unwrap_or(LAPLACE_PRESSURE_IN_PARTICLES)
+        // Unresolved, all of it in the particles, as Eq. 3 has it (Numerics::resolve sets it).
+        1.0 - disc.numerics.laplace_pressure_in_particles.unwrap_or(1.0)
     }
 
     fn fluid_terms<T: PairTerm<Fluid>>(

@@ -7,7 +7,7 @@
 //! checked up to the step where the run would stop.
 
 use droplet_systems::Simulation;
-use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, ViscousOperator};
+use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, Scales, ViscousOperator};
 use droplet_systems::particles::components::{Position, PreviousVelocity, Velocity};
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
 use droplet_systems::surface_tension::SurfaceTension;
@@ -99,7 +99,12 @@ fn simulation(d: &Droplet) -> Simulation {
         ..Default::default()
     };
     let area_per_particle = ring_area_per_particle(radius, d.spacing, x.len());
-    let layout = Layout { spacing: d.spacing, area_per_particle, radius, initial_pressure: 0.0 };
+    let layout = Layout {
+        spacing: d.spacing,
+        area_per_particle,
+        initial_pressure: 0.0,
+        scales: Scales::drop(radius, radius + 0.5 * d.spacing),
+    };
     let mut sim = Simulation::new(&x, Discretisation::new(fluid, numerics, layout), &d.model);
     // An irregular start in position and velocity, so that no force cancels by symmetry.
     let mut q = sim.world.query::<(&mut Position, &mut Velocity, &mut PreviousVelocity)>();

@@ -5,7 +5,7 @@
 use bevy_ecs::prelude::*;
 use droplet_systems::Simulation;
 use droplet_systems::pairs::neighbours::build_neighbours;
-use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics};
+use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, Scales};
 use droplet_systems::particles::components::Position;
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
 use droplet_systems::surface_tension::SurfaceTension;
@@ -44,7 +44,12 @@ fn a_term_from_outside_the_engine_counts_the_neighbours() {
     let x = ring_packing(radius, rings);
     let fluid = Fluid { density: 1000.0, viscosity: 0.0, surface_tension: 0.0728, sound_speed: 5.0 };
     let area_per_particle = ring_area_per_particle(radius, spacing, x.len());
-    let layout = Layout { spacing, area_per_particle, radius, initial_pressure: 0.0 };
+    let layout = Layout {
+        spacing,
+        area_per_particle,
+        initial_pressure: 0.0,
+        scales: Scales::drop(radius, radius + 0.5 * spacing),
+    };
     let disc = Discretisation::new(fluid, Numerics::default(), layout);
     let support = disc.kernel.support();
     let mut sim = Simulation::new(&x, disc, &SurfaceTension::None {});

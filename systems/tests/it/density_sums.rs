@@ -19,8 +19,8 @@ fn lattice_discretisation(dx: f64) -> Discretisation {
     let layout = droplet_systems::params::Layout {
         spacing: dx,
         area_per_particle: dx * dx,
-        radius: 6.0 * dx,
         initial_pressure: 0.0,
+        scales: droplet_systems::params::Scales::drop(6.0 * dx, 6.5 * dx),
     };
     Discretisation::new(fluid, Default::default(), layout)
 }

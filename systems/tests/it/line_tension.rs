@@ -9,7 +9,7 @@ use crate::common;
 
 use droplet_systems::Simulation;
 use droplet_systems::pairs::neighbours::Neighbours;
-use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics};
+use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, Scales};
 use droplet_systems::particles::components::{Acceleration, Density, Position, PositionDivergence, Velocity};
 use droplet_systems::particles::drops::Drops;
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
@@ -40,7 +40,12 @@ fn drop(theta: f64, dt: f64, in_particles: f64) -> Simulation {
     // The Laplace start: p = sigma / R_eq, so the pressure term p - p_b is its particles' share.
     let equivalent_radius = (x.len() as f64 * area_per_particle / std::f64::consts::PI).sqrt();
     let initial_pressure = SIGMA / equivalent_radius;
-    let layout = Layout { spacing: SPACING, area_per_particle, radius, initial_pressure };
+    let layout = Layout {
+        spacing: SPACING,
+        area_per_particle,
+        initial_pressure,
+        scales: Scales::drop(radius, equivalent_radius),
+    };
     let model = SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents });
     Simulation::new(&x, Discretisation::new(fluid, numerics, layout), &model)
 }
@@ -235,7 +240,12 @@ fn each_drop_carries_the_background_pressure_of_its_own_size() {
     let beta = 0.2;
     let numerics = Numerics { laplace_pressure_in_particles: Some(beta), ..Default::default() };
     let area_per_particle = ring_area_per_particle(big, SPACING, n_big);
-    let layout = Layout { spacing: SPACING, area_per_particle, radius: big, initial_pressure: 0.0 };
+    let layout = Layout {
+        spacing: SPACING,
+        area_per_particle,
+        initial_pressure: 0.0,
+        scales: Scales::drop(big, big + 0.5 * SPACING),
+    };
     let model = SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents });
     let mut sim = Simulation::new(&x, Discretisation::new(fluid, numerics, layout), &model);
     let expected =

@@ -6,7 +6,9 @@
 //! shifting: the eigenvalue says how far the discretisation puts it from the exact theory.
 
 use droplet_systems::Simulation;
-use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics};
+use droplet_systems::params::{
+    Discretisation, Fluid, LAPLACE_PRESSURE_IN_PARTICLES, Layout, Numerics, Scales,
+};
 use droplet_systems::particles::components::{Acceleration, DensityOffset, Position, Velocity};
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
 use droplet_systems::surface_tension::SurfaceTension;
@@ -20,18 +22,28 @@ const RADIUS: f64 = 2e-3;
 /// The paper's drop at rest as a circle of `rings` rings, relaxed for `relax` steps with 50
 /// times water's viscosity (the ring packing itself is not an equilibrium of the forces), then
 /// built again inviscid at the relaxed positions with the relaxed density offsets; no shifting,
-/// which moves particles outside the equations of motion. (The drop, R_eq.)
+/// which moves particles outside the equations of motion, and the inviscid drop's share of its
+/// Laplace pressure in both (the viscous one's would be none), so that the relaxed state is
+/// at rest under the inviscid forces. (The drop, R_eq.)
 fn relaxed_drop(rings: usize, sound_speed: f64, relax: usize) -> (Simulation, f64) {
     let spacing = RADIUS / (rings - 1) as f64;
     let x = ring_packing(RADIUS, rings);
     let area_per_particle = ring_area_per_particle(RADIUS, spacing, x.len());
     let equivalent_radius = (x.len() as f64 * area_per_particle / std::f64::consts::PI).sqrt();
-    let layout =
-        Layout { spacing, area_per_particle, radius: RADIUS, initial_pressure: SIGMA / equivalent_radius };
+    let layout = Layout {
+        spacing,
+        area_per_particle,
+        initial_pressure: SIGMA / equivalent_radius,
+        scales: Scales::drop(RADIUS, equivalent_radius),
+    };
     let model = SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents });
     let build = |x: &[DVec2], viscosity: f64| {
         let fluid = Fluid { density: 1000.0, viscosity, surface_tension: SIGMA, sound_speed };
-        let numerics = Numerics { shifting: Some(0.0), ..Default::default() };
+        let numerics = Numerics {
+            shifting: Some(0.0),
+            laplace_pressure_in_particles: Some(LAPLACE_PRESSURE_IN_PARTICLES),
+            ..Default::default()
+        };
         Simulation::new(x, Discretisation::new(fluid, numerics, layout), &model)
     };
     let mut viscous = build(&x, 0.05);

@@ -4,7 +4,7 @@
 use bevy_ecs::prelude::*;
 use droplet_systems::Simulation;
 use droplet_systems::integrate::SimClock;
-use droplet_systems::params::{Discretisation, Integrator};
+use droplet_systems::params::{Discretisation, Integrator, Scales};
 use droplet_systems::params::{Fluid, Layout, Numerics};
 use droplet_systems::particles::components::Curvature;
 use droplet_systems::particles::packing;
@@ -21,8 +21,8 @@ fn small_droplet(model: &SurfaceTension, numerics: Numerics) -> Simulation {
     let layout = Layout {
         spacing,
         area_per_particle: std::f64::consts::PI * (5.5 * spacing).powi(2) / x.len() as f64,
-        radius: 5.0 * spacing,
         initial_pressure: 0.0,
+        scales: Scales::drop(5.0 * spacing, 5.5 * spacing),
     };
     let disc = Discretisation::new(fluid, numerics, layout);
     Simulation::new(&x, disc, model)

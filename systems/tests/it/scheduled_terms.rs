@@ -6,7 +6,7 @@
 
 use droplet_systems::Simulation;
 use droplet_systems::SphSystems;
-use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, ViscousOperator};
+use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, Scales, ViscousOperator};
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
 use droplet_systems::surface_tension::SurfaceTension;
 use droplet_systems::surface_tension::csf::{CsfDelta, CsfParams};
@@ -36,7 +36,12 @@ fn schedule_of(
     let spacing = radius / (rings - 1) as f64;
     let fluid = Fluid { density: 1000.0, viscosity, surface_tension: 0.0728, sound_speed: 5.0 };
     let area_per_particle = ring_area_per_particle(radius, spacing, x.len());
-    let layout = Layout { spacing, area_per_particle, radius, initial_pressure: 0.0 };
+    let layout = Layout {
+        spacing,
+        area_per_particle,
+        initial_pressure: 0.0,
+        scales: Scales::drop(radius, radius + 0.5 * spacing),
+    };
     let mut sim = Simulation::new(&x, Discretisation::new(fluid, numerics, layout), &model);
     // The schedule is built and its systems run without an access conflict.
     sim.step();

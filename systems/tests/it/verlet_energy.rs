@@ -6,7 +6,7 @@
 use crate::common;
 
 use droplet_systems::Simulation;
-use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics};
+use droplet_systems::params::{Discretisation, Fluid, Integrator, Layout, Numerics, Scales};
 use droplet_systems::particles::components::{PreviousVelocity, Velocity};
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing};
 use droplet_systems::surface_tension::SurfaceTension;
@@ -27,7 +27,12 @@ fn simulation(integrator: Integrator) -> Simulation {
     // No shifting: it moves particles outside the equations of motion, so it is no energy's.
     let numerics = Numerics { integrator, fixed_dt: Some(DT), shifting: Some(0.0), ..Default::default() };
     let area_per_particle = ring_area_per_particle(radius, SPACING, x.len());
-    let layout = Layout { spacing: SPACING, area_per_particle, radius, initial_pressure: 0.0 };
+    let layout = Layout {
+        spacing: SPACING,
+        area_per_particle,
+        initial_pressure: 0.0,
+        scales: Scales::drop(radius, radius + 0.5 * SPACING),
+    };
     let mut sim =
         Simulation::new(&x, Discretisation::new(fluid(), numerics, layout), &SurfaceTension::None {});
     let w = &mut sim.world;
