@@ -8,7 +8,10 @@
 # Target: momentum within 1% of one drop's initial momentum, angular momentum within 2%.
 # Today: the fill's angular momentum is -1.9587e-7 (-0.2%); one drop from 0.4 ms on; it runs
 #   its 5 ms: momentum zero to 2e-18 kg m/s per m, angular momentum within 1.0% of its start
-#   (shifting moves it), max |rho/rho0 - 1| 3.9%.
+#   (shifting moves it), max |rho/rho0 - 1| 3.9%. At twice the speeds (We = 55, N = 626) the
+#   merged drop stretches and separates into two drops and three satellites at 3.7 ms, and a
+#   5-particle satellite clumps under its own surface force 13 us later (the leapfrog: at
+#   3.4 ms; c_s 80 m/s in place of 40: runs its 5 ms).
 geometry:
   spacing: 2.5e-5           # m: r/20
   bodies:

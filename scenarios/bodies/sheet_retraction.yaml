@@ -6,7 +6,10 @@
 # Target: the ends' speed (drops.csv's xmax) within 5% of V once they have moved 5 h.
 # Today: completes; the ends run at 0.45-0.50 m/s from 1 ms on (-8% to -17% of V); the
 #   drop count reads 3 for one sample at 5.0 ms. At half the spacing (N = 8184) they run at
-#   0.42-0.44 m/s and a pair clumps at 7.2 ms: not converging to V. Run time: about 9 s.
+#   0.42-0.44 m/s and a pair clumps at 7.2 ms: not converging to V. The speed over each
+#   millisecond from 1 ms on: 0.83-0.92 V; with a Laplace share of 0.2 in the particles 0.84-0.93
+#   (-6.3% from 5h on); with the leapfrog -11.8%. Twice as long (40 h, N = 3720) a pair clumps
+#   at 8.7 ms. Run time: about 9 s.
 geometry:
   spacing: 5.0e-5           # m: h/10
   bodies:

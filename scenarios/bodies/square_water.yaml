@@ -11,7 +11,11 @@
 #   against the exact viscous 3.526 ms at that r_eq. Decay 63 1/s against the
 #   exact 18.5 1/s: shifting moves the Verlet density with the kernel sum, which draws the
 #   swing's energy into the lattice (docs/liquids.md, tried and not kept); ten times as viscous
-#   (square_viscous.yaml) the damping is exact to 3%. Run time: about 14 s on 2 threads.
+#   (square_viscous.yaml) the damping is exact to 3%. The Laplace share in the particles
+#   moves it, not monotonically: 63 1/s at 1 (the bodies' default), 27 at 0.5, 34 at 0.2,
+#   42 at 0 (the period +1.1% to +1.6%); at 0.2 the viscous square's damping goes from -2.7%
+#   to +18% and the sheet clumps at 0.5. delta-SPH 0.03 in place of 0.1: 80 1/s; none: the
+#   density limit at 4.1 ms. Run time: about 14 s on 2 threads.
 geometry:
   spacing: 5.0e-5           # m: L/40
   bodies:
