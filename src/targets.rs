@@ -60,8 +60,8 @@ pub const LIQUID_PERIOD_ERROR: f64 = 0.003;
 /// per period at N = 4921 (about 13% over the 20 periods the drop must run).
 pub const INVISCID_LOSS_PER_PERIOD: f64 = 0.005;
 
-/// The bodies (issue's targets): a merged or relaxed drop's final r_eq within 0.5% of the circle
-/// of the scene's joint area; the lattice fills each body to within its edge's half row.
+/// The bodies: a merged or relaxed drop's final r_eq within 0.5% of the r_eq of the particles'
+/// area at the start (the lattice fills each body's shape to within its edge's half row).
 pub const BODY_RADIUS: f64 = 0.005;
 /// The bodies: the joint area of coalescing drops constant to 0.5%, as the final r_eq.
 pub const BODY_AREA: f64 = 0.005;

@@ -2,7 +2,7 @@
 //! `scenarios/bodies/` with the engine's defaults at two resolutions (the scene's Δs and twice
 //! it), the head-on and off-centre collisions at three Weber numbers, and IIF beside CSF at the
 //! coarser Δs; each measured against its exact reference (docs/theory.md section 3, "Scenes of
-//! bodies", and section 8) and the issue's targets in [`targets`](crate::targets).
+//! bodies", and section 8) and the bodies' targets in [`targets`](crate::targets).
 
 use super::CaseRun;
 use super::case::{Case, CaseResult, Depth, Role, Target};
