@@ -4,7 +4,7 @@
 //! and [`super::coalescence`]; docs/theory.md section 10 says how each is read.
 
 use super::drops::Drop;
-use super::peaks::{self, Peak};
+use super::peaks::{self, Peak, slope};
 
 /// Drop 0's shape mode n = `mode` (2, 3 or 4) over time: |c_n| / r_eq at each sample.
 fn mode_series(rows: &[Drop], mode: u32) -> (Vec<f64>, Vec<f64>) {
@@ -93,18 +93,6 @@ pub fn area_drift(rows: &[Drop]) -> f64 {
     let areas: Vec<f64> = by_sample(rows).iter().map(|s| s.iter().map(|d| d.area).sum()).collect();
     let first = areas.first().copied().unwrap_or(f64::NAN);
     areas.iter().map(|a| (a / first - 1.0).abs()).fold(0.0, f64::max)
-}
-
-/// Least-squares slope of y against t.
-pub fn slope(points: &[(f64, f64)]) -> Option<f64> {
-    let n = points.len() as f64;
-    if points.len() < 2 {
-        return None;
-    }
-    let (mt, my) = (points.iter().map(|p| p.0).sum::<f64>() / n, points.iter().map(|p| p.1).sum::<f64>() / n);
-    let (sxy, sxx) =
-        points.iter().fold((0.0, 0.0), |(a, b), p| (a + (p.0 - mt) * (p.1 - my), b + (p.0 - mt).powi(2)));
-    (sxx > 0.0).then(|| sxy / sxx)
 }
 
 /// Drop 0's centroid acceleration (m/s^2): the slope of its mean velocity.

@@ -14,7 +14,7 @@ mod potential_drop;
 mod settled;
 pub mod theory;
 
-pub use peaks::{Peak, damping_rate, first_trough, maxima, period, trough_damping_rate};
+pub use peaks::{Peak, damping_rate, first_trough, maxima, period, slope, trough_damping_rate};
 pub use settled::{SettledSurface, settled_surface};
 
 use serde::{Deserialize, Serialize};

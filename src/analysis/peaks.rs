@@ -87,15 +87,21 @@ pub fn period(peaks: &[Peak]) -> Option<f64> {
 pub fn damping_rate(peaks: &[Peak], baseline: f64) -> Option<f64> {
     let pts: Vec<(f64, f64)> =
         peaks.iter().filter(|p| p.value > baseline).map(|p| (p.time, (p.value - baseline).ln())).collect();
-    if pts.len() < 2 {
+    slope(&pts).map(|s| -s)
+}
+
+/// Least-squares slope of y against t over (t, y) points; none for fewer than two times.
+pub fn slope(points: &[(f64, f64)]) -> Option<f64> {
+    if points.len() < 2 {
         return None;
     }
-    let n = pts.len() as f64;
-    let (mt, ml) = (pts.iter().map(|p| p.0).sum::<f64>() / n, pts.iter().map(|p| p.1).sum::<f64>() / n);
+    let n = points.len() as f64;
+    let (mt, my) = (points.iter().map(|p| p.0).sum::<f64>() / n, points.iter().map(|p| p.1).sum::<f64>() / n);
     let (sxy, sxx) =
-        pts.iter().fold((0.0, 0.0), |(a, b), p| (a + (p.0 - mt) * (p.1 - ml), b + (p.0 - mt).powi(2)));
-    Some(-sxy / sxx)
+        points.iter().fold((0.0, 0.0), |(a, b), p| (a + (p.0 - mt) * (p.1 - my), b + (p.0 - mt).powi(2)));
+    (sxx > 0.0).then(|| sxy / sxx)
 }
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -41,12 +41,8 @@ fn run(text: &str, overrides: &[&str]) -> (RunRecord, Vec<Drop>) {
 fn a_body_force_accelerates_the_centre_of_mass_at_g() {
     let (r, _) = run(FREE_FALL, &["geometry.spacing=1.0e-4", "run.end_time=0.003"]);
     let mass = r.summary.particles as f64 * 1000.0 * 1.0e-8;
-    let (t, v): (Vec<f64>, Vec<f64>) = r.samples.iter().map(|s| (s.time, s.momentum_y / mass)).unzip();
-    // Least-squares slope of v(t).
-    let n = t.len() as f64;
-    let (mt, mv) = (t.iter().sum::<f64>() / n, v.iter().sum::<f64>() / n);
-    let slope = t.iter().zip(&v).map(|(t, v)| (t - mt) * (v - mv)).sum::<f64>()
-        / t.iter().map(|t| (t - mt).powi(2)).sum::<f64>();
+    let v: Vec<(f64, f64)> = r.samples.iter().map(|s| (s.time, s.momentum_y / mass)).collect();
+    let slope = droplet::analysis::slope(&v).unwrap();
     assert!((slope / -9.81 - 1.0).abs() < 1e-3, "acceleration {slope} m/s^2");
     let sideways = r.samples.iter().map(|s| s.momentum_x.abs() / mass).fold(0.0, f64::max);
     assert!(sideways < 1e-9, "sideways drift {sideways} m/s");
