@@ -8,7 +8,11 @@
 # Today: it runs its 60 ms: the area within 0.05%, the final r_eq 1.4119 mm (the fill,
 #   -0.16%), max |rho/rho0 - 1| 1.4%. The maxima of a_2 come 8.7-8.9 ms apart (T about
 #   17.6 ms at a_2 0.3-0.4, +10%, most of it the amplitude's lengthening, 7-12%); a_2 falls
-#   from 0.395 at 10.6 ms to 0.278 at 54.5 ms, 8 1/s against water's 2.0 1/s.
+#   from 0.395 at 10.6 ms to 0.278 at 54.5 ms, 8 1/s against water's 2.0 1/s. The interior
+#   pressure over the last quarter is 11.7% below sigma / r_eq: the drop is still swinging. At
+#   N = 630 run to 200 ms it reads -22%, -7.8%, -5.6%, -3.4% and -2.3% in successive 40 ms,
+#   while the largest a_2 falls from 0.61 to 0.10 (a swinging drop's mean pressure is below
+#   the Laplace jump, by about a_2^2).
 geometry:
   spacing: 5.0e-5           # m: r/20
   bodies:
