@@ -11,7 +11,8 @@ use crate::analysis::coalescence::{hopper_neck, neck_half_width};
 use crate::analysis::drops::Drop;
 use crate::analysis::theory::{self, Mode};
 use crate::run::{RunRecord, Snapshot};
-use crate::scene::Scene;
+use crate::scene::bodies::Body;
+use crate::scene::{Geometry, Scene};
 use crate::targets;
 use anyhow::{Context, Result};
 use glam::DVec2;
@@ -326,12 +327,17 @@ fn measure(check: Check, record: &RunRecord) -> Vec<Measure> {
     }
 }
 
+/// The scene's bodies: every scene of the section is one of bodies.
+fn bodies_of(scene: &Scene) -> &[Body] {
+    match &scene.geometry {
+        Geometry::Bodies(b) => &b.bodies,
+        Geometry::Ring(_) => &[],
+    }
+}
+
 /// The circle of the bodies' joint area as the scene states it (m).
 fn nominal_radius(scene: &Scene) -> f64 {
-    let area: f64 = match &scene.geometry {
-        crate::scene::Geometry::Bodies(b) => b.bodies.iter().flat_map(|b| b.shape()).map(|s| s.area()).sum(),
-        crate::scene::Geometry::Ring(r) => std::f64::consts::PI * r.equivalent_radius().powi(2),
-    };
+    let area: f64 = bodies_of(scene).iter().flat_map(Body::shape).map(|s| s.area()).sum();
     (area / std::f64::consts::PI).sqrt()
 }
 
@@ -470,12 +476,7 @@ fn coalescence(scene: &Scene, record: &RunRecord) -> Vec<Measure> {
 
 /// The first body's radius (m): the drops of the neck scene are equal circles.
 fn first_radius(scene: &Scene) -> f64 {
-    match &scene.geometry {
-        crate::scene::Geometry::Bodies(b) => {
-            b.bodies.first().and_then(|b| b.circle.as_ref()).map_or(f64::NAN, |c| c.radius)
-        }
-        crate::scene::Geometry::Ring(r) => r.radius,
-    }
+    bodies_of(scene).first().and_then(|b| b.circle.as_ref()).map_or(f64::NAN, |c| c.radius)
 }
 
 fn neck(scene: &Scene, record: &RunRecord) -> Vec<Measure> {
@@ -569,12 +570,10 @@ fn centre_of_mass_drift(snapshots: &[Snapshot]) -> f64 {
 }
 
 fn sheet(scene: &Scene, rows: &[Drop]) -> Vec<Measure> {
-    let thickness = match &scene.geometry {
-        crate::scene::Geometry::Bodies(b) => {
-            b.bodies.first().and_then(|b| b.rectangle.as_ref()).map_or(f64::NAN, |r| r.size.x.min(r.size.y))
-        }
-        crate::scene::Geometry::Ring(_) => f64::NAN,
-    };
+    let thickness = bodies_of(scene)
+        .first()
+        .and_then(|b| b.rectangle.as_ref())
+        .map_or(f64::NAN, |r| r.size.x.min(r.size.y));
     let f = &scene.fluid;
     let culick = (2.0 * f.surface_tension / (f.density * thickness)).sqrt();
     let quantity = format!("end speed once moved {SHEET_TRAVEL} h");

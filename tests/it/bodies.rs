@@ -188,8 +188,7 @@ fn coarse_merged_viscous_drops_swing_and_decay_near_the_exact_mode_2() {
 fn merged_within(overrides: &[&str], period: f64, damping: f64) {
     let (r, drops) = run(COALESCENCE_TENFOLD, overrides);
     assert!(r.samples.iter().all(|s| s.drops == 1));
-    let area = drops[0].area;
-    let worst = drops.iter().map(|d| (d.area / area - 1.0).abs()).fold(0.0, f64::max);
+    let worst = droplet::analysis::bodies::area_drift(&drops);
     assert!(worst < 5e-3, "area off by {worst}");
     mode_within(&drops, 2, period, damping);
 }
