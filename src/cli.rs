@@ -283,9 +283,13 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
         f.viscosity / (f.density * f.surface_tension * g.equivalent_radius()).sqrt()
     )?;
     let capillary_mach = capillary_velocity(f.density, f.surface_tension, g.length_scale()) / f.sound_speed;
-    let share = n
-        .laplace_pressure_in_particles
-        .map_or(String::new(), |share| format!(", Laplace share {share:.3} in the particles"));
+    let share = match n.laplace_pressure_in_particles {
+        Some(share) => format!(", Laplace share {share:.3} in the particles"),
+        None if s.scene.surface_tension.has_boundary_polygon() => {
+            ", Laplace share in the particles each drop's own (T27)".to_owned()
+        }
+        None => String::new(),
+    };
     writeln!(
         w,
         "numerics   {:?}, sound speed {:.3} m/s (capillary Mach {capillary_mach:.3}){share}",

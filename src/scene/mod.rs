@@ -215,10 +215,7 @@ impl Geometry {
     /// whether bodies may meet, and the ring's release or bodies.
     pub fn scales(&self) -> Scales {
         let start = match self {
-            Self::Ring(ring) => Start::Ring {
-                least_curvature_times_req: ring.least_curvature() * ring.equivalent_radius(),
-                large_release: ring.is_large_release(),
-            },
+            Self::Ring(ring) => Start::Ring { large_release: ring.is_large_release() },
             Self::Bodies(_) => Start::Bodies,
         };
         Scales {
@@ -305,12 +302,6 @@ impl RingDrop {
             stretch(&mut axes, theta);
         }
         (axes[0].x.max(axes[1].y), axes[0].x.min(axes[1].y))
-    }
-
-    /// The least curvature of the released shape (1/m): b / a^2 of its ellipse.
-    pub fn least_curvature(&self) -> f64 {
-        let (a, b) = self.semi_axes();
-        b / (a * a * self.radius)
     }
 
     /// A release from rest whose Eq. 33 amplitude reaches [`LARGE_RELEASE_AMPLITUDE`].

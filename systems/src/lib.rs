@@ -26,8 +26,8 @@ use integrate::SimClock;
 use integrate::density;
 use pairs::neighbours::{self, Neighbours};
 use params::{Discretisation, Integrator, ViscousOperator};
-use particles::components::{ParticleBundle, Position, single_table};
-use particles::drops::{DROP_STEPS, Drops, LINK_SPACINGS, PolygonShare};
+use particles::components::{Curvature, ParticleBundle, Position, SurfaceFlag, single_table};
+use particles::drops::{DROP_STEPS, Drops, LINK_SPACINGS, ParticleShare};
 use particles::packing;
 use surface_tension::{Model, ModelTerms, SurfaceTension, WithModel};
 use terms::continuity::Continuity;
@@ -115,7 +115,7 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
 /// systems its physics needs.
 fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'static str>) {
     let mut schedule = staged_schedule();
-    if model.polygon_share(disc) > 0.0 {
+    if model.particle_share(disc) != ParticleShare::Fixed(1.0) {
         add_stage(
             &mut schedule,
             SphSystems::NeighbourGrid,
@@ -157,21 +157,23 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
 }
 
 /// Stage `NeighbourGrid`, after the neighbour search: finds the drops and their p_b every
-/// `DROP_STEPS` steps, scheduled only for a model whose polygon carries a share.
+/// `DROP_STEPS` steps, from the surface the last step (or the start's probe) found; scheduled
+/// only for a model whose polygon carries a share.
 fn search_drops(
-    query: Query<&Position>,
+    query: Query<(&Position, &SurfaceFlag, &Curvature)>,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
     clock: Res<SimClock>,
-    share: Res<PolygonShare>,
+    share: Res<ParticleShare>,
     mut drops: ResMut<Drops>,
 ) {
     if !clock.step.is_multiple_of(DROP_STEPS) {
         return;
     }
-    let x: &[Position] = single_table(query.contiguous_iter().expect("Position is dense")).unwrap_or(&[]);
+    let (x, surface, curvature) =
+        single_table(query.contiguous_iter().expect("dense")).unwrap_or((&[], &[], &[]));
     drops.find(x.len(), |i| x[i].0, |i| neighbours.of(i), LINK_SPACINGS * disc.spacing);
-    drops.set_background(&disc, share.0);
+    drops.set_background(&disc, *share, surface, curvature);
 }
 
 /// The step schedule for the scene's model and the terms it runs.
@@ -192,15 +194,16 @@ impl<'a> WithModel<'a> for StepSchedule<'_> {
 }
 
 /// Measures the free surface (flags, normals, curvature) and refreshes the diagnostics at
-/// the current positions, for any model, moving nothing and writing no rate.
-fn build_probe(disc: &Discretisation) -> Schedule {
+/// the current positions, for any model, moving nothing and writing no rate; with `sum_density`
+/// under Verlet, at the density the next step sums.
+fn build_probe(disc: &Discretisation, sum_density: bool) -> Schedule {
     let support2 = disc.kernel.support() * disc.kernel.support();
     let detect = fluid::Compile
         .then((FreeSurface { threshold: disc.numerics.surface_threshold }, NearestPair { support2 }));
     let curvature = surface::Compile.then(CurvatureTerm);
     let mut schedule = staged_schedule();
     schedule.add_systems(neighbours::build_neighbours.in_set(SphSystems::NeighbourGrid));
-    if disc.numerics.integrator == Integrator::Verlet {
+    if sum_density && disc.numerics.integrator == Integrator::Verlet {
         // The density of the probed positions, as the next step's Density stage sums it.
         schedule.add_systems(density::summation_density.in_set(SphSystems::Density));
     }
@@ -247,23 +250,27 @@ impl Simulation {
             order.into_iter().map(|i| ParticleBundle::moving(positions[i], velocities[i], m, rho)),
         );
         let (step, terms) = build_schedule(model, &disc);
-        let probe = build_probe(&disc);
+        let probe = build_probe(&disc, true);
+        // The start: the density offsets, then the drops from the starting surface, for the
+        // first step and any probe before it (one drop of no p_b when no polygon carries it).
+        let mut start = build_probe(&disc, false);
         let verlet = disc.numerics.integrator == Integrator::Verlet;
-        let share = model.model().polygon_share(&disc);
+        let share = model.model().particle_share(&disc);
         world.insert_resource(disc);
         world.insert_resource(Neighbours::default());
         world.insert_resource(SimClock::default());
         world.insert_resource(Diagnostics::default());
         world.insert_resource(StageTimings::default());
-        world.insert_resource(PolygonShare(share));
-        // The drops as they start, for a probe before the first step; one drop of no p_b
-        // when no polygon carries it.
+        world.insert_resource(share);
         world.insert_resource(Drops::default());
-        let mut start = new_schedule();
-        start.add_systems((neighbours::build_neighbours, search_drops).chain());
         if verlet {
-            start.add_systems(density::initial_offsets.after(search_drops));
+            start.add_systems(
+                density::initial_offsets
+                    .after(neighbours::build_neighbours)
+                    .in_set(SphSystems::NeighbourGrid),
+            );
         }
+        start.add_systems(search_drops.after(SphSystems::SurfaceTension));
         start.run(&mut world);
         Self { world, step, terms, probe, sample: new_schedule() }
     }

@@ -46,9 +46,9 @@ pub const CONTACT_MACH: f64 = 0.1;
 /// How a scene's liquid starts, as far as its defaults need to know.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Start {
-    /// The paper's ring-packed drop, released from its Eq. 33 ellipse: the least curvature of
-    /// the release times R_eq (T27) and whether its amplitude is large (T28).
-    Ring { least_curvature_times_req: f64, large_release: bool },
+    /// The paper's ring-packed drop, released from its Eq. 33 ellipse: whether its amplitude
+    /// is large (T28).
+    Ring { large_release: bool },
     /// Bodies of any shape, at any speeds.
     Bodies,
 }
@@ -77,10 +77,7 @@ impl Scales {
             equivalent_radius,
             speed_differences: 0.0,
             contacts: false,
-            start: Start::Ring {
-                least_curvature_times_req: equivalent_radius / radius,
-                large_release: false,
-            },
+            start: Start::Ring { large_release: false },
         }
     }
 
@@ -174,8 +171,8 @@ pub struct Numerics {
     /// ([`crate::surface_tension::surface_polygon`]). 1 is Eq. 3 as the paper has it, and what every other
     /// surface force does (a scene may set the share only with the tangent delta). In the
     /// particles p_b is the lattice's stiffness against pairing, but also a shear elasticity
-    /// of d2/3 of mode 2's capillary stiffness, damped as the lattice relaxes. Unset:
-    /// [`Numerics::resolve`]'s.
+    /// of d2/3 of mode 2's capillary stiffness, damped as the lattice relaxes. Unset: each
+    /// drop's own, from its particles as it runs ([`laplace_pressure_in_particles`]).
     pub laplace_pressure_in_particles: Option<f64>,
 }
 
@@ -213,12 +210,13 @@ pub fn shifting_for(ohnesorge: f64) -> f64 {
 }
 
 /// The share of the Laplace pressure in the particles of a drop at Ohnesorge number `ohnesorge`
-/// whose release has the least curvature kappa_min: none from [`VISCOUS_OHNESORGE`] up;
-/// below, 1 - kappa_min R_eq, at least [`LAPLACE_PRESSURE_IN_PARTICLES`], so that the particle
-/// pressure sigma kappa - p_b stays positive at the release's flattest side, where the pair
-/// forces would otherwise pull (the tensile instability). theta = 0.75 pi (0.73), N = 1261:
-/// the first extreme passes with 6e-6 J/m of kinetic energy with 0.73 to 1, and 3e-5 J/m of
-/// particle noise with 0.2 (docs/liquids.md). The paper's release gives 0.19.
+/// whose flattest surface has the curvature kappa (T27, applied per drop by
+/// [`crate::particles::drops`]): none from [`VISCOUS_OHNESORGE`] up; below, 1 - kappa R_eq, at
+/// least [`LAPLACE_PRESSURE_IN_PARTICLES`], so that the particle pressure sigma kappa - p_b stays
+/// positive at the drop's flattest side, where the pair forces would otherwise pull (the
+/// tensile instability). theta = 0.75 pi (0.73), N = 1261: the first extreme passes with
+/// 6e-6 J/m of kinetic energy with 0.73 to 1, and 3e-5 J/m of particle noise with 0.2
+/// (docs/liquids.md). The paper's release gives 0.19.
 pub fn laplace_pressure_in_particles(least_curvature_times_req: f64, ohnesorge: f64) -> f64 {
     if ohnesorge >= VISCOUS_OHNESORGE {
         return 0.0;
@@ -297,18 +295,9 @@ impl Numerics {
         match scales.start {
             Start::Bodies => {
                 self.density_diffusion.get_or_insert(BODIES_DENSITY_DIFFUSION);
-                // Each drop's whole Laplace pressure in the particles, as Eq. 3 has it: with
-                // 0.8 of it in the polygons the square's mode 4 decayed faster still.
-                if polygon {
-                    self.laplace_pressure_in_particles.get_or_insert(1.0);
-                }
             }
-            Start::Ring { least_curvature_times_req, large_release } if polygon => {
-                self.laplace_pressure_in_particles
-                    .get_or_insert(laplace_pressure_in_particles(least_curvature_times_req, oh));
-                if large_release {
-                    self.density_diffusion.get_or_insert(LARGE_RELEASE_DENSITY_DIFFUSION);
-                }
+            Start::Ring { large_release: true } if polygon => {
+                self.density_diffusion.get_or_insert(LARGE_RELEASE_DENSITY_DIFFUSION);
             }
             Start::Ring { .. } => {}
         }

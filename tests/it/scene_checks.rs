@@ -395,19 +395,16 @@ fn the_share_of_the_laplace_pressure_is_refused_where_no_polygon_carries_the_res
 /// scene's own values win, and no other surface force gets either; bodies get density
 /// diffusion 0.1.
 #[test]
-fn the_numerics_defaults_follow_the_release() {
+fn the_numerics_defaults_follow_the_scene() {
     let large = include_str!("../../scenarios/liquids/water_large_deformation.yaml");
     let scene = Scene::parse(large, &[]).unwrap();
-    // theta = 0.75 pi: semi-axes 1.55377 R and 0.64359 R, so kappa_min R_eq = 0.64359 /
-    // 1.55377^2 x 2.05 / 2 = 0.27325.
-    let share = scene.numerics.laplace_pressure_in_particles.unwrap();
-    assert!((share - 0.72675).abs() < 1e-5, "{share}");
+    // The Laplace share is each drop's own, chosen by the engine from its particles as it runs.
+    assert_eq!(scene.numerics.laplace_pressure_in_particles, None);
     assert_eq!(scene.numerics.density_diffusion, Some(0.03));
     let written = serde_yaml::to_string(&scene).unwrap();
     assert_eq!(Scene::parse(&written, &[]).unwrap(), scene, "{written}");
-    // The paper's release, kappa_min R_eq = 0.809: the floor, and no diffusion.
+    // The paper's release, |eps| = 0.079: no diffusion.
     let small = Scene::parse(large, &["geometry.stretch_theta=1.7278759594743864".into()]).unwrap();
-    assert_eq!(small.numerics.laplace_pressure_in_particles, Some(0.2));
     assert_eq!(small.numerics.density_diffusion, None);
     let set = ["numerics.laplace_pressure_in_particles=0.5".into(), "numerics.density_diffusion=0".into()];
     let set = Scene::parse(large, &set).unwrap();
@@ -416,10 +413,9 @@ fn the_numerics_defaults_follow_the_release() {
     let other = Scene::parse(large, &["surface_tension.delta=surface_spacing".into()]).unwrap();
     assert_eq!(other.numerics.laplace_pressure_in_particles, None);
     assert_eq!(other.numerics.density_diffusion, None);
-    // Bodies: every drop's whole Laplace pressure in its particles, and the literature's delta
-    // for any model; a scene's own delta wins.
+    // Bodies: the literature's delta for any model; a scene's own delta wins.
     let bodies = Scene::parse(BODIES, &[]).unwrap();
-    assert_eq!(bodies.numerics.laplace_pressure_in_particles, Some(1.0));
+    assert_eq!(bodies.numerics.laplace_pressure_in_particles, None);
     assert_eq!(bodies.numerics.density_diffusion, Some(0.1));
     let iif = Scene::parse(BODIES, &["surface_tension={model: iif, strength: 0.001}".into()]).unwrap();
     assert_eq!(iif.numerics.density_diffusion, Some(0.1));
@@ -441,21 +437,6 @@ fn resolved(text: &str, set: &[&str]) -> droplet_systems::params::Numerics {
 fn viscosity_at_threshold(factor: f64) -> String {
     let mu = droplet_systems::params::VISCOUS_OHNESORGE * (1000.0 * 0.0728 * 0.00205f64).sqrt();
     format!("fluid.viscosity={}", mu * factor)
-}
-
-/// From Oh = 0.1 at R_eq up (`VISCOUS_OHNESORGE`) the particles carry none of the Laplace
-/// pressure, whatever the release; just below, the release's share. A scene's own value wins.
-#[test]
-fn a_viscous_drop_carries_none_of_its_laplace_pressure_in_its_particles() {
-    let share = |text: &str, set: &[&str]| resolved(text, set).laplace_pressure_in_particles.unwrap();
-    let (above, below) = (viscosity_at_threshold(1.0 + 1e-9), viscosity_at_threshold(1.0 - 1e-9));
-    assert_eq!(share(VISCOUS, &[]), 0.0);
-    assert_eq!(share(VISCOUS, &[&above]), 0.0);
-    assert_eq!(share(VISCOUS, &[&below]), 0.2);
-    let large = include_str!("../../scenarios/liquids/water_large_deformation.yaml");
-    assert_eq!(share(large, &[&above]), 0.0);
-    assert!((share(large, &[&below]) - 0.72675).abs() < 1e-5);
-    assert_eq!(share(VISCOUS, &["numerics.laplace_pressure_in_particles=0.2"]), 0.2);
 }
 
 /// From Oh = 0.1 at R_eq up a drop gets no shifting, whatever its model; just below, C = 1.

@@ -1,10 +1,11 @@
 //! Drops: the particles' connected components, two particles linked when closer than
 //! [`LINK_SPACINGS`] Δs, and what a model needs of each: its particle count and the background
 //! pressure p_b that its boundary polygon carries (`surface_tension::surface_polygon`).
-//! A drop's p_b follows its own size, so that drops of any size and number, and drops that
-//! merge or split, each carry their own Laplace pressure.
+//! A drop's p_b follows its own size and shape, so that drops of any size, shape and number,
+//! and drops that merge or split, each carry their own Laplace pressure.
 
-use crate::params::Discretisation;
+use crate::params::{Discretisation, laplace_pressure_in_particles};
+use crate::particles::components::{Curvature, SurfaceFlag};
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 
@@ -33,6 +34,10 @@ pub struct Drops {
     particle_background: Vec<f64>,
     /// Union-find scratch, kept between searches.
     parent: Vec<u32>,
+    /// (drop, kappa R_eq) of each surface particle: scratch of the flattest sides, kept.
+    surface: Vec<(u32, f64)>,
+    /// Each drop's flattest kappa R_eq at the last search with a share of its own.
+    flattest: Vec<f64>,
 }
 
 impl Drops {
@@ -75,13 +80,56 @@ impl Drops {
         }
     }
 
-    /// Sets each drop's p_b to `share` of its Laplace pressure sigma / R_eq, R_eq the radius of
-    /// the circle of its particles' area.
-    pub fn set_background(&mut self, disc: &Discretisation, share: f64) {
+    /// Sets each drop's p_b to the share of its Laplace pressure sigma / R_eq that `share` leaves
+    /// to its boundary polygon, R_eq the radius of the circle of its particles' area; a share
+    /// read from the drop's own surface reads the particles' `surface` flags and `curvature`.
+    pub fn set_background(
+        &mut self,
+        disc: &Discretisation,
+        share: ParticleShare,
+        surface: &[SurfaceFlag],
+        curvature: &[Curvature],
+    ) {
         self.background.clear();
-        self.background.extend(self.particles.iter().map(|&n| share * laplace_pressure(disc, n as usize)));
+        match share {
+            ParticleShare::Fixed(beta) => self
+                .background
+                .extend(self.particles.iter().map(|&n| (1.0 - beta) * laplace_pressure(disc, n as usize))),
+            ParticleShare::PerDrop => {
+                self.find_flattest(disc, surface, curvature);
+                let fluid = &disc.fluid;
+                self.background.extend(self.particles.iter().zip(&self.flattest).map(|(&n, &kappa_req)| {
+                    let p_b = laplace_pressure(disc, n as usize);
+                    // Oh = mu / sqrt(rho0 sigma R_eq), with sigma / R_eq = p_b.
+                    let oh = fluid.viscosity * (p_b / fluid.density).sqrt() / fluid.surface_tension;
+                    (1.0 - laplace_pressure_in_particles(kappa_req, oh)) * p_b
+                }));
+            }
+        }
         self.particle_background.clear();
         self.particle_background.extend(self.label.iter().map(|&d| self.background[d as usize]));
+    }
+
+    /// Sets each drop's flattest curvature times its R_eq: the [`FLATTEST_QUANTILE`] of kappa R_eq
+    /// over its surface particles; 1 (a circle's) for a drop with none.
+    fn find_flattest(&mut self, disc: &Discretisation, surface: &[SurfaceFlag], curvature: &[Curvature]) {
+        let particles = &self.particles;
+        let req =
+            |d: u32| disc.fluid.surface_tension / laplace_pressure(disc, particles[d as usize] as usize);
+        self.surface.clear();
+        self.surface.extend(
+            self.label
+                .iter()
+                .zip(surface.iter().zip(curvature))
+                .filter(|(_, (s, _))| s.0)
+                .map(|(&d, (_, k))| (d, k.0 * req(d))),
+        );
+        self.surface.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        self.flattest.clear();
+        self.flattest.resize(particles.len(), 1.0);
+        for run in self.surface.chunk_by(|a, b| a.0 == b.0) {
+            self.flattest[run[0].0 as usize] = run[(FLATTEST_QUANTILE * run.len() as f64) as usize].1;
+        }
     }
 
     /// p_b (Pa) of particle i's drop.
@@ -113,8 +161,20 @@ pub fn laplace_pressure(disc: &Discretisation, count: usize) -> f64 {
     disc.fluid.surface_tension / (area / std::f64::consts::PI).sqrt()
 }
 
-/// The share of a drop's Laplace pressure that its boundary polygon carries: what
-/// [`Drops::set_background`] is given, a resource so that the search system
-/// (`search_drops` in lib.rs) can read it.
-#[derive(Resource, Debug, Clone, Copy)]
-pub struct PolygonShare(pub f64);
+/// The fraction of a drop's surface particles flatter than the curvature its Laplace share
+/// is chosen by (T27): a flat side spans many particles, and one particle's noise moves no
+/// share. The paper's drop, N = 1261: 0.813 at its release, whose least curvature is 0.81.
+pub const FLATTEST_QUANTILE: f64 = 0.05;
+
+/// How much of each drop's Laplace pressure stays in its particles' pressure; its boundary
+/// polygon carries the rest. A resource, so that the search system (`search_drops` in
+/// lib.rs) can read it.
+#[derive(Resource, Debug, Clone, Copy, PartialEq)]
+pub enum ParticleShare {
+    /// The same share for every drop: a scene's `numerics.laplace_pressure_in_particles`, or
+    /// 1 (all of it) for a model with no polygon.
+    Fixed(f64),
+    /// Each drop's own, at each search, from its flattest curvature and its Ohnesorge number
+    /// (T27, [`laplace_pressure_in_particles`]).
+    PerDrop,
+}

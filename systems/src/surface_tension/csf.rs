@@ -12,6 +12,7 @@ use super::model::Model;
 use crate::pairs::lanes::LANES;
 use crate::params::Discretisation;
 use crate::particles::components::Acceleration;
+use crate::particles::drops::ParticleShare;
 use crate::surface_tension::surface_polygon;
 use crate::terms::curvature::CurvatureTerm;
 use crate::terms::fluid::Fluid;
@@ -69,12 +70,12 @@ impl Model for CsfParams {
         self.delta == CsfDelta::Tangents
     }
 
-    fn polygon_share(&self, disc: &Discretisation) -> f64 {
-        if !self.has_boundary_polygon() {
-            return 0.0;
+    fn particle_share(&self, disc: &Discretisation) -> ParticleShare {
+        match disc.numerics.laplace_pressure_in_particles {
+            _ if !self.has_boundary_polygon() => ParticleShare::Fixed(1.0),
+            Some(beta) => ParticleShare::Fixed(beta),
+            None => ParticleShare::PerDrop,
         }
-        // Unresolved, all of it in the particles, as Eq. 3 has it (Numerics::resolve sets it).
-        1.0 - disc.numerics.laplace_pressure_in_particles.unwrap_or(1.0)
     }
 
     fn fluid_terms<T: PairTerm<Fluid>>(

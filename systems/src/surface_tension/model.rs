@@ -3,6 +3,7 @@
 //! parameters live in its terms, so it inserts no resource of its own.
 
 use crate::params::Discretisation;
+use crate::particles::drops::ParticleShare;
 use crate::terms::fluid::Fluid;
 use crate::terms::{Compiled, PairTerm, Then};
 
@@ -22,11 +23,11 @@ pub trait Model {
     fn has_boundary_polygon(&self) -> bool {
         false
     }
-    /// The share of each drop's Laplace pressure taken out of its particles' pressure term
-    /// and carried by its boundary polygon ([`crate::particles::drops::Drops::background`]);
-    /// zero unless the model carries it.
-    fn polygon_share(&self, _disc: &Discretisation) -> f64 {
-        0.0
+    /// How much of each drop's Laplace pressure stays in its particles' pressure term; the
+    /// rest its boundary polygon carries ([`crate::particles::drops::Drops::background`]).
+    /// All of it unless the model carries it.
+    fn particle_share(&self, _disc: &Discretisation) -> ParticleShare {
+        ParticleShare::Fixed(1.0)
     }
     /// Appends the model's terms of the fluid pass to `terms` and goes on with `next`.
     fn fluid_terms<T: PairTerm<Fluid>>(

@@ -274,3 +274,67 @@ fn each_drop_carries_the_background_pressure_of_its_own_size() {
     }
     check(&sim);
 }
+
+/// A round drop and one released from theta = 0.75 pi, apart, with the share left to the
+/// engine, of a fluid of viscosity `viscosity`: returns each drop's p_b over its sigma / R_eq,
+/// the round one's first, and the stretched one's kappa_min R_eq of its Eq. 33 ellipse.
+fn per_drop_shares(viscosity: f64) -> ([f64; 2], f64) {
+    let radius = SPACING * (RINGS - 1) as f64;
+    let round = ring_packing(radius, RINGS);
+    let n = round.len();
+    let theta = 0.75 * std::f64::consts::PI;
+    let mut stretched = round.clone();
+    stretch(&mut stretched, theta);
+    let mut x = round;
+    x.extend(stretched.into_iter().map(|p| p + DVec2::new(3.0 * radius, 0.0)));
+    let fluid = Fluid { density: 1000.0, viscosity, surface_tension: SIGMA, sound_speed: 5.0 };
+    let area_per_particle = ring_area_per_particle(radius, SPACING, n);
+    let equivalent_radius = (n as f64 * area_per_particle / std::f64::consts::PI).sqrt();
+    let layout = Layout {
+        spacing: SPACING,
+        area_per_particle,
+        initial_pressure: 0.0,
+        scales: Scales::drop(radius, equivalent_radius),
+    };
+    let model = SurfaceTension::Csf(CsfParams { delta: CsfDelta::Tangents });
+    let mut sim = Simulation::new(&x, Discretisation::new(fluid, Numerics::default(), layout), &model);
+    // The round drop holds the leftmost particle; the storage (and label) order is spatial.
+    let w = &mut sim.world;
+    let leftmost =
+        w.query::<&Position>().iter(w).enumerate().min_by(|a, b| a.1.0.x.total_cmp(&b.1.0.x)).unwrap().0;
+    let drops = sim.world.resource::<Drops>();
+    assert_eq!(drops.particles, [n as u32, n as u32], "two drops");
+    let round = drops.label[leftmost] as usize;
+    let p_b = SIGMA / equivalent_radius;
+    let (s, c) = ((theta / 2.0).sin(), (theta / 2.0).cos());
+    let scale = (2.0 / theta.sin()).sqrt();
+    let (a, b) = (radius * scale * s, radius * scale * c);
+    ([drops.background[round] / p_b, drops.background[1 - round] / p_b], b / (a * a) * equivalent_radius)
+}
+
+/// Each drop keeps its own share of its Laplace pressure in its particles, read from its own
+/// surface (T27): the round drop the floor 0.2, the stretched one 1 - kappa_min R_eq of its
+/// flattest side, both none once viscosity holds the lattice (Oh >= 0.1).
+#[test]
+fn each_drop_keeps_the_share_its_own_surface_needs() {
+    let ([round, stretched], flattest) = per_drop_shares(1e-3);
+    let floor = droplet_systems::params::LAPLACE_PRESSURE_IN_PARTICLES;
+    // kappa R_eq = R_eq / R = 1.05 on the ring, above 1 - floor: the floor, to rounding.
+    assert!((round - (1.0 - floor)).abs() < 1e-12, "round drop: p_b / (sigma / R_eq) = {round}");
+    let share = 1.0 - stretched;
+    eprintln!("stretched: share {share:.4} in the particles, 1 - kappa_min R_eq = {:.4}", 1.0 - flattest);
+    // The lowest twentieth of the surface particles lies within a few spacings of the flat
+    // side's middle, where the ellipse's curvature is within 0.03 / R_eq of its least.
+    assert!((share - (1.0 - flattest)).abs() < 0.03, "share {share} against {}", 1.0 - flattest);
+    // From Oh = 0.1 at each drop's R_eq up, all of it on the polygon; just below, the floor.
+    let radius = SPACING * (RINGS - 1) as f64;
+    let n = ring_packing(radius, RINGS).len();
+    let req = (n as f64 * ring_area_per_particle(radius, SPACING, n) / std::f64::consts::PI).sqrt();
+    let threshold = droplet_systems::params::VISCOUS_OHNESORGE * (1000.0 * SIGMA * req).sqrt();
+    let ([round, stretched], _) = per_drop_shares(threshold * (1.0 + 1e-9));
+    for ratio in [round, stretched] {
+        assert!((ratio - 1.0).abs() < 1e-12, "Oh >= 0.1: p_b / (sigma / R_eq) = {ratio}");
+    }
+    let ([round, _], _) = per_drop_shares(threshold * (1.0 - 1e-9));
+    assert!((round - (1.0 - floor)).abs() < 1e-12, "just below Oh = 0.1: {round}");
+}
