@@ -217,11 +217,11 @@ pub fn shifting_for(ohnesorge: f64) -> f64 {
 /// tensile instability). theta = 0.75 pi (0.73), N = 1261: the first extreme passes with
 /// 6e-6 J/m of kinetic energy with 0.73 to 1, and 3e-5 J/m of particle noise with 0.2
 /// (docs/liquids.md). The paper's release gives 0.19.
-pub fn laplace_pressure_in_particles(least_curvature_times_req: f64, ohnesorge: f64) -> f64 {
+pub fn laplace_pressure_in_particles(flattest_curvature_times_req: f64, ohnesorge: f64) -> f64 {
     if ohnesorge >= VISCOUS_OHNESORGE {
         return 0.0;
     }
-    (1.0 - least_curvature_times_req).clamp(LAPLACE_PRESSURE_IN_PARTICLES, 1.0)
+    (1.0 - flattest_curvature_times_req).clamp(LAPLACE_PRESSURE_IN_PARTICLES, 1.0)
 }
 
 /// The delta-SPH density diffusion of a large release: the offsets of particles that move
