@@ -283,12 +283,16 @@ fn print_summary(w: &mut impl Write, s: &Summary, out: &Path) -> io::Result<()> 
         f.viscosity / (f.density * f.surface_tension * g.equivalent_radius()).sqrt()
     )?;
     let capillary_mach = capillary_velocity(f.density, f.surface_tension, g.length_scale()) / f.sound_speed;
-    let share = match n.laplace_pressure_in_particles {
+    let polygon = s.scene.surface_tension.has_boundary_polygon();
+    let mut share = match n.laplace_pressure_in_particles {
         Some(share) => format!(", Laplace share {share:.3} in the particles"),
-        None if s.scene.surface_tension.has_boundary_polygon() => {
-            ", Laplace share in the particles each drop's own (T27)".to_owned()
-        }
+        None if polygon => ", Laplace share in the particles each drop's own (T27)".to_owned(),
         None => String::new(),
+    };
+    share += &match n.density_diffusion {
+        Some(delta) if delta > 0.0 => format!(", density diffusion {delta}"),
+        None if polygon => ", density diffusion each drop's own (T28)".to_owned(),
+        _ => String::new(),
     };
     writeln!(
         w,

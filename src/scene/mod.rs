@@ -17,14 +17,11 @@ pub use checks::MAX_PARTICLES;
 pub use error::{Origin, Problem, SceneError};
 pub use limits::{MAX_BYTES, MAX_DEPTH, check_text};
 
-use crate::analysis::theory::stretch_amplitude;
 use anyhow::{Context, Result};
 use bodies::{Bodies, Body};
 use checks::Checker;
 use droplet_systems::integrate::time_step;
-use droplet_systems::params::{
-    Discretisation, Fluid, LARGE_RELEASE_AMPLITUDE, Layout, Numerics, Scales, Start,
-};
+use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, Scales, Start};
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
 use droplet_systems::surface_tension::SurfaceTension;
 use glam::DVec2;
@@ -93,7 +90,7 @@ impl From<SceneFile> for Scene {
             sound_speed.unwrap_or_else(|| scales.sound_speed(density, surface_tension, g.spacing()));
         let fluid = Fluid { density, viscosity, surface_tension, sound_speed };
         let mut numerics = s.numerics;
-        numerics.resolve(&fluid, &scales, s.surface_tension.has_boundary_polygon());
+        numerics.resolve(&fluid, &scales);
         Self {
             geometry: s.geometry,
             body_force: s.body_force,
@@ -212,10 +209,10 @@ impl Geometry {
     }
 
     /// What the defaults are chosen from: the length, Oh's radius, the speed differences,
-    /// whether bodies may meet, and the ring's release or bodies.
+    /// whether bodies may meet, and whether the liquid is the ring or bodies.
     pub fn scales(&self) -> Scales {
         let start = match self {
-            Self::Ring(ring) => Start::Ring { large_release: ring.is_large_release() },
+            Self::Ring(_) => Start::Ring,
             Self::Bodies(_) => Start::Bodies,
         };
         Scales {
@@ -302,11 +299,6 @@ impl RingDrop {
             stretch(&mut axes, theta);
         }
         (axes[0].x.max(axes[1].y), axes[0].x.min(axes[1].y))
-    }
-
-    /// A release from rest whose Eq. 33 amplitude reaches [`LARGE_RELEASE_AMPLITUDE`].
-    pub fn is_large_release(&self) -> bool {
-        self.stretch_theta.is_some_and(|theta| stretch_amplitude(theta).abs() >= LARGE_RELEASE_AMPLITUDE)
     }
 }
 

@@ -27,7 +27,7 @@ use integrate::density;
 use pairs::neighbours::{self, Neighbours};
 use params::{Discretisation, Integrator, ViscousOperator};
 use particles::components::{Curvature, ParticleBundle, Position, SurfaceFlag, single_table};
-use particles::drops::{DROP_STEPS, Drops, LINK_SPACINGS, ParticleShare};
+use particles::drops::{DROP_STEPS, DropRules, Drops, LINK_SPACINGS, PerDrop};
 use particles::packing;
 use surface_tension::{Model, ModelTerms, SurfaceTension, WithModel};
 use terms::continuity::Continuity;
@@ -77,7 +77,7 @@ fn add_stage<M>(
 /// the pressure gradient, the nearest pair, the viscous operator for a viscous fluid, the
 /// stabilisation asked for, the model's terms, shifting after the free surface it reads (the
 /// model's, or its own), and the rates they sum.
-fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
+fn fluid_pass(model: &impl Model, disc: &Discretisation, diffusion: bool) -> Compiled {
     let mass = disc.mass;
     let support2 = disc.kernel.support() * disc.kernel.support();
     let (mu, operator) = (disc.fluid.viscosity, disc.numerics.viscous_operator);
@@ -88,10 +88,8 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
         MonaghanClearyViscosity { k_mu: monaghan_cleary_viscosity::K * mu, eta2: 0.01 * h * h }
     });
     let numerics = &disc.numerics;
-    let diffusion = numerics
-        .density_diffusion
-        .filter(|&delta| delta > 0.0)
-        .map(|delta| DensityDiffusion { coefficient: -2.0 * delta * disc.h() * disc.fluid.sound_speed });
+    let diffusion =
+        diffusion.then(|| DensityDiffusion { coefficient: -2.0 * disc.h() * disc.fluid.sound_speed });
     let shifting = (numerics.shifting_factor() > 0.0).then(|| Shifting {
         h: disc.h(),
         surface_threshold: numerics.surface_threshold,
@@ -111,11 +109,11 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation) -> Compiled {
     Optional { term: continuity, next: Optional { term: Some(base), next: viscosity } }.then(())
 }
 
-/// The schedule of one step for `model`, and the names of the terms it runs: only the
-/// systems its physics needs.
-fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'static str>) {
+/// The schedule of one step for `model`, with the density diffusion or without, and the names
+/// of the terms it runs: only the systems its physics needs.
+fn step_schedule(model: &impl Model, disc: &Discretisation, diffusion: bool) -> Step {
     let mut schedule = staged_schedule();
-    if model.particle_share(disc) != ParticleShare::Fixed(1.0) {
+    if model.drop_rules(disc).follow_drops() {
         add_stage(
             &mut schedule,
             SphSystems::NeighbourGrid,
@@ -138,7 +136,7 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
         (false, true) => add_stage(&mut schedule, SphSystems::Density, density::shift_sums),
         (false, false) => {}
     }
-    let fluid = fluid_pass(model, disc);
+    let fluid = fluid_pass(model, disc, diffusion);
     add_stage(&mut schedule, SphSystems::Interactions, fluid.system);
     let mut terms = fluid.terms;
     if let Some(surface) = model.surface_pass(disc) {
@@ -153,18 +151,24 @@ fn step_schedule(model: &impl Model, disc: &Discretisation) -> (Schedule, Vec<&'
         add_stage(&mut schedule, SphSystems::Integrate, integrate);
     }
     add_stage(&mut schedule, SphSystems::Diagnostics, diagnostics::diagnose);
-    (schedule, terms)
+    Step { schedule, terms }
 }
 
-/// Stage `NeighbourGrid`, after the neighbour search: finds the drops and their p_b every
-/// `DROP_STEPS` steps, from the surface the last step (or the start's probe) found; scheduled
-/// only for a model whose polygon carries a share.
+/// A step's schedule and the pair terms it runs, in order.
+struct Step {
+    schedule: Schedule,
+    terms: Vec<&'static str>,
+}
+
+/// Stage `NeighbourGrid`, after the neighbour search: finds the drops, their p_b and their
+/// delta every `DROP_STEPS` steps, from the surface the last step (or the start's probe)
+/// found; scheduled only where a drop's p_b or delta follows it ([`DropRules::follow_drops`]).
 fn search_drops(
     query: Query<(&Position, &SurfaceFlag, &Curvature)>,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
     clock: Res<SimClock>,
-    share: Res<ParticleShare>,
+    rules: Res<DropRules>,
     mut drops: ResMut<Drops>,
 ) {
     if !clock.step.is_multiple_of(DROP_STEPS) {
@@ -173,23 +177,29 @@ fn search_drops(
     let (x, surface, curvature) =
         single_table(query.contiguous_iter().expect("dense")).unwrap_or((&[], &[], &[]));
     drops.find(x.len(), |i| x[i].0, |i| neighbours.of(i), LINK_SPACINGS * disc.spacing);
-    drops.set_background(&disc, *share, surface, curvature);
+    drops.set_rules(&disc, *rules, surface, curvature);
 }
 
-/// The step schedule for the scene's model and the terms it runs.
-pub fn build_schedule(model: &SurfaceTension, disc: &Discretisation) -> (Schedule, Vec<&'static str>) {
-    model.apply(StepSchedule { disc })
+/// The step schedules of the scene's model: the one it runs and, where each drop's density
+/// diffusion is its own, the one it runs while a drop diffuses, so that a run whose drops
+/// need none pays nothing for the term (5% of a step of the paper's drop at N = 4921).
+fn build_steps(model: &SurfaceTension, disc: &Discretisation) -> (Step, Option<Step>) {
+    model.apply(StepSchedules { disc })
 }
 
-/// [`step_schedule`] for the chosen model.
-struct StepSchedule<'d> {
+/// [`step_schedule`]s for the chosen model.
+struct StepSchedules<'d> {
     disc: &'d Discretisation,
 }
 
-impl<'a> WithModel<'a> for StepSchedule<'_> {
-    type Output = (Schedule, Vec<&'static str>);
+impl<'a> WithModel<'a> for StepSchedules<'_> {
+    type Output = (Step, Option<Step>);
     fn with<M: Model + 'a>(self, model: &'a M) -> Self::Output {
-        step_schedule(model, self.disc)
+        let disc = self.disc;
+        match model.drop_rules(disc).diffusion {
+            PerDrop::Fixed(delta) => (step_schedule(model, disc, delta > 0.0), None),
+            PerDrop::Own => (step_schedule(model, disc, false), Some(step_schedule(model, disc, true))),
+        }
     }
 }
 
@@ -216,9 +226,9 @@ fn build_probe(disc: &Discretisation, sum_density: bool) -> Schedule {
 /// A world of particles with its step, probe and sample schedules.
 pub struct Simulation {
     pub world: World,
-    step: Schedule,
-    /// The pair terms a step runs, in order.
-    terms: Vec<&'static str>,
+    step: Step,
+    /// The step while a drop's own density diffusion is on (T28), if the drops choose theirs.
+    diffusing: Option<Step>,
     probe: Schedule,
     /// The application's systems that observe the particles at sample times (a logger, say):
     /// the engine runs them and knows nothing of what they do.
@@ -241,7 +251,7 @@ impl Simulation {
     ) -> Self {
         assert_eq!(positions.len(), velocities.len(), "a velocity for every particle");
         let scales = disc.scales;
-        disc.numerics.resolve(&disc.fluid, &scales, model.has_boundary_polygon());
+        disc.numerics.resolve(&disc.fluid, &scales);
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho) = (disc.mass, disc.initial_density);
@@ -249,19 +259,19 @@ impl Simulation {
         world.spawn_batch(
             order.into_iter().map(|i| ParticleBundle::moving(positions[i], velocities[i], m, rho)),
         );
-        let (step, terms) = build_schedule(model, &disc);
+        let (step, diffusing) = build_steps(model, &disc);
         let probe = build_probe(&disc, true);
         // The start: the density offsets, then the drops from the starting surface, for the
         // first step and any probe before it (one drop of no p_b when no polygon carries it).
         let mut start = build_probe(&disc, false);
         let verlet = disc.numerics.integrator == Integrator::Verlet;
-        let share = model.model().particle_share(&disc);
+        let rules = model.model().drop_rules(&disc);
         world.insert_resource(disc);
         world.insert_resource(Neighbours::default());
         world.insert_resource(SimClock::default());
         world.insert_resource(Diagnostics::default());
         world.insert_resource(StageTimings::default());
-        world.insert_resource(share);
+        world.insert_resource(rules);
         world.insert_resource(Drops::default());
         if verlet {
             start.add_systems(
@@ -272,15 +282,20 @@ impl Simulation {
         }
         start.add_systems(search_drops.after(SphSystems::SurfaceTension));
         start.run(&mut world);
-        Self { world, step, terms, probe, sample: new_schedule() }
+        Self { world, step, diffusing, probe, sample: new_schedule() }
     }
 
     /// Advances one time step.
     pub fn step(&mut self) {
+        let diffuses = self.world.resource::<Drops>().diffuses();
+        let step = match &mut self.diffusing {
+            Some(step) if diffuses => step,
+            _ => &mut self.step,
+        };
+        let world = &mut self.world;
         // On a pool thread the stages' parallel loops fork in place; from outside the pool
         // each of them would be injected and waited for (about 15 us each, measured).
-        let (schedule, world) = (&mut self.step, &mut self.world);
-        rayon::scope(|_| schedule.run(world));
+        rayon::scope(|_| step.schedule.run(world));
     }
 
     /// Refreshes SurfaceFlag, Normal, Curvature and the diagnostics at the current positions.
@@ -302,9 +317,12 @@ impl Simulation {
         rayon::scope(|_| schedule.run(world));
     }
 
-    /// The pair terms a step runs, in order: continuity, pressure_gradient, ...
+    /// The pair terms the next step runs, in order: continuity, pressure_gradient, ...
     pub fn terms(&self) -> &[&'static str] {
-        &self.terms
+        match &self.diffusing {
+            Some(step) if self.world.resource::<Drops>().diffuses() => &step.terms,
+            _ => &self.step.terms,
+        }
     }
 
     pub fn diagnostics(&self) -> &Diagnostics {

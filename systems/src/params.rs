@@ -46,9 +46,8 @@ pub const CONTACT_MACH: f64 = 0.1;
 /// How a scene's liquid starts, as far as its defaults need to know.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Start {
-    /// The paper's ring-packed drop, released from its Eq. 33 ellipse: whether its amplitude
-    /// is large (T28).
-    Ring { large_release: bool },
+    /// The paper's ring-packed drop, released from its Eq. 33 ellipse.
+    Ring,
     /// Bodies of any shape, at any speeds.
     Bodies,
 }
@@ -77,7 +76,7 @@ impl Scales {
             equivalent_radius,
             speed_differences: 0.0,
             contacts: false,
-            start: Start::Ring { large_release: false },
+            start: Start::Ring,
         }
     }
 
@@ -181,12 +180,6 @@ pub struct Numerics {
 /// 42.7 ms with 0 (docs/liquids.md).
 pub const LAPLACE_PRESSURE_IN_PARTICLES: f64 = 0.2;
 
-/// The release amplitude eps = (a - b)/(a + b) of Eq. 33 from which a scene is a large release
-/// (theta >= 0.626 pi): its lattice is strained by eps, so that particles change between the
-/// surface and the interior as the drop swings, and its flat sides go concave (theta = 0.75 pi:
-/// kappa R_eq -0.9 at 5 ms). The paper's release has eps = 0.079.
-pub const LARGE_RELEASE_AMPLITUDE: f64 = 0.2;
-
 /// The Ohnesorge number mu / sqrt(rho0 sigma R_eq) from which a drop gets no stabilisation of
 /// its lattice, neither a share of its Laplace pressure in its particles nor shifting:
 /// viscosity holds the lattice, and the share's shear elasticity (d2/3 of mode 2's stiffness
@@ -224,13 +217,28 @@ pub fn laplace_pressure_in_particles(flattest_curvature_times_req: f64, ohnesorg
     (1.0 - flattest_curvature_times_req).clamp(LAPLACE_PRESSURE_IN_PARTICLES, 1.0)
 }
 
-/// The delta-SPH density diffusion of a large release: the offsets of particles that move
+/// The flattest curvature kappa R_eq (the lowest twentieth over its surface, T27) below which
+/// a drop is strained and gets [`STRAINED_DENSITY_DIFFUSION`] (T28): (2/3)^(3/2), the least of
+/// the Eq. 33 ellipse of amplitude eps = (a - b)/(a + b) = 0.2 (theta = 0.626 pi). The paper's
+/// release (eps = 0.079) swings between 0.77 and 1.01 and gets none; the theta = 0.75 pi
+/// release starts at 0.29 and stays below 0 from 4 ms on, its flat sides gone concave and
+/// rough at the particle scale.
+pub const STRAINED_CURVATURE: f64 = 0.544_331_053_951_817_4;
+
+/// The delta-SPH density diffusion of a strained drop: the offsets of particles that move
 /// between the surface and the interior follow their new neighbourhood, where without it
 /// the second swing turns to particle noise (theta = 0.75 pi: clumped at 41-54 ms with the
 /// share 0.73 to 1 alone; 5 periods at N = 1261 and 4921 with 0.03; docs/liquids.md). On the
 /// paper's small release it would double the damping (+101% against the exact theory), and
 /// the inviscid drop fails the density limit at 0.19 s.
-pub const LARGE_RELEASE_DENSITY_DIFFUSION: f64 = 0.03;
+pub const STRAINED_DENSITY_DIFFUSION: f64 = 0.03;
+
+/// The delta of the density diffusion of a drop whose flattest surface has the curvature
+/// kappa (T28, applied per drop by [`crate::particles::drops`]): [`STRAINED_DENSITY_DIFFUSION`]
+/// below [`STRAINED_CURVATURE`], else none.
+pub fn density_diffusion_of_drop(flattest_curvature_times_req: f64) -> f64 {
+    if flattest_curvature_times_req < STRAINED_CURVATURE { STRAINED_DENSITY_DIFFUSION } else { 0.0 }
+}
 
 /// The delta-SPH density diffusion of a scene of bodies, the literature's value: a body starts
 /// out of equilibrium (a square's corners, an impact), and without it the pressure noise of
@@ -285,21 +293,15 @@ impl Numerics {
     /// carries a boundary polygon: the one place the defaults are chosen (docs/theory.md
     /// section 10), called by a scene loader and again by [`crate::Simulation`], so that a
     /// program that builds the engine directly gets the same physics. Shifting follows Oh
-    /// ([`shifting_for`]); bodies get [`BODIES_DENSITY_DIFFUSION`]; with the polygon, the share
-    /// of the Laplace pressure in the particles follows the ring's release
-    /// ([`laplace_pressure_in_particles`], a large release also
-    /// [`LARGE_RELEASE_DENSITY_DIFFUSION`]) and is 1 for bodies.
-    pub fn resolve(&mut self, fluid: &Fluid, scales: &Scales, polygon: bool) {
+    /// ([`shifting_for`]); bodies get [`BODIES_DENSITY_DIFFUSION`]. Left unset, the share of the
+    /// Laplace pressure in the particles and, with the polygon, the ring's density diffusion
+    /// are each drop's own, chosen by the engine from its particles as it runs
+    /// ([`laplace_pressure_in_particles`], [`density_diffusion_of_drop`]).
+    pub fn resolve(&mut self, fluid: &Fluid, scales: &Scales) {
         let oh = fluid.viscosity / (fluid.density * fluid.surface_tension * scales.equivalent_radius).sqrt();
         self.shifting.get_or_insert(shifting_for(oh));
-        match scales.start {
-            Start::Bodies => {
-                self.density_diffusion.get_or_insert(BODIES_DENSITY_DIFFUSION);
-            }
-            Start::Ring { large_release: true } if polygon => {
-                self.density_diffusion.get_or_insert(LARGE_RELEASE_DENSITY_DIFFUSION);
-            }
-            Start::Ring { .. } => {}
+        if scales.start == Start::Bodies {
+            self.density_diffusion.get_or_insert(BODIES_DENSITY_DIFFUSION);
         }
     }
 

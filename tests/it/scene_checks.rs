@@ -390,22 +390,20 @@ fn the_share_of_the_laplace_pressure_is_refused_where_no_polygon_carries_the_res
     assert_eq!(scene.numerics.laplace_pressure_in_particles, Some(0.5));
 }
 
-/// With the alpha-shape line tension the particles carry 1 - kappa_min R_eq of the Laplace
-/// pressure (at least 0.2), and a large release (eps >= 0.2) gets density diffusion 0.03; a
-/// scene's own values win, and no other surface force gets either; bodies get density
-/// diffusion 0.1.
+/// The loader leaves a ring's Laplace share and density diffusion to the engine's per-drop
+/// rules, whatever its release; a scene's own values win; bodies get density diffusion 0.1.
 #[test]
 fn the_numerics_defaults_follow_the_scene() {
     let large = include_str!("../../scenarios/liquids/water_large_deformation.yaml");
     let scene = Scene::parse(large, &[]).unwrap();
-    // The Laplace share is each drop's own, chosen by the engine from its particles as it runs.
+    // The Laplace share and the density diffusion are each drop's own, chosen by the engine
+    // from its particles as it runs: the release enters neither.
     assert_eq!(scene.numerics.laplace_pressure_in_particles, None);
-    assert_eq!(scene.numerics.density_diffusion, Some(0.03));
+    assert_eq!(scene.numerics.density_diffusion, None);
     let written = serde_yaml::to_string(&scene).unwrap();
     assert_eq!(Scene::parse(&written, &[]).unwrap(), scene, "{written}");
-    // The paper's release, |eps| = 0.079: no diffusion.
     let small = Scene::parse(large, &["geometry.stretch_theta=1.7278759594743864".into()]).unwrap();
-    assert_eq!(small.numerics.density_diffusion, None);
+    assert_eq!(small.numerics, scene.numerics);
     let set = ["numerics.laplace_pressure_in_particles=0.5".into(), "numerics.density_diffusion=0".into()];
     let set = Scene::parse(large, &set).unwrap();
     assert_eq!(set.numerics.laplace_pressure_in_particles, Some(0.5));

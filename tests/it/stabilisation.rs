@@ -142,7 +142,6 @@ fn large_deformation(end_time: f64) -> droplet::run::RunRecord {
 fn the_large_release_passes_its_first_extreme_without_particle_noise() {
     let record = large_deformation(0.021);
     assert!(record.summary.completed(), "{:?}", record.summary.ending);
-    assert!(record.summary.terms.iter().any(|t| t == "density_diffusion"), "{:?}", record.summary.terms);
     // The first extreme falls at about 15.5 ms (half the lengthened period).
     let extreme = record.samples.iter().filter(|s| s.time > 0.007).map(|s| s.kinetic_energy);
     let least = extreme.fold(f64::INFINITY, f64::min);

@@ -1,10 +1,10 @@
 //! Drops: the particles' connected components, two particles linked when closer than
-//! [`LINK_SPACINGS`] Δs, and what a model needs of each: its particle count and the background
-//! pressure p_b that its boundary polygon carries (`surface_tension::surface_polygon`).
-//! A drop's p_b follows its own size and shape, so that drops of any size, shape and number,
-//! and drops that merge or split, each carry their own Laplace pressure.
+//! [`LINK_SPACINGS`] Δs, and what a model needs of each: its particle count, the background
+//! pressure p_b that its boundary polygon carries (`surface_tension::surface_polygon`) and its
+//! delta of the density diffusion. Both follow the drop's own size and shape, so that drops of
+//! any size, shape and number, and drops that merge or split, each get their own.
 
-use crate::params::{Discretisation, laplace_pressure_in_particles};
+use crate::params::{Discretisation, Numerics, density_diffusion_of_drop, laplace_pressure_in_particles};
 use crate::particles::components::{Curvature, SurfaceFlag};
 use bevy_ecs::prelude::*;
 use glam::DVec2;
@@ -32,11 +32,15 @@ pub struct Drops {
     pub background: Vec<f64>,
     /// Each particle's drop's p_b, for the passes over all particles to read in order.
     particle_background: Vec<f64>,
+    /// Each drop's delta of the density diffusion (T22).
+    pub diffusion: Vec<f64>,
+    /// Each particle's drop's delta.
+    particle_diffusion: Vec<f64>,
     /// Union-find scratch, kept between searches.
     parent: Vec<u32>,
     /// (drop, kappa R_eq) of each surface particle: scratch of the flattest sides, kept.
     surface: Vec<(u32, f64)>,
-    /// Each drop's flattest kappa R_eq at the last search with a share of its own.
+    /// Each drop's flattest kappa R_eq at the last search with a rule of its own.
     flattest: Vec<f64>,
 }
 
@@ -80,34 +84,45 @@ impl Drops {
         }
     }
 
-    /// Sets each drop's p_b to the share of its Laplace pressure sigma / R_eq that `share` leaves
-    /// to its boundary polygon, R_eq the radius of the circle of its particles' area; a share
-    /// read from the drop's own surface reads the particles' `surface` flags and `curvature`.
-    pub fn set_background(
+    /// Sets each drop's p_b to the share of its Laplace pressure sigma / R_eq that `rules.share`
+    /// leaves to its boundary polygon, R_eq the radius of the circle of its particles' area, and
+    /// its delta to `rules.diffusion`; a drop's own reads its particles' `surface` flags and
+    /// `curvature`.
+    pub fn set_rules(
         &mut self,
         disc: &Discretisation,
-        share: ParticleShare,
+        rules: DropRules,
         surface: &[SurfaceFlag],
         curvature: &[Curvature],
     ) {
-        self.background.clear();
-        match share {
-            ParticleShare::Fixed(beta) => self
-                .background
-                .extend(self.particles.iter().map(|&n| (1.0 - beta) * laplace_pressure(disc, n as usize))),
-            ParticleShare::PerDrop => {
-                self.find_flattest(disc, surface, curvature);
-                let fluid = &disc.fluid;
-                self.background.extend(self.particles.iter().zip(&self.flattest).map(|(&n, &kappa_req)| {
-                    let p_b = laplace_pressure(disc, n as usize);
-                    // Oh = mu / sqrt(rho0 sigma R_eq), with sigma / R_eq = p_b.
-                    let oh = fluid.viscosity * (p_b / fluid.density).sqrt() / fluid.surface_tension;
-                    (1.0 - laplace_pressure_in_particles(kappa_req, oh)) * p_b
-                }));
-            }
+        if rules.share == PerDrop::Own || rules.diffusion == PerDrop::Own {
+            self.find_flattest(disc, surface, curvature);
         }
+        let fluid = &disc.fluid;
+        let (particles, flattest) = (&self.particles, &self.flattest);
+        self.background.clear();
+        self.background.extend(particles.iter().enumerate().map(|(d, &n)| {
+            let p_b = laplace_pressure(disc, n as usize);
+            let share = match rules.share {
+                PerDrop::Fixed(beta) => beta,
+                // Oh = mu / sqrt(rho0 sigma R_eq), with sigma / R_eq = p_b.
+                PerDrop::Own => laplace_pressure_in_particles(
+                    flattest[d],
+                    fluid.viscosity * (p_b / fluid.density).sqrt() / fluid.surface_tension,
+                ),
+            };
+            (1.0 - share) * p_b
+        }));
+        self.diffusion.clear();
+        self.diffusion.extend((0..particles.len()).map(|d| match rules.diffusion {
+            PerDrop::Fixed(delta) => delta,
+            PerDrop::Own => density_diffusion_of_drop(flattest[d]),
+        }));
+        let (background, diffusion) = (&self.background, &self.diffusion);
         self.particle_background.clear();
-        self.particle_background.extend(self.label.iter().map(|&d| self.background[d as usize]));
+        self.particle_background.extend(self.label.iter().map(|&d| background[d as usize]));
+        self.particle_diffusion.clear();
+        self.particle_diffusion.extend(self.label.iter().map(|&d| diffusion[d as usize]));
     }
 
     /// Sets each drop's flattest curvature times its R_eq: the [`FLATTEST_QUANTILE`] of kappa R_eq
@@ -142,6 +157,16 @@ impl Drops {
     pub fn particle_backgrounds(&self) -> &[f64] {
         &self.particle_background
     }
+
+    /// Whether a drop's density diffusion is on.
+    pub fn diffuses(&self) -> bool {
+        self.diffusion.iter().any(|&delta| delta > 0.0)
+    }
+
+    /// The delta of each particle's drop, in storage order.
+    pub fn particle_diffusions(&self) -> &[f64] {
+        &self.particle_diffusion
+    }
 }
 
 /// Union-find with path halving.
@@ -166,15 +191,40 @@ pub fn laplace_pressure(disc: &Discretisation, count: usize) -> f64 {
 /// share. The paper's drop, N = 1261: 0.813 at its release, whose least curvature is 0.81.
 pub const FLATTEST_QUANTILE: f64 = 0.05;
 
-/// How much of each drop's Laplace pressure stays in its particles' pressure; its boundary
-/// polygon carries the rest. A resource, so that the search system (`search_drops` in
-/// lib.rs) can read it.
-#[derive(Resource, Debug, Clone, Copy, PartialEq)]
-pub enum ParticleShare {
-    /// The same share for every drop: a scene's `numerics.laplace_pressure_in_particles`, or
-    /// 1 (all of it) for a model with no polygon.
+/// A quantity each drop has: the same for every drop, or each drop's own, chosen at each
+/// search from its flattest curvature (and its Ohnesorge number).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PerDrop {
     Fixed(f64),
-    /// Each drop's own, at each search, from its flattest curvature and its Ohnesorge number
-    /// (T27, [`laplace_pressure_in_particles`]).
-    PerDrop,
+    Own,
+}
+
+/// What the drop search sets for each drop. A resource, so that the search system
+/// (`search_drops` in lib.rs) can read it.
+#[derive(Resource, Debug, Clone, Copy, PartialEq)]
+pub struct DropRules {
+    /// How much of the drop's Laplace pressure stays in its particles' pressure; its boundary
+    /// polygon carries the rest: a scene's `numerics.laplace_pressure_in_particles`, 1 (all of
+    /// it) for a model with no polygon, or its own (T27, [`laplace_pressure_in_particles`]).
+    pub share: PerDrop,
+    /// The delta of its density diffusion: a scene's `numerics.density_diffusion`, none, or its
+    /// own (T28, [`density_diffusion_of_drop`]).
+    pub diffusion: PerDrop,
+}
+
+impl DropRules {
+    /// All of the Laplace pressure in the particles, and the scene's delta for every drop (none
+    /// unset): a model with no polygon.
+    pub fn scene(numerics: &Numerics) -> Self {
+        Self {
+            share: PerDrop::Fixed(1.0),
+            diffusion: PerDrop::Fixed(numerics.density_diffusion.unwrap_or(0.0)),
+        }
+    }
+
+    /// Whether a run must search for its drops as it goes: a drop's p_b or delta of its own
+    /// changes with it.
+    pub fn follow_drops(&self) -> bool {
+        self.share != PerDrop::Fixed(1.0) || self.diffusion == PerDrop::Own
+    }
 }

@@ -12,7 +12,7 @@ use super::model::Model;
 use crate::pairs::lanes::LANES;
 use crate::params::Discretisation;
 use crate::particles::components::Acceleration;
-use crate::particles::drops::ParticleShare;
+use crate::particles::drops::{DropRules, PerDrop};
 use crate::surface_tension::surface_polygon;
 use crate::terms::curvature::CurvatureTerm;
 use crate::terms::fluid::Fluid;
@@ -70,12 +70,15 @@ impl Model for CsfParams {
         self.delta == CsfDelta::Tangents
     }
 
-    fn particle_share(&self, disc: &Discretisation) -> ParticleShare {
-        match disc.numerics.laplace_pressure_in_particles {
-            _ if !self.has_boundary_polygon() => ParticleShare::Fixed(1.0),
-            Some(beta) => ParticleShare::Fixed(beta),
-            None => ParticleShare::PerDrop,
+    /// With the polygon, each drop's own share and delta unless the scene sets them (T27, T28:
+    /// the delta's rule was measured with the polygon only).
+    fn drop_rules(&self, disc: &Discretisation) -> DropRules {
+        let n = &disc.numerics;
+        if !self.has_boundary_polygon() {
+            return DropRules::scene(n);
         }
+        let own = |set: Option<f64>| set.map_or(PerDrop::Own, PerDrop::Fixed);
+        DropRules { share: own(n.laplace_pressure_in_particles), diffusion: own(n.density_diffusion) }
     }
 
     fn fluid_terms<T: PairTerm<Fluid>>(

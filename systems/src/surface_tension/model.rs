@@ -3,7 +3,7 @@
 //! parameters live in its terms, so it inserts no resource of its own.
 
 use crate::params::Discretisation;
-use crate::particles::drops::ParticleShare;
+use crate::particles::drops::DropRules;
 use crate::terms::fluid::Fluid;
 use crate::terms::{Compiled, PairTerm, Then};
 
@@ -23,11 +23,12 @@ pub trait Model {
     fn has_boundary_polygon(&self) -> bool {
         false
     }
-    /// How much of each drop's Laplace pressure stays in its particles' pressure term; the
-    /// rest its boundary polygon carries ([`crate::particles::drops::Drops::background`]).
-    /// All of it unless the model carries it.
-    fn particle_share(&self, _disc: &Discretisation) -> ParticleShare {
-        ParticleShare::Fixed(1.0)
+    /// How much of each drop's Laplace pressure stays in its particles' pressure term (the
+    /// rest its boundary polygon carries, [`crate::particles::drops::Drops::background`]) and
+    /// each drop's delta of the density diffusion. All of the pressure and the scene's delta
+    /// (none unset) unless the model carries a polygon.
+    fn drop_rules(&self, disc: &Discretisation) -> DropRules {
+        DropRules::scene(&disc.numerics)
     }
     /// Appends the model's terms of the fluid pass to `terms` and goes on with `next`.
     fn fluid_terms<T: PairTerm<Fluid>>(

@@ -7,9 +7,10 @@
 use super::fluid::{Fluid, FluidInput, FluidPair, FluidRates};
 use super::{Needs, PairTerm, Scalar};
 
-/// The diffusive term of Molteni & Colagrossi.
+/// The diffusive term of Molteni & Colagrossi, each particle at its drop's delta
+/// ([`crate::particles::drops::Drops::diffusion`]).
 pub struct DensityDiffusion {
-    /// -2 delta h c_s (m^2/s).
+    /// -2 h c_s (m^2/s).
     pub coefficient: f64,
 }
 
@@ -25,8 +26,8 @@ impl PairTerm<Fluid> for DensityDiffusion {
     }
 
     #[inline(always)]
-    fn write(&self, _: &FluidInput, _: usize, sums: &Scalar, _: (), rates: &mut FluidRates) {
-        rates.density_rate += self.coefficient * sums.total();
+    fn write(&self, inp: &FluidInput, i: usize, sums: &Scalar, _: (), rates: &mut FluidRates) {
+        rates.density_rate += self.coefficient * inp.diffusion[i] * sums.total();
     }
 
     fn names(&self, names: &mut Vec<&'static str>) {

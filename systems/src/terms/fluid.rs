@@ -28,6 +28,8 @@ pub struct FluidInput<'a> {
     pub rho: &'a [Density],
     /// Shifting's sums from the Density stage (read by shifting alone).
     pub shift: &'a [ShiftSums],
+    /// The delta of each particle's drop (read by the density diffusion alone).
+    pub diffusion: &'a [f64],
     pub kernel: Wendland2D,
 }
 
@@ -149,19 +151,28 @@ type InputQuery<'w, 's> = Query<
     ),
 >;
 
+/// What a fluid pass reads besides its particles: the pairs, the constants and the drops.
+type PassResources<'w> = (Res<'w, Neighbours>, Res<'w, Discretisation>, Res<'w, Drops>);
+
 /// The pass of the fluid `terms` as a system.
 fn pass<T: PairTerm<Fluid>>(
     terms: T,
-) -> impl FnMut(InputQuery, Query<T::Out>, Res<Neighbours>, Res<Discretisation>) + Send + Sync + 'static {
-    move |inputs: InputQuery,
-          mut outs: Query<T::Out>,
-          neighbours: Res<Neighbours>,
-          disc: Res<Discretisation>| {
+) -> impl FnMut(InputQuery, Query<T::Out>, PassResources) + Send + Sync + 'static {
+    move |inputs: InputQuery, mut outs: Query<T::Out>, (neighbours, disc, drops): PassResources| {
         let Some((x, v, vol, p, rho, shift)) = single_table(inputs.contiguous_iter().expect("dense")) else {
             return;
         };
         let out = single_table(outs.contiguous_iter_mut().expect("dense")).expect("the same table");
-        let input = FluidInput { x, v, vol, p, rho, shift, kernel: disc.kernel };
+        let input = FluidInput {
+            x,
+            v,
+            vol,
+            p,
+            rho,
+            shift,
+            diffusion: drops.particle_diffusions(),
+            kernel: disc.kernel,
+        };
         run_pass(&terms, &input, out, x.len(), &neighbours);
     }
 }

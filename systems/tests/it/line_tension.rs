@@ -275,14 +275,49 @@ fn each_drop_carries_the_background_pressure_of_its_own_size() {
     check(&sim);
 }
 
-/// A round drop and one released from theta = 0.75 pi, apart, with the share left to the
-/// engine, of a fluid of viscosity `viscosity`: returns each drop's p_b over its sigma / R_eq,
-/// the round one's first, and the stretched one's kappa_min R_eq of its Eq. 33 ellipse.
-fn per_drop_shares(viscosity: f64) -> ([f64; 2], f64) {
+/// Each drop keeps its own share of its Laplace pressure in its particles, read from its own
+/// surface (T27): the round drop the floor 0.2, the stretched one 1 - kappa_min R_eq of its
+/// flattest side, both none once viscosity holds the lattice (Oh >= 0.1).
+#[test]
+fn each_drop_keeps_the_share_its_own_surface_needs() {
+    let found = per_drop_rules(1e-3, 0.75 * std::f64::consts::PI);
+    let ([round, stretched], flattest) = (found.background, found.flattest);
+    let floor = droplet_systems::params::LAPLACE_PRESSURE_IN_PARTICLES;
+    // kappa R_eq = R_eq / R = 1.05 on the ring, above 1 - floor: the floor, to rounding.
+    assert!((round - (1.0 - floor)).abs() < 1e-12, "round drop: p_b / (sigma / R_eq) = {round}");
+    let share = 1.0 - stretched;
+    eprintln!("stretched: share {share:.4} in the particles, 1 - kappa_min R_eq = {:.4}", 1.0 - flattest);
+    // The lowest twentieth of the surface particles lies within a few spacings of the flat
+    // side's middle, where the ellipse's curvature is within 0.03 / R_eq of its least.
+    assert!((share - (1.0 - flattest)).abs() < 0.03, "share {share} against {}", 1.0 - flattest);
+    // From Oh = 0.1 at each drop's R_eq up, all of it on the polygon; just below, the floor.
+    let radius = SPACING * (RINGS - 1) as f64;
+    let n = ring_packing(radius, RINGS).len();
+    let req = (n as f64 * ring_area_per_particle(radius, SPACING, n) / std::f64::consts::PI).sqrt();
+    let threshold = droplet_systems::params::VISCOUS_OHNESORGE * (1000.0 * SIGMA * req).sqrt();
+    let theta = 0.75 * std::f64::consts::PI;
+    let [round, stretched] = per_drop_rules(threshold * (1.0 + 1e-9), theta).background;
+    for ratio in [round, stretched] {
+        assert!((ratio - 1.0).abs() < 1e-12, "Oh >= 0.1: p_b / (sigma / R_eq) = {ratio}");
+    }
+    let [round, _] = per_drop_rules(threshold * (1.0 - 1e-9), theta).background;
+    assert!((round - (1.0 - floor)).abs() < 1e-12, "just below Oh = 0.1: {round}");
+}
+
+/// Each drop's rules as the engine chose them: p_b over its sigma / R_eq and its delta, the
+/// round drop's first, and the stretched one's kappa_min R_eq of its Eq. 33 ellipse.
+struct DropsFound {
+    background: [f64; 2],
+    diffusion: [f64; 2],
+    flattest: f64,
+}
+
+/// A round drop and one released from `theta`, apart, with the share and the delta left to
+/// the engine, of a fluid of viscosity `viscosity`.
+fn per_drop_rules(viscosity: f64, theta: f64) -> DropsFound {
     let radius = SPACING * (RINGS - 1) as f64;
     let round = ring_packing(radius, RINGS);
     let n = round.len();
-    let theta = 0.75 * std::f64::consts::PI;
     let mut stretched = round.clone();
     stretch(&mut stretched, theta);
     let mut x = round;
@@ -309,32 +344,35 @@ fn per_drop_shares(viscosity: f64) -> ([f64; 2], f64) {
     let (s, c) = ((theta / 2.0).sin(), (theta / 2.0).cos());
     let scale = (2.0 / theta.sin()).sqrt();
     let (a, b) = (radius * scale * s, radius * scale * c);
-    ([drops.background[round] / p_b, drops.background[1 - round] / p_b], b / (a * a) * equivalent_radius)
+    for (i, &label) in drops.label.iter().enumerate() {
+        assert_eq!(drops.particle_diffusions()[i], drops.diffusion[label as usize]);
+    }
+    DropsFound {
+        background: [drops.background[round] / p_b, drops.background[1 - round] / p_b],
+        diffusion: [drops.diffusion[round], drops.diffusion[1 - round]],
+        flattest: b / (a * a) * equivalent_radius,
+    }
 }
 
-/// Each drop keeps its own share of its Laplace pressure in its particles, read from its own
-/// surface (T27): the round drop the floor 0.2, the stretched one 1 - kappa_min R_eq of its
-/// flattest side, both none once viscosity holds the lattice (Oh >= 0.1).
+/// The release angle theta of the Eq. 33 ellipse of amplitude eps = (a - b) / (a + b), whose
+/// axes ratio is a / b = tan(theta / 2).
+fn release_of_amplitude(eps: f64) -> f64 {
+    2.0 * ((1.0 + eps) / (1.0 - eps)).atan()
+}
+
+/// Each drop strained past the ellipse of amplitude 0.2 gets the density diffusion, read from
+/// its own surface (T28), and the others none: releases of amplitude 0.25 and 0.15 (kappa_min
+/// R_eq 0.488 and 0.667 at the packing's R_eq, either side of 0.544; the lowest twentieth reads
+/// a few hundredths above), and theta = 0.75 pi, each beside a round drop.
 #[test]
-fn each_drop_keeps_the_share_its_own_surface_needs() {
-    let ([round, stretched], flattest) = per_drop_shares(1e-3);
-    let floor = droplet_systems::params::LAPLACE_PRESSURE_IN_PARTICLES;
-    // kappa R_eq = R_eq / R = 1.05 on the ring, above 1 - floor: the floor, to rounding.
-    assert!((round - (1.0 - floor)).abs() < 1e-12, "round drop: p_b / (sigma / R_eq) = {round}");
-    let share = 1.0 - stretched;
-    eprintln!("stretched: share {share:.4} in the particles, 1 - kappa_min R_eq = {:.4}", 1.0 - flattest);
-    // The lowest twentieth of the surface particles lies within a few spacings of the flat
-    // side's middle, where the ellipse's curvature is within 0.03 / R_eq of its least.
-    assert!((share - (1.0 - flattest)).abs() < 0.03, "share {share} against {}", 1.0 - flattest);
-    // From Oh = 0.1 at each drop's R_eq up, all of it on the polygon; just below, the floor.
-    let radius = SPACING * (RINGS - 1) as f64;
-    let n = ring_packing(radius, RINGS).len();
-    let req = (n as f64 * ring_area_per_particle(radius, SPACING, n) / std::f64::consts::PI).sqrt();
-    let threshold = droplet_systems::params::VISCOUS_OHNESORGE * (1000.0 * SIGMA * req).sqrt();
-    let ([round, stretched], _) = per_drop_shares(threshold * (1.0 + 1e-9));
-    for ratio in [round, stretched] {
-        assert!((ratio - 1.0).abs() < 1e-12, "Oh >= 0.1: p_b / (sigma / R_eq) = {ratio}");
+fn each_strained_drop_gets_its_density_diffusion() {
+    let strained = droplet_systems::params::STRAINED_DENSITY_DIFFUSION;
+    for (theta, expected) in [
+        (release_of_amplitude(0.25), strained),
+        (release_of_amplitude(0.15), 0.0),
+        (0.75 * std::f64::consts::PI, strained),
+    ] {
+        let found = per_drop_rules(1e-3, theta);
+        assert_eq!(found.diffusion, [0.0, expected], "theta {theta}, kappa_min R_eq {}", found.flattest);
     }
-    let ([round, _], _) = per_drop_shares(threshold * (1.0 - 1e-9));
-    assert!((round - (1.0 - floor)).abs() < 1e-12, "just below Oh = 0.1: {round}");
 }
