@@ -114,10 +114,17 @@ impl Drops {
             (1.0 - share) * p_b
         }));
         self.diffusion.clear();
-        self.diffusion.extend((0..particles.len()).map(|d| match rules.diffusion {
-            PerDrop::Fixed(delta) => delta,
-            PerDrop::Own => density_diffusion_of_drop(flattest[d]),
-        }));
+        match rules.diffusion {
+            PerDrop::Fixed(delta) => self.diffusion.resize(particles.len(), delta),
+            PerDrop::Own => {
+                self.diffusion.extend(flattest.iter().map(|&kappa_req| density_diffusion_of_drop(kappa_req)));
+                // A drop holding particles that diffused keeps it: a lattice once strained
+                // stays rearranged, and a swinging drop is round twice a period.
+                for (&d, &delta) in self.label.iter().zip(&self.particle_diffusion) {
+                    self.diffusion[d as usize] = self.diffusion[d as usize].max(delta);
+                }
+            }
+        }
         let (background, diffusion) = (&self.background, &self.diffusion);
         self.particle_background.clear();
         self.particle_background.extend(self.label.iter().map(|&d| background[d as usize]));

@@ -376,3 +376,47 @@ fn each_strained_drop_gets_its_density_diffusion() {
         assert_eq!(found.diffusion, [0.0, expected], "theta {theta}, kappa_min R_eq {}", found.flattest);
     }
 }
+
+/// A drop that diffused keeps its diffusion when its surface reads round again (T28: a lattice
+/// once strained stays rearranged; a swinging drop is round twice a period), and so does a
+/// drop it merges into; a drop that never diffused gets none at the same curvature.
+#[test]
+fn a_drop_that_diffused_keeps_its_diffusion() {
+    use droplet_systems::particles::components::{Curvature, SurfaceFlag};
+    use droplet_systems::particles::drops::{DropRules, PerDrop};
+    let fluid = Fluid { density: 1000.0, viscosity: 1e-3, surface_tension: SIGMA, sound_speed: 5.0 };
+    let layout = Layout {
+        spacing: SPACING,
+        area_per_particle: SPACING * SPACING,
+        initial_pressure: 0.0,
+        scales: Scales::drop(1e-3, 1e-3),
+    };
+    let disc = Discretisation::new(fluid, Numerics::default(), layout);
+    let rules = DropRules { share: PerDrop::Own, diffusion: PerDrop::Own };
+    // Two rows of ten particles, 3 spacings apart: two drops, every particle on the surface.
+    let row = |i: usize| DVec2::new((i % 10) as f64 * SPACING, (i / 10) as f64 * 3.0 * SPACING);
+    let n = 20;
+    let all: Vec<u32> = (0..n as u32).collect();
+    let surface = vec![SurfaceFlag(true); n];
+    // kappa R_eq of every surface particle, R_eq = sqrt(10 Δs^2 / pi) of each drop.
+    let req = (10.0 * SPACING * SPACING / std::f64::consts::PI).sqrt();
+    let curvature = |kappa_req: [f64; 2]| -> Vec<Curvature> {
+        (0..n).map(|i| Curvature(kappa_req[i / 10] / req)).collect()
+    };
+    let strained = droplet_systems::params::STRAINED_DENSITY_DIFFUSION;
+    let mut drops = Drops::default();
+    drops.find(n, row, |_| all.as_slice(), 1.5 * SPACING);
+    drops.set_rules(&disc, rules, &surface, &curvature([0.3, 1.0]));
+    assert_eq!(drops.diffusion, [strained, 0.0], "the flat drop diffuses");
+    drops.set_rules(&disc, rules, &surface, &curvature([1.0, 1.0]));
+    assert_eq!(drops.diffusion, [strained, 0.0], "round again, it keeps it; the other never had it");
+    // The rows merge (1 spacing apart): the joint drop holds particles that diffused.
+    let merged = |i: usize| DVec2::new((i % 10) as f64 * SPACING, (i / 10) as f64 * SPACING);
+    drops.find(n, merged, |_| all.as_slice(), 1.5 * SPACING);
+    drops.set_rules(&disc, rules, &surface, &curvature([1.0, 1.0]));
+    assert_eq!(drops.diffusion, [strained]);
+    let mut fresh = Drops::default();
+    fresh.find(n, merged, |_| all.as_slice(), 1.5 * SPACING);
+    fresh.set_rules(&disc, rules, &surface, &curvature([1.0, 1.0]));
+    assert_eq!(fresh.diffusion, [0.0]);
+}
