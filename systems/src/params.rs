@@ -158,7 +158,8 @@ pub struct Numerics {
     /// The viscous term of the momentum equation (Eq. 15).
     pub viscous_operator: ViscousOperator,
     /// delta of the delta-SPH density diffusion (Molteni & Colagrossi 2009); 0 for none.
-    /// Unset: [`Numerics::resolve`]'s.
+    /// Unset: [`Numerics::resolve`]'s for bodies; on a ring, each drop's own with the boundary
+    /// polygon ([`density_diffusion_of_drop`]), else none.
     pub density_diffusion: Option<f64>,
     /// Factor C on the particle shifting of [`crate::terms::shifting`] (Sun et al. 2017's, down
     /// the density gradient); 0 for none. Unset: [`Numerics::resolve`]'s.
