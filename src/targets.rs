@@ -82,5 +82,9 @@ pub const COLLISION_MOMENTUM: f64 = 0.01;
 pub const COLLISION_ANGULAR: f64 = 0.02;
 /// The sheet's ends within 5% of the Taylor-Culick speed once each has travelled 5 h.
 pub const SHEET_SPEED: f64 = 0.05;
+/// The sheet's half: its momentum within 1% of 2 sigma t while its middle is at rest, the
+/// balance that makes the Taylor-Culick speed exact (T32), which holds for any rim; 1% is four
+/// times the flux rho u^2 h of the middle moving at u = 5% of V, the most it moves then.
+pub const SHEET_MOMENTUM: f64 = 0.01;
 /// Free fall: the centroid's acceleration within 0.1% of g.
 pub const FREE_FALL: f64 = 0.001;

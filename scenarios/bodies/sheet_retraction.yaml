@@ -22,3 +22,5 @@ surface_tension:
   model: csf
 run:
   end_time: 0.008           # s: about 4.3 mm of retraction at V
+output:
+  snapshot_times: [0.001, 0.002, 0.003, 0.004, 0.005, 0.006, 0.007]   # s: the half sheet's momentum

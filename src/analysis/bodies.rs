@@ -116,6 +116,36 @@ pub fn end_speed(rows: &[Drop], travel: f64) -> Option<f64> {
     slope(&late).map(|s| -s)
 }
 
+/// A straight sheet of `thickness` whose middle is at `centre`, its length along the unit
+/// vector `along`.
+pub struct Sheet {
+    pub centre: glam::DVec2,
+    pub along: glam::DVec2,
+    pub thickness: f64,
+}
+
+impl Sheet {
+    /// The momentum along the sheet of the particles (position, velocity, mass) on the half
+    /// ahead of the middle (kg m/s per m): -2 sigma t while the middle is at rest (T32).
+    pub fn half_momentum(&self, particles: impl Iterator<Item = (glam::DVec2, glam::DVec2, f64)>) -> f64 {
+        particles
+            .filter(|(x, _, _)| (*x - self.centre).dot(self.along) > 0.0)
+            .map(|(_, v, m)| m * v.dot(self.along))
+            .sum()
+    }
+
+    /// Whether every particle within a thickness of the middle moves along the sheet slower than `speed`.
+    pub fn middle_at_rest(
+        &self,
+        mut particles: impl Iterator<Item = (glam::DVec2, glam::DVec2, f64)>,
+        speed: f64,
+    ) -> bool {
+        particles.all(|(x, v, _)| {
+            (x - self.centre).dot(self.along).abs() >= self.thickness || v.dot(self.along).abs() < speed
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -6,7 +6,7 @@
 
 use super::CaseRun;
 use super::case::{Case, CaseResult, Depth, Role, Target};
-use crate::analysis::bodies::{acceleration, area_drift, end_speed, first_swing_period, late_swing};
+use crate::analysis::bodies::{Sheet, acceleration, area_drift, end_speed, first_swing_period, late_swing};
 use crate::analysis::coalescence::{hopper_neck, neck_half_width};
 use crate::analysis::drops::Drop;
 use crate::analysis::theory::{self, Mode};
@@ -96,6 +96,10 @@ const COLLISION_SPEEDS: [f64; 3] = [0.5, 1.0, 2.0];
 const LINEAR_AMPLITUDE: f64 = 0.05;
 /// Sheet ends are read once each has travelled this many thicknesses (the rim has formed).
 const SHEET_TRAVEL: f64 = 5.0;
+/// The sheet's middle is at rest while every particle within a thickness of it moves slower than
+/// this fraction of the Taylor-Culick speed: the capillary waves ahead of the rims reach it
+/// before the rims do (about 4 ms into the scene's 8).
+const SHEET_REST: f64 = 0.05;
 /// The merged drop's Laplace pressure is the mean interior pressure over this last share of the run.
 const SETTLED_SHARE: f64 = 0.25;
 
@@ -322,7 +326,7 @@ fn measure(check: Check, record: &RunRecord) -> Vec<Measure> {
         Check::Coalescence => coalescence(scene, record),
         Check::Neck => neck(scene, record),
         Check::Collision => collision(scene, record),
-        Check::Sheet => sheet(scene, rows),
+        Check::Sheet => sheet(scene, record),
         Check::FreeFall => free_fall(scene, rows),
     }
 }
@@ -569,25 +573,54 @@ fn centre_of_mass_drift(snapshots: &[Snapshot]) -> f64 {
     snapshots.iter().map(state).map(|(t, x, _)| (x - x0 - v0 * (t - t0)).length()).fold(0.0, f64::max)
 }
 
-fn sheet(scene: &Scene, rows: &[Drop]) -> Vec<Measure> {
-    let thickness = bodies_of(scene)
-        .first()
-        .and_then(|b| b.rectangle.as_ref())
-        .map_or(f64::NAN, |r| r.size.x.min(r.size.y));
+fn sheet(scene: &Scene, record: &RunRecord) -> Vec<Measure> {
+    let Some(r) = bodies_of(scene).first().and_then(|b| b.rectangle.as_ref()) else { return Vec::new() };
+    let thickness = r.size.x.min(r.size.y);
+    let along = DVec2::from_angle(r.angle).rotate(if r.size.x >= r.size.y { DVec2::X } else { DVec2::Y });
     let f = &scene.fluid;
     let culick = (2.0 * f.surface_tension / (f.density * thickness)).sqrt();
+    let sheet = Sheet { centre: r.center, along, thickness };
+    let particles = |s: &Snapshot| s.particles.iter().map(|p| (p.x, p.v, p.mass)).collect::<Vec<_>>();
+    // T32's balance holds while the middle is at rest: no flux of momentum crosses it but 2 sigma.
+    let ratios: Vec<(f64, f64)> = record
+        .snapshots
+        .iter()
+        .filter(|s| s.time > 0.0)
+        .map(|s| (s.time, particles(s)))
+        .take_while(|(_, p)| sheet.middle_at_rest(p.iter().copied(), SHEET_REST * culick))
+        .map(|(t, p)| (t, -sheet.half_momentum(p.into_iter()) / (2.0 * f.surface_tension * t)))
+        .collect();
+    let worst = ratios.iter().map(|&(_, r)| r).max_by(|a, b| (a - 1.0).abs().total_cmp(&(b - 1.0).abs()));
+    let mut m = vec![match (worst, ratios.last()) {
+        (Some(ratio), Some(&(last, _))) => Measure::against(
+            format!(
+                "half sheet's momentum / 2σt, worst of {} snapshots to {:.1} ms",
+                ratios.len(),
+                1e3 * last
+            ),
+            ratio,
+            1.0,
+            Unit::Ratio,
+            Some(targets::SHEET_MOMENTUM),
+        ),
+        _ => Measure::missing(
+            "half sheet's momentum / 2σt".into(),
+            "no snapshot with the middle at rest",
+            Unit::Ratio.show(1.0),
+            Some(targets::SHEET_MOMENTUM),
+        ),
+    }];
     let quantity = format!("end speed once moved {SHEET_TRAVEL} h");
-    match end_speed(rows, SHEET_TRAVEL * thickness) {
-        Some(v) => {
-            vec![Measure::against(quantity, v, culick, Unit::MetresPerSecond, Some(targets::SHEET_SPEED))]
-        }
-        None => vec![Measure::missing(
+    m.push(match end_speed(&record.drops, SHEET_TRAVEL * thickness) {
+        Some(v) => Measure::against(quantity, v, culick, Unit::MetresPerSecond, Some(targets::SHEET_SPEED)),
+        None => Measure::missing(
             quantity,
             "the ends did not travel so far",
             Unit::MetresPerSecond.show(culick),
             Some(targets::SHEET_SPEED),
-        )],
-    }
+        ),
+    });
+    m
 }
 
 fn free_fall(scene: &Scene, rows: &[Drop]) -> Vec<Measure> {

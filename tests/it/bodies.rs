@@ -2,8 +2,9 @@
 //! centre of mass at g, bodies apart stay apart drops and touching ones are one, and a
 //! square's particles keep the area of the circle it relaxes to and it swings at the exact
 //! mode-4 period once small, a viscous square decays as the exact mode too; colliding drops
-//! merge with zero momentum; viscous drops coalesce with Hopper's neck, and a merged viscous
-//! drop swings and decays as the exact mode 2.
+//! merge with zero momentum; viscous drops coalesce with Hopper's neck, a merged viscous
+//! drop swings and decays as the exact mode 2, and a retracting sheet's half gains momentum at
+//! twice the surface tension.
 
 use droplet::analysis::drops::Drop;
 use droplet::run::RunRecord;
@@ -16,6 +17,7 @@ const SQUARE_VISCOUS: &str = include_str!("../../scenarios/bodies/square_viscous
 const COLLISION: &str = include_str!("../../scenarios/bodies/collision_head_on.yaml");
 const COALESCENCE_VISCOUS: &str = include_str!("../../scenarios/bodies/coalescence_viscous.yaml");
 const COALESCENCE_TENFOLD: &str = include_str!("../../scenarios/bodies/coalescence_equal_viscous.yaml");
+const SHEET: &str = include_str!("../../scenarios/bodies/sheet_retraction.yaml");
 
 /// Runs `text` with `overrides`; the record and its drops' rows, which drops.csv holds.
 fn run(text: &str, overrides: &[&str]) -> (RunRecord, Vec<Drop>) {
@@ -205,6 +207,35 @@ fn colliding_drops_merge_and_keep_zero_momentum() {
     let one_drop = 0.5 * r.summary.particles as f64 * 1000.0 * 2.5e-9 * 0.5;
     let worst = r.samples.iter().map(|s| s.momentum_x.hypot(s.momentum_y)).fold(0.0, f64::max);
     assert!(worst < 1e-12 * one_drop, "momentum {worst} against {one_drop}");
+}
+
+/// A retracting sheet's half (h = 0.5 mm, N = 1860, 4 ms) gains momentum at 2 sigma, the balance
+/// that makes the Taylor-Culick speed exact (T32) and that holds for any rim: at each of the
+/// scene's snapshots, while the middle is at rest, within `targets::SHEET_MOMENTUM` (1%, four
+/// times the flux of the middle moving at a twentieth of V; measured within 0.06%).
+#[test]
+fn a_retracting_sheets_half_gains_momentum_at_twice_sigma() {
+    use droplet::analysis::bodies::Sheet;
+    let (r, _) = run(SHEET, &["run.end_time=0.004"]);
+    let sheet = Sheet { centre: glam::DVec2::ZERO, along: glam::DVec2::X, thickness: 5.0e-4 };
+    let speed = (2.0 * 0.0728 / (1000.0 * 5.0e-4_f64)).sqrt();
+    let balances: Vec<(f64, f64)> = r
+        .snapshots
+        .iter()
+        .filter(|s| s.time > 0.0)
+        .map(|s| {
+            let particles = || s.particles.iter().map(|p| (p.x, p.v, p.mass));
+            assert!(sheet.middle_at_rest(particles(), 0.05 * speed), "the middle moves at {} s", s.time);
+            (s.time, -sheet.half_momentum(particles()) / (2.0 * 0.0728 * s.time))
+        })
+        .collect();
+    assert_eq!(balances.len(), 4, "the scene's snapshots to 4 ms");
+    for (t, ratio) in balances {
+        assert!(
+            (ratio - 1.0).abs() < droplet::targets::SHEET_MOMENTUM,
+            "{t} s: momentum {ratio} of 2 sigma t"
+        );
+    }
 }
 
 /// The viscous coalescence (a = 1 mm, mu a / sigma = 4 ms) at `spacing`: at each snapshot, tau
