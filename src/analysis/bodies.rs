@@ -116,6 +116,11 @@ pub fn end_speed(rows: &[Drop], travel: f64) -> Option<f64> {
     slope(&late).map(|s| -s)
 }
 
+/// A sheet's middle is at rest while every particle within a thickness of it moves slower than
+/// this fraction of the Taylor-Culick speed: the capillary waves ahead of the rims reach it
+/// before the rims do (about 4 ms into the shipped sheet's 8).
+pub const SHEET_REST: f64 = 0.05;
+
 /// A straight sheet of `thickness` whose middle is at `centre`, its length along the unit
 /// vector `along`.
 pub struct Sheet {
@@ -134,14 +139,16 @@ impl Sheet {
             .sum()
     }
 
-    /// Whether every particle within a thickness of the middle moves along the sheet slower than `speed`.
+    /// Whether every particle within a thickness of the middle moves along the sheet slower than
+    /// [`SHEET_REST`] of the Taylor-Culick speed `culick`.
     pub fn middle_at_rest(
         &self,
         mut particles: impl Iterator<Item = (glam::DVec2, glam::DVec2, f64)>,
-        speed: f64,
+        culick: f64,
     ) -> bool {
         particles.all(|(x, v, _)| {
-            (x - self.centre).dot(self.along).abs() >= self.thickness || v.dot(self.along).abs() < speed
+            (x - self.centre).dot(self.along).abs() >= self.thickness
+                || v.dot(self.along).abs() < SHEET_REST * culick
         })
     }
 }

@@ -96,10 +96,6 @@ const COLLISION_SPEEDS: [f64; 3] = [0.5, 1.0, 2.0];
 const LINEAR_AMPLITUDE: f64 = 0.05;
 /// Sheet ends are read once each has travelled this many thicknesses (the rim has formed).
 const SHEET_TRAVEL: f64 = 5.0;
-/// The sheet's middle is at rest while every particle within a thickness of it moves slower than
-/// this fraction of the Taylor-Culick speed: the capillary waves ahead of the rims reach it
-/// before the rims do (about 4 ms into the scene's 8).
-const SHEET_REST: f64 = 0.05;
 /// The merged drop's Laplace pressure is the mean interior pressure over this last share of the run.
 const SETTLED_SHARE: f64 = 0.25;
 
@@ -587,7 +583,7 @@ fn sheet(scene: &Scene, record: &RunRecord) -> Vec<Measure> {
         .iter()
         .filter(|s| s.time > 0.0)
         .map(|s| (s.time, particles(s)))
-        .take_while(|(_, p)| sheet.middle_at_rest(p.iter().copied(), SHEET_REST * culick))
+        .take_while(|(_, p)| sheet.middle_at_rest(p.iter().copied(), culick))
         .map(|(t, p)| (t, -sheet.half_momentum(p.into_iter()) / (2.0 * f.surface_tension * t)))
         .collect();
     let worst = ratios.iter().map(|&(_, r)| r).max_by(|a, b| (a - 1.0).abs().total_cmp(&(b - 1.0).abs()));
