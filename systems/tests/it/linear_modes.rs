@@ -267,7 +267,10 @@ fn mode_two_is_an_eigenmode_of_the_discrete_forces_whose_period_the_step_keeps()
 /// N = 1261 at sound speeds 5, 10 and 20 m/s, relaxed for 16000 steps (measured at 5 and
 /// 10 m/s: T +0.247% and +0.209%, overlap 0.956 and 0.974, release -9.9e-4 and -1.4e-3; with
 /// p_b on the polygon's area alone T was -0.736%, -0.769%, -0.755%; the release's bound is
-/// doubled for the larger drop's longer drift). About 100 s:
+/// doubled for the larger drop's longer drift). It fails at 20 m/s: T +0.188%, overlap 0.889,
+/// release -4.3e-3. Those two depend on the state the relaxation ends in, not steadily on its
+/// length: relaxed 64000 and 128000 steps, 20 m/s gave 0.946 and 0.943, -1.7e-3 and -1.8e-3;
+/// 10 m/s relaxed 32000 steps gave 0.862 and -4.8e-3; T stayed within +0.18% to +0.25%. About 100 s:
 /// `cargo test --release -p droplet-systems --test it linear_modes:: -- --ignored --nocapture`.
 #[test]
 #[ignore]
