@@ -113,6 +113,17 @@ pub fn amplitude_period_shift(eps0: f64, maxima: &[f64]) -> f64 {
     MODE2_PERIOD_AMPLITUDE * eps0 * eps0 * sum / (a0 * a0 * spacings as f64)
 }
 
+/// The interior pressure (Pa) of a drop of radius R swinging in mode 2, over the disc of half
+/// its radius and a time in which <a_2^2> is the mean of a_2^2 (T33, to second order in a_2,
+/// without viscosity): sigma/R (1 - 21/8 <a_2^2>). A swing reads low: the curvature's mean
+/// over the surface is below 1/R, and the swing's own flow lowers the disc's pressure.
+pub fn swinging_interior_pressure(surface_tension: f64, radius: f64, mean_a2_squared: f64) -> f64 {
+    surface_tension / radius * (1.0 - SWING_PRESSURE * mean_a2_squared)
+}
+
+/// T33's coefficient: 9/4 from the mean curvature, 3/8 from the flow over the inner disc.
+const SWING_PRESSURE: f64 = 21.0 / 8.0;
+
 /// Oh = mu/sqrt(rho sigma R) (dimensionless); the sound speed plays no part.
 pub fn ohnesorge(fluid: &Fluid, radius: f64) -> f64 {
     fluid.viscosity / (fluid.density * fluid.surface_tension * radius).sqrt()
@@ -458,6 +469,29 @@ pub(super) type C = num_complex::Complex64;
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+
+    /// T33's curvature part: over the surface r = R (1 + a cos 2 theta - a^2/4) of the circle's
+    /// area, the mean of kappa R over theta is 1 - 9/4 a^2: at a = 0.05 the coefficient within
+    /// 0.01 of 9/4 (0.0018 off, the next order's a^2 share).
+    #[test]
+    fn a_swinging_surface_has_the_mean_curvature_of_t33() {
+        let a: f64 = 0.05;
+        let n = 4096;
+        let mean = (0..n)
+            .map(|k| {
+                let t = 2.0 * PI * k as f64 / n as f64;
+                let (r, r1, r2) = (
+                    1.0 + a * (2.0 * t).cos() - 0.25 * a * a,
+                    -2.0 * a * (2.0 * t).sin(),
+                    -4.0 * a * (2.0 * t).cos(),
+                );
+                (r * r + 2.0 * r1 * r1 - r * r2) / (r * r + r1 * r1).powf(1.5)
+            })
+            .sum::<f64>()
+            / n as f64;
+        let curvature_part = SWING_PRESSURE - 3.0 / 8.0;
+        assert!(((1.0 - mean) / (a * a) - curvature_part).abs() < 1e-2, "mean kappa R {mean}");
+    }
 
     #[test]
     fn a_theory_that_cannot_be_evaluated_is_an_error_not_a_panic() {

@@ -470,6 +470,19 @@ fn coalescence(scene: &Scene, record: &RunRecord) -> Vec<Measure> {
         Unit::Pascals,
         Some(targets::BODY_LAPLACE),
     ));
+    let late: Vec<f64> = rows
+        .iter()
+        .filter(|d| d.drop == 0 && d.time >= (1.0 - SETTLED_SHARE) * end)
+        .map(|d| d.a2 * d.a2)
+        .collect();
+    let mean_a2_squared = late.iter().sum::<f64>() / late.len().max(1) as f64;
+    m.push(Measure::against(
+        format!("the same, against the swinging drop's (T33, <a_2²> = {mean_a2_squared:.4})"),
+        pressure,
+        theory::swinging_interior_pressure(scene.fluid.surface_tension, r_eq, mean_a2_squared),
+        Unit::Pascals,
+        None,
+    ));
     m.extend(late_mode(scene, rows, 2, r_eq));
     m
 }
