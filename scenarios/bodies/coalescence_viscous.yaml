@@ -11,8 +11,8 @@
 #   between the drops where it is under 2.5h, so the neck opens to about 0.4 a at once,
 #   closing pockets of vacuum behind the bridge. At a / Δs = 10: +74% at 0.2, then within 5%
 #   from 0.75. At a / Δs = 40 (N = 10066, 4.6 min on 2 threads): +41% at 0.2, +23% at 0.3,
-#   +8.0% at 0.5, then within 2.6%; the early error falls by about 0.6 each time Δs halves,
-#   since the waist's radius of curvature, 0.005 a at tau = 0.2, is far below any Δs here.
+#   +8.0% at 0.5, then within 2.6%. The early error falls slowly (by 0.88, then 0.63, as Δs
+#   halves): the waist's radius of curvature, 0.005 a at tau = 0.2, is far below any Δs here.
 #   IIF (strength 0.017) stalls at 0.5 a (-54% at tau = 2).
 geometry:
   spacing: 5.0e-5           # m: a/20
