@@ -15,8 +15,8 @@
 #   (docs/theory.md section 3). With a Laplace share of 0.2 in the particles the speed from 5h
 #   on is -6.3%; with the leapfrog -11.8%. Twice as long (40 h, N = 3720) a pair clumps at
 #   8.7 ms; 120 h long (N = 11170) at 7.7 ms. That long sheet with the Laplace share unbounded
-#   above (docs/theory.md, T27) runs to 32 ms (then clumps), its ends at 0.93-0.96 V from 14 h to 30 h of
-#   travel, faster than the circular rim's 0.92 V at 27 h. Run time: about 9 s.
+#   above (docs/theory.md, T27) runs to 32 ms (then clumps), its ends at 0.93-0.96 V from 14 h
+#   to 30 h of travel, faster than the circular rim's 0.92 V at 27 h. Run time: about 9 s.
 geometry:
   spacing: 5.0e-5           # m: h/10
   bodies:
