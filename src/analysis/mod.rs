@@ -58,6 +58,10 @@ pub struct Sample {
     pub momentum_y: f64,
     /// Angular momentum about the centre of mass (kg m^2/s per metre of depth).
     pub angular_momentum: f64,
+    /// The force the walls exert on the liquid in the last step (N per metre of depth); zero
+    /// with none.
+    pub wall_force_x: f64,
+    pub wall_force_y: f64,
 }
 
 /// Eq. 34: T = 2 pi sqrt(rho R^3 / (6 sigma)), the 2D mode-2 period (s).

@@ -30,10 +30,12 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 use summary::{End, summarise};
 
-/// Builds the scene's particles and simulation.
+/// Builds the scene's particles, its walls' and the simulation.
 pub fn build(scene: &Scene) -> Simulation {
     let (x, v) = scene.geometry.particles_start();
-    Simulation::moving(&x, &v, scene.discretisation(), &scene.surface_tension)
+    let disc = scene.discretisation();
+    let rho = scene.start_densities(&x, &disc);
+    Simulation::with_walls(&x, &v, &rho, &scene.wall_particles(), disc, &scene.surface_tension)
 }
 
 /// What a run leaves in memory beside its files.

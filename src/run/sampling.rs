@@ -23,17 +23,18 @@ pub(super) fn sample(sim: &mut Simulation) -> (Sample, Vec<Drop>) {
     let fluid = sim.discretisation().fluid.clone();
     let centre = d.centre;
     let half_spacing = 0.5 * sim.discretisation().spacing;
+    let (n, wall_force) = (sim.walls().fluid, sim.walls().force);
     let world = &mut sim.world;
     let mut surface = Vec::new();
     let mut polar = Vec::new();
-    for (x, flag, kappa) in world.query::<(&Position, &SurfaceFlag, &Curvature)>().iter(world) {
+    for (x, flag, kappa) in world.query::<(&Position, &SurfaceFlag, &Curvature)>().iter(world).take(n) {
         if flag.0 {
             let d = x.0 - centre;
             surface.push((d.length(), kappa.0));
             polar.push((d.y.atan2(d.x), d.length()));
         }
     }
-    let particles = Arrays::of(world);
+    let particles = Arrays::of(world, n);
     let close_pair_fraction = close_pair_fraction(world, &particles.x, half_spacing);
     let (_, drops) = particles.drops(world, clock.time);
     let mass = world.resource::<Discretisation>().mass;
@@ -45,7 +46,7 @@ pub(super) fn sample(sim: &mut Simulation) -> (Sample, Vec<Drop>) {
     let kappa_rc_mean = kappa_rc.iter().sum::<f64>() / n_s;
     let kappa_rc_std = (kappa_rc.iter().map(|k| (k - kappa_rc_mean).powi(2)).sum::<f64>() / n_s).sqrt();
     let (mut p_sum, mut p_count) = (0.0, 0usize);
-    for (x, rho) in world.query::<(&Position, &Density)>().iter(world) {
+    for (x, rho) in world.query::<(&Position, &Density)>().iter(world).take(n) {
         if (x.0 - centre).length() < 0.5 * surface_radius {
             p_sum += fluid.pressure(rho.0);
             p_count += 1;
@@ -72,11 +73,13 @@ pub(super) fn sample(sim: &mut Simulation) -> (Sample, Vec<Drop>) {
         momentum_x: d.momentum.x,
         momentum_y: d.momentum.y,
         angular_momentum,
+        wall_force_x: wall_force.x,
+        wall_force_y: wall_force.y,
     };
     (sample, drops)
 }
 
-/// The particle state the drops are found from, in storage order.
+/// The fluid particles' state the drops are found from, in storage order (the walls after them).
 struct Arrays {
     x: Vec<DVec2>,
     v: Vec<DVec2>,
@@ -86,10 +89,11 @@ struct Arrays {
 }
 
 impl Arrays {
-    fn of(world: &mut World) -> Self {
+    /// The first `n` particles': the fluid's.
+    fn of(world: &mut World, n: usize) -> Self {
         let mut q = world.query::<(&Position, &Velocity, &Volume, &SurfaceFlag)>();
         let mut a = Self { x: Vec::new(), v: Vec::new(), area: Vec::new(), surface: Vec::new() };
-        for (p, u, vol, s) in q.iter(world) {
+        for (p, u, vol, s) in q.iter(world).take(n) {
             a.x.push(p.0);
             a.v.push(u.0);
             a.area.push(vol.0);
@@ -115,11 +119,15 @@ impl Arrays {
     }
 }
 
-/// Fraction of particles with a neighbour closer than `limit`, from the probe's neighbour lists.
+/// Fraction of the fluid particles at `x` with a fluid neighbour closer than `limit`, from the
+/// probe's neighbour lists.
 fn close_pair_fraction(world: &World, x: &[DVec2], limit: f64) -> f64 {
     let nb = world.resource::<Neighbours>();
-    let close =
-        (0..x.len()).filter(|&i| nb.of(i).iter().any(|&j| (x[i] - x[j as usize]).length() < limit)).count();
+    let close = (0..x.len())
+        .filter(|&i| {
+            nb.of(i).iter().any(|&j| x.get(j as usize).is_some_and(|&x_j| (x[i] - x_j).length() < limit))
+        })
+        .count();
     close as f64 / x.len().max(1) as f64
 }
 
@@ -152,8 +160,9 @@ pub(super) fn take_snapshot(sim: &mut Simulation) -> Snapshot {
     sim.probe_surface();
     let time = sim.clock().time;
     let (fluid, mass) = (sim.discretisation().fluid.clone(), sim.discretisation().mass);
+    let n = sim.walls().fluid;
     let world = &mut sim.world;
-    let (label, _) = Arrays::of(world).drops(world, time);
+    let (label, _) = Arrays::of(world, n).drops(world, time);
     let mut q = world
         .query::<(&Position, &Velocity, &Density, &PositionDivergence, &SurfaceFlag, &Normal, &Curvature)>();
     let particles = q

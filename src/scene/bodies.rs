@@ -10,7 +10,7 @@
 //! hexagonal fill and the ring packing hold at rest (docs/scenes.md, Bodies). Bodies that touch
 //! are never closer than a row where they meet. A body's particles fill its shape's area to
 //! within the half row at its edge: |N Δs^2 - A| is at most about P PITCH Δs / 2 for a
-//! shape of perimeter P.
+//! shape of perimeter P. The walls ([`super::walls`]) take the same shapes and lattice.
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -97,26 +97,35 @@ pub enum Shape<'a> {
 impl Body {
     /// The shape keys given: exactly one for a valid body.
     pub fn shapes(&self) -> Vec<(&'static str, Shape<'_>)> {
-        let mut shapes = Vec::new();
-        if let Some(c) = &self.circle {
-            shapes.push(("circle", Shape::Circle(c)));
-        }
-        if let Some(e) = &self.ellipse {
-            shapes.push(("ellipse", Shape::Ellipse(e)));
-        }
-        if let Some(r) = &self.rectangle {
-            shapes.push(("rectangle", Shape::Rectangle(r)));
-        }
-        if let Some(p) = &self.polygon {
-            shapes.push(("polygon", Shape::Polygon(p)));
-        }
-        shapes
+        shape_keys(
+            self.circle.as_ref(),
+            self.ellipse.as_ref(),
+            self.rectangle.as_ref(),
+            self.polygon.as_ref(),
+        )
     }
 
     /// The body's first shape: its one shape once the scene is checked.
     pub fn shape(&self) -> Option<Shape<'_>> {
         self.shapes().first().map(|&(_, shape)| shape)
     }
+}
+
+/// The shape keys of a body or a wall that are given, in the schema's order, each with its
+/// key: the one list that "exactly one shape" is checked on.
+pub fn shape_keys<'a>(
+    circle: Option<&'a Circle>,
+    ellipse: Option<&'a Ellipse>,
+    rectangle: Option<&'a Rectangle>,
+    polygon: Option<&'a Polygon>,
+) -> Vec<(&'static str, Shape<'a>)> {
+    let keys = [
+        circle.map(|s| ("circle", Shape::Circle(s))),
+        ellipse.map(|s| ("ellipse", Shape::Ellipse(s))),
+        rectangle.map(|s| ("rectangle", Shape::Rectangle(s))),
+        polygon.map(|s| ("polygon", Shape::Polygon(s))),
+    ];
+    keys.into_iter().flatten().collect()
 }
 
 /// `p` turned by `-angle` about `center`: the shape's own frame.
@@ -192,6 +201,12 @@ impl Shape<'_> {
         }
     }
 
+    /// The shape's 2 A / P (m): a circle's radius, half a square's side, about a long
+    /// rectangle's thickness.
+    pub fn length_scale(&self) -> f64 {
+        2.0 * self.area() / self.perimeter()
+    }
+
     /// The shape's perimeter (m); an ellipse's by Ramanujan's second formula (relative error
     /// below 1e-9 up to a/b = 5, enough for a tolerance).
     pub fn perimeter(&self) -> f64 {
@@ -207,6 +222,60 @@ impl Shape<'_> {
             Self::Polygon(p) => {
                 let v = &p.vertices;
                 (0..v.len()).map(|k| (v[(k + 1) % v.len()] - v[k]).length()).sum()
+            }
+        }
+    }
+
+    /// The distance (m) from `p`, inside the shape, to its boundary: how deep a wall's point
+    /// lies. An ellipse's by Eberly's bisection for the nearest boundary point ("Distance
+    /// from a point to an ellipse, an ellipsoid, or a hyperellipsoid", Geometric Tools), in
+    /// the quadrant of `p` with the longer axis first.
+    pub fn depth(&self, p: DVec2) -> f64 {
+        match *self {
+            Self::Circle(c) => c.radius - (p - c.center).length(),
+            Self::Ellipse(e) => {
+                let q = local(p, e.center, e.angle).abs();
+                let (a, b) = (e.semi_axes.x, e.semi_axes.y);
+                let (e0, e1, y0, y1) = if a >= b { (a, b, q.x, q.y) } else { (b, a, q.y, q.x) };
+                if y1 > 0.0 {
+                    // The nearest point is (r0 y0 / (u - 1 + r0), y1 / u) for the root u in
+                    // [z1, 1] of G(u) = (r0 z0 / (u - 1 + r0))^2 + (z1 / u)^2 - 1, which
+                    // falls through it: halved until its ends are neighbouring numbers (in u,
+                    // not s = u - 1, so that a point near the major axis keeps its digits).
+                    let (z0, z1, r0) = (y0 / e0, y1 / e1, (e0 / e1).powi(2));
+                    let (mut lo, mut hi) = (z1, 1.0);
+                    let mut u = 0.5 * (lo + hi);
+                    while u != lo && u != hi {
+                        let g = (r0 * z0 / (u - 1.0 + r0)).powi(2) + (z1 / u).powi(2) - 1.0;
+                        if g > 0.0 {
+                            lo = u
+                        } else {
+                            hi = u
+                        }
+                        u = 0.5 * (lo + hi);
+                    }
+                    (DVec2::new(r0 * y0 / (u - 1.0 + r0), y1 / u) - DVec2::new(y0, y1)).length()
+                } else if e0 * y0 < e0 * e0 - e1 * e1 {
+                    // On the major axis, within the evolute: off the axis to either side.
+                    let x0 = e0 * e0 * y0 / (e0 * e0 - e1 * e1);
+                    (DVec2::new(x0 - y0, e1 * (1.0 - (x0 / e0).powi(2)).sqrt())).length()
+                } else {
+                    e0 - y0
+                }
+            }
+            Self::Rectangle(r) => {
+                let q = 0.5 * r.size - local(p, r.center, r.angle).abs();
+                q.x.min(q.y)
+            }
+            Self::Polygon(poly) => {
+                let v = &poly.vertices;
+                (0..v.len())
+                    .map(|k| {
+                        let (a, b) = (v[k], v[(k + 1) % v.len()]);
+                        let t = ((p - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0);
+                        (p - (a + t * (b - a))).length()
+                    })
+                    .fold(f64::INFINITY, f64::min)
             }
         }
     }
@@ -332,6 +401,62 @@ mod tests {
             assert!(((x(a.0, a.1) - x(b.0, b.1)).length() - PITCH * dx).abs() < 1e-15, "{a:?} {b:?}");
         }
         assert!((Shape::Circle(&circle(1.0)).perimeter() - 2.0 * PI).abs() < 1e-12);
+    }
+
+    /// A point's depth is its distance to the nearest of many points along the boundary, for
+    /// every shape and for points on an ellipse's axes.
+    #[test]
+    fn depth_is_the_distance_to_the_boundary() {
+        let (c, e, tall, r, p) = (
+            Circle { center: DVec2::new(1e-4, 0.0), radius: 1.0e-3 },
+            Ellipse { center: DVec2::new(3e-4, -2e-4), semi_axes: DVec2::new(1.5e-3, 0.7e-3), angle: 0.4 },
+            Ellipse { center: DVec2::ZERO, semi_axes: DVec2::new(0.5e-3, 1.2e-3), angle: 0.0 },
+            Rectangle { center: DVec2::ZERO, size: DVec2::new(4e-3, 1e-3), angle: 0.3 },
+            Polygon { vertices: vec![DVec2::ZERO, DVec2::new(2e-3, 0.0), DVec2::new(1e-3, 1.5e-3)] },
+        );
+        let n = 100_000;
+        let along = |a: DVec2, b: DVec2| (0..n).map(move |k| a + (b - a) * (k as f64 / n as f64));
+        let around = |center: DVec2, axes: DVec2, angle: f64| {
+            (0..n).map(move |k| {
+                let t = 2.0 * PI * k as f64 / n as f64;
+                center + DVec2::from_angle(angle).rotate(axes * DVec2::new(t.cos(), t.sin()))
+            })
+        };
+        let corners = |r: &Rectangle| {
+            [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+                .map(|(x, y)| r.center + DVec2::from_angle(r.angle).rotate(0.5 * r.size * DVec2::new(x, y)))
+                .to_vec()
+        };
+        let edges =
+            |v: Vec<DVec2>| (0..v.len()).flat_map(|k| along(v[k], v[(k + 1) % v.len()])).collect::<Vec<_>>();
+        let cases: [(Shape, Vec<DVec2>); 5] = [
+            (Shape::Circle(&c), around(c.center, DVec2::splat(c.radius), 0.0).collect()),
+            (Shape::Ellipse(&e), around(e.center, e.semi_axes, e.angle).collect()),
+            (Shape::Ellipse(&tall), around(tall.center, tall.semi_axes, tall.angle).collect()),
+            (Shape::Rectangle(&r), edges(corners(&r))),
+            (Shape::Polygon(&p), edges(p.vertices.clone())),
+        ];
+        let dx = 1e-4;
+        for (shape, boundary) in &cases {
+            let mut points: Vec<DVec2> =
+                shape.lattice(dx).into_iter().map(|ij| lattice_point(ij, dx)).collect();
+            if let Shape::Ellipse(e) = shape {
+                // The axes, the centre and a hair off an axis, where the general formula
+                // divides by zero or nearly.
+                let axis = |x: f64, y: f64| e.center + DVec2::from_angle(e.angle).rotate(DVec2::new(x, y));
+                let (a, b) = (e.semi_axes.x, e.semi_axes.y);
+                points.extend([axis(0.0, 0.0), axis(0.3 * a, 0.0), axis(0.9 * a, 0.0), axis(0.0, 0.5 * b)]);
+                points.extend([axis(0.3 * a, 1e-15 * b), axis(0.3 * b, 1e-15 * a), axis(1e-15 * a, 0.3 * b)]);
+            }
+            for &x in &points {
+                let nearest = boundary.iter().map(|&b| (b - x).length()).fold(f64::INFINITY, f64::min);
+                assert!(
+                    (shape.depth(x) - nearest).abs() < 1e-7,
+                    "{shape:?} at {x}: {} vs {nearest}",
+                    shape.depth(x)
+                );
+            }
+        }
     }
 
     #[test]

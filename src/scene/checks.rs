@@ -4,7 +4,9 @@
 use super::bodies::{self, Bodies, Shape};
 use super::error::{Problem, SceneError};
 use super::positions::Sources;
+use super::walls::Wall;
 use super::{Geometry, RerunSink, RingDrop, Scene};
+use droplet_systems::surface_tension::SurfaceTension;
 use glam::DVec2;
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -13,10 +15,11 @@ use std::fmt;
 impl Scene {
     /// Rejects values the physics cannot run with, before anything runs.
     pub(super) fn check(&self, c: &Checker) -> Result<(), SceneError> {
-        match &self.geometry {
+        let liquid = match &self.geometry {
             Geometry::Ring(g) => check_ring(g, c)?,
             Geometry::Bodies(b) => check_body_fields(b, c)?,
-        }
+        };
+        check_wall_fields(self, liquid, c)?;
         if let Some(g) = self.body_force {
             for (k, v) in [g.x, g.y].into_iter().enumerate() {
                 c.number(&format!("body_force[{k}]"), v, Allowed::finite("m/s^2"))?;
@@ -36,6 +39,15 @@ impl Scene {
         // After h/Δs, which sets how wide a body must be.
         if let Geometry::Bodies(b) = &self.geometry {
             check_body_layout(b, n.h_over_dx, c)?;
+        }
+        check_wall_layout(self, c)?;
+        // Until the engine wets, a surface force would take the liquid along a wall for a
+        // free surface, with no contact angle to hold.
+        if !self.walls.is_empty() && !matches!(self.surface_tension, SurfaceTension::None {}) {
+            return Err(c.message(
+                "surface_tension.model",
+                "walls need surface_tension: {model: none} until wetting is built (a contact line force for CSF, fluid-solid pair forces for IIF)",
+            ));
         }
         // div r is about 2 inside the fluid (Eq. 27).
         c.number("numerics.surface_threshold", n.surface_threshold, Allowed::open(0.0, 2.0, ""))?;
@@ -124,8 +136,9 @@ impl Scene {
     }
 }
 
-/// The paper's ring-packed drop: a whole number of rings within the particle limit.
-fn check_ring(g: &RingDrop, c: &Checker) -> Result<(), SceneError> {
+/// The paper's ring-packed drop: a whole number of rings within the particle limit. Returns
+/// its particles.
+fn check_ring(g: &RingDrop, c: &Checker) -> Result<f64, SceneError> {
     c.number("geometry.radius", g.radius, Allowed::positive("m"))?;
     c.number("geometry.spacing", g.spacing, Allowed::positive("m"))?;
     if g.spacing >= g.radius {
@@ -158,70 +171,19 @@ fn check_ring(g: &RingDrop, c: &Checker) -> Result<(), SceneError> {
     if let Some(theta) = g.stretch_theta {
         c.number("geometry.stretch_theta", theta, Allowed::open(0.0, PI, "rad"))?;
     }
-    Ok(())
+    Ok(particles)
 }
 
 /// Bodies: each one shape of positive size (a simple polygon), within the particle limit.
-fn check_body_fields(b: &Bodies, c: &Checker) -> Result<(), SceneError> {
+/// Returns the bound on their particles, their bounding boxes' lattice points.
+fn check_body_fields(b: &Bodies, c: &Checker) -> Result<f64, SceneError> {
     c.number("geometry.spacing", b.spacing, Allowed::positive("m"))?;
     if b.bodies.is_empty() {
         return Err(c.message("geometry.bodies", "needs at least one body"));
     }
     let mut bound = 0.0;
     for (k, body) in b.bodies.iter().enumerate() {
-        let at = format!("geometry.bodies[{k}]");
-        let shapes = body.shapes();
-        if shapes.len() != 1 {
-            return Err(c.message(&at, "needs exactly one shape: circle, ellipse, rectangle or polygon"));
-        }
-        let (name, shape) = shapes[0];
-        let at = format!("{at}.{name}");
-        let point = |field: &str, p: DVec2| -> Result<(), SceneError> {
-            for (i, v) in [p.x, p.y].into_iter().enumerate() {
-                c.number(&format!("{at}.{field}[{i}]"), v, Allowed::finite("m"))?;
-            }
-            Ok(())
-        };
-        let size = |field: &str, p: DVec2| -> Result<(), SceneError> {
-            for (i, v) in [p.x, p.y].into_iter().enumerate() {
-                c.number(&format!("{at}.{field}[{i}]"), v, Allowed::positive("m"))?;
-            }
-            Ok(())
-        };
-        match shape {
-            Shape::Circle(s) => {
-                point("center", s.center)?;
-                c.number(&format!("{at}.radius"), s.radius, Allowed::positive("m"))?;
-            }
-            Shape::Ellipse(s) => {
-                point("center", s.center)?;
-                size("semi_axes", s.semi_axes)?;
-                c.number(&format!("{at}.angle"), s.angle, Allowed::finite("rad"))?;
-            }
-            Shape::Rectangle(s) => {
-                point("center", s.center)?;
-                size("size", s.size)?;
-                c.number(&format!("{at}.angle"), s.angle, Allowed::finite("rad"))?;
-            }
-            Shape::Polygon(s) => {
-                if s.vertices.len() < 3 {
-                    return Err(c.value(
-                        &format!("{at}.vertices"),
-                        format!("{} vertices", s.vertices.len()),
-                        "at least 3 vertices",
-                    ));
-                }
-                for (i, &v) in s.vertices.iter().enumerate() {
-                    point(&format!("vertices[{i}]"), v)?;
-                }
-                if let Some((e, f)) = bodies::crossing_edges(&s.vertices) {
-                    return Err(c.message(
-                        &format!("{at}.vertices"),
-                        &format!("must be a simple polygon: its edges from vertex {e} and from vertex {f} cross or overlap"),
-                    ));
-                }
-            }
-        }
+        let shape = check_shape(&format!("geometry.bodies[{k}]"), body.shapes(), c)?;
         let speed = body.velocity;
         for (i, v) in [speed.x, speed.y].into_iter().enumerate() {
             c.number(&format!("geometry.bodies[{k}].velocity[{i}]"), v, Allowed::finite("m/s"))?;
@@ -232,6 +194,124 @@ fn check_body_fields(b: &Bodies, c: &Checker) -> Result<(), SceneError> {
                 "geometry.spacing",
                 b.spacing,
                 format!("large enough for at most {MAX_PARTICLES:.0e} particles in the bodies' bounding boxes ({bound:.3e} up to body {k})"),
+            ));
+        }
+    }
+    Ok(bound)
+}
+
+/// The one shape of a body or a wall at `at`, of positive size (a simple polygon), among
+/// the `shapes` given.
+fn check_shape<'a>(
+    at: &str,
+    shapes: Vec<(&'static str, Shape<'a>)>,
+    c: &Checker,
+) -> Result<Shape<'a>, SceneError> {
+    let [(name, shape)] = shapes[..] else {
+        return Err(c.message(at, "needs exactly one shape: circle, ellipse, rectangle or polygon"));
+    };
+    let at = format!("{at}.{name}");
+    let point = |field: &str, p: DVec2| -> Result<(), SceneError> {
+        for (i, v) in [p.x, p.y].into_iter().enumerate() {
+            c.number(&format!("{at}.{field}[{i}]"), v, Allowed::finite("m"))?;
+        }
+        Ok(())
+    };
+    let size = |field: &str, p: DVec2| -> Result<(), SceneError> {
+        for (i, v) in [p.x, p.y].into_iter().enumerate() {
+            c.number(&format!("{at}.{field}[{i}]"), v, Allowed::positive("m"))?;
+        }
+        Ok(())
+    };
+    match shape {
+        Shape::Circle(s) => {
+            point("center", s.center)?;
+            c.number(&format!("{at}.radius"), s.radius, Allowed::positive("m"))?;
+        }
+        Shape::Ellipse(s) => {
+            point("center", s.center)?;
+            size("semi_axes", s.semi_axes)?;
+            c.number(&format!("{at}.angle"), s.angle, Allowed::finite("rad"))?;
+        }
+        Shape::Rectangle(s) => {
+            point("center", s.center)?;
+            size("size", s.size)?;
+            c.number(&format!("{at}.angle"), s.angle, Allowed::finite("rad"))?;
+        }
+        Shape::Polygon(s) => {
+            if s.vertices.len() < 3 {
+                return Err(c.value(
+                    &format!("{at}.vertices"),
+                    format!("{} vertices", s.vertices.len()),
+                    "at least 3 vertices",
+                ));
+            }
+            for (i, &v) in s.vertices.iter().enumerate() {
+                point(&format!("vertices[{i}]"), v)?;
+            }
+            if let Some((e, f)) = bodies::crossing_edges(&s.vertices) {
+                return Err(c.message(
+                    &format!("{at}.vertices"),
+                    &format!("must be a simple polygon: its edges from vertex {e} and from vertex {f} cross or overlap"),
+                ));
+            }
+        }
+    }
+    Ok(shape)
+}
+
+/// Walls: each one shape as a body's and a contact angle strictly between 0 and 180 degrees,
+/// their bounding boxes' lattice points within the particle limit together with the
+/// `liquid`'s bound.
+fn check_wall_fields(s: &Scene, liquid: f64, c: &Checker) -> Result<(), SceneError> {
+    let spacing = s.geometry.spacing();
+    let mut bound = liquid;
+    for (k, wall) in s.walls.iter().enumerate() {
+        let shape = check_shape(&format!("walls[{k}]"), wall.shapes(), c)?;
+        c.number(
+            &format!("walls[{k}].contact_angle"),
+            wall.contact_angle,
+            Allowed::open(0.0, 180.0, "degrees"),
+        )?;
+        bound += shape.lattice_bound(spacing);
+        if bound > MAX_PARTICLES {
+            return Err(c.value(
+                "geometry.spacing",
+                spacing,
+                format!("large enough for at most {MAX_PARTICLES:.0e} particles in the liquid and in the walls' bounding boxes ({bound:.3e} up to walls[{k}])"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Walls against the kernel and the liquid. A wall thinner than the support 3h has all its
+/// particles within the support of its boundary and a liquid particle at it sees too few of
+/// them to be held off, so each wall's 2 A / P (a long rectangle's thickness, a circle's
+/// radius) must be at least 3h. No liquid particle may lie inside a wall; a liquid touching
+/// one (a tank's liquid filling it) shares no lattice point with it.
+fn check_wall_layout(s: &Scene, c: &Checker) -> Result<(), SceneError> {
+    if s.walls.is_empty() {
+        return Ok(());
+    }
+    let support = s.kernel_support();
+    let (liquid, _) = s.geometry.particles_start();
+    // Each wall has its one shape, checked by check_wall_fields.
+    for (k, shape) in s.walls.iter().flat_map(Wall::shape).enumerate() {
+        let at = format!("walls[{k}]");
+        let thickness = shape.length_scale();
+        if thickness < support {
+            return Err(c.message(
+                &at,
+                &format!(
+                    "is thinner than the kernel's support: its 2 A / P (a long wall's thickness) is {thickness:.3e} m, and a liquid particle at it would see too few wall particles to be held off; make it thicker, 2 A / P at least the support 3h = {support:.3e} m (a long wall about that thick), or the spacing smaller"
+                ),
+            ));
+        }
+        if let Some(x) = liquid.iter().find(|&&x| shape.contains(x)) {
+            return Err(c.message(
+                &at,
+                &format!("overlaps the liquid: the liquid's particle at {:?} m lies inside it", x.to_array()),
             ));
         }
     }

@@ -1,7 +1,8 @@
 //! Scenes: the typed YAML schema and its loading with `--set` overrides ([`overrides`]);
 //! the value checks ([`checks`]) and where a rejected value came from ([`positions`]).
 //!
-//! Sections come in a fixed order: geometry, fluid, numerics, surface_tension, run, output.
+//! Sections come in a fixed order: geometry, walls, fluid, numerics, surface_tension, run,
+//! output.
 //! Unknown keys are errors. All quantities are SI. Every rejection is a [`SceneError`] that
 //! names the field, where its value came from (line and column in the text, or the `--set`
 //! that gave it), the value and what is allowed.
@@ -12,6 +13,7 @@ mod error;
 mod limits;
 mod overrides;
 mod positions;
+pub mod walls;
 
 pub use checks::MAX_PARTICLES;
 pub use error::{Origin, Problem, SceneError};
@@ -29,6 +31,7 @@ use overrides::apply_overrides;
 use positions::Sources;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
+use walls::Wall;
 
 /// The scene `droplet` runs with no arguments: the paper's oscillating water drop with the
 /// engine's default numerics, CSF, N = 1261, five periods.
@@ -43,6 +46,9 @@ pub const PAPER_SCENE: &str = include_str!("../../scenarios/paper/oscillating_cs
 #[serde(from = "SceneFile")]
 pub struct Scene {
     pub geometry: Geometry,
+    /// Fixed solid walls on the liquid's lattice ([`walls`]); none when absent.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub walls: Vec<Wall>,
     /// A uniform body force per unit mass (m/s^2), gravity say; none when absent.
     pub body_force: Option<DVec2>,
     pub fluid: Fluid,
@@ -59,6 +65,8 @@ pub struct Scene {
 #[serde(deny_unknown_fields)]
 struct SceneFile {
     geometry: Geometry,
+    #[serde(default)]
+    walls: Vec<Wall>,
     #[serde(default)]
     body_force: Option<DVec2>,
     fluid: FluidFile,
@@ -85,7 +93,10 @@ impl From<SceneFile> for Scene {
     fn from(s: SceneFile) -> Self {
         let FluidFile { density, viscosity, surface_tension, sound_speed } = s.fluid;
         let g = &s.geometry;
-        let scales = g.scales();
+        let mut scales = g.scales();
+        if let Some(fall) = walls::fall_speed(g, &s.walls, s.body_force) {
+            scales.speed_differences = scales.speed_differences.max(fall);
+        }
         let sound_speed =
             sound_speed.unwrap_or_else(|| scales.sound_speed(density, surface_tension, g.spacing()));
         let fluid = Fluid { density, viscosity, surface_tension, sound_speed };
@@ -93,6 +104,7 @@ impl From<SceneFile> for Scene {
         numerics.resolve(&fluid, &scales);
         Self {
             geometry: s.geometry,
+            walls: s.walls,
             body_force: s.body_force,
             fluid,
             numerics,
@@ -189,7 +201,7 @@ impl Geometry {
                 .bodies
                 .iter()
                 .flat_map(Body::shape)
-                .map(|shape| 2.0 * shape.area() / shape.perimeter())
+                .map(|shape| shape.length_scale())
                 .fold(f64::INFINITY, f64::min),
         }
     }
@@ -230,6 +242,19 @@ impl Geometry {
         let v: Vec<DVec2> = b.bodies.iter().map(|body| body.velocity).collect();
         let against_rest = v.iter().map(|v| v.length()).fold(0.0, f64::max);
         v.iter().flat_map(|a| v.iter().map(move |b| (*a - *b).length())).fold(against_rest, f64::max)
+    }
+
+    /// How many of [`Geometry::particles_start`]'s particles each body holds, in its order: the
+    /// ring drop is one body.
+    pub fn body_particle_counts(&self) -> Vec<usize> {
+        match self {
+            Self::Ring(ring) => vec![ring.particles()],
+            Self::Bodies(b) => b
+                .bodies
+                .iter()
+                .map(|body| body.shape().map_or(0, |shape| shape.lattice(b.spacing).len()))
+                .collect(),
+        }
     }
 
     /// The particles' positions and velocities.

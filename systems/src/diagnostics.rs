@@ -4,6 +4,7 @@ use crate::integrate::SimClock;
 use crate::params::Discretisation;
 use crate::particles::components::{Density, NearestNeighbour, Position, Velocity, Volume, single_table};
 use crate::stages::SphSystems;
+use crate::walls::Walls;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 use rayon::prelude::*;
@@ -111,10 +112,11 @@ pub(crate) struct Partial {
     escaped: Option<FailureReason>,
 }
 
-/// Stage `Diagnostics`: refreshes [`Diagnostics`] and records the first failure.
+/// Stage `Diagnostics`: refreshes [`Diagnostics`] of the fluid and records the first failure.
 pub(crate) fn diagnose(
     query: Query<(&Position, &Velocity, &Density, &Volume, &NearestNeighbour)>,
     disc: Res<Discretisation>,
+    walls: Res<Walls>,
     clock: Res<SimClock>,
     mut diag: ResMut<Diagnostics>,
     mut partials: Local<Vec<Partial>>,
@@ -125,11 +127,13 @@ pub(crate) fn diagnose(
     let (m, rho0) = (disc.mass, disc.fluid.density);
     let n = &disc.numerics;
     let box_half = n.escape_radii.map_or(f64::INFINITY, |radii| radii * disc.radius);
-    x.par_chunks(CHUNK)
-        .zip(v.par_chunks(CHUNK))
-        .zip(rho.par_chunks(CHUNK))
-        .zip(vol.par_chunks(CHUNK))
-        .zip(nearest.par_chunks(CHUNK))
+    let f = walls.fluid;
+    x[..f]
+        .par_chunks(CHUNK)
+        .zip(v[..f].par_chunks(CHUNK))
+        .zip(rho[..f].par_chunks(CHUNK))
+        .zip(vol[..f].par_chunks(CHUNK))
+        .zip(nearest[..f].par_chunks(CHUNK))
         .enumerate()
         .map(|(c, ((((x, v), rho), vol), nearest))| {
             let mut p = Partial {

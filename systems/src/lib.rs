@@ -14,6 +14,7 @@ pub mod particles;
 pub mod stages;
 pub mod surface_tension;
 pub mod terms;
+pub mod walls;
 
 pub use stages::SphSystems;
 
@@ -42,6 +43,7 @@ use terms::pressure_gradient::PressureGradient;
 use terms::shifting::Shifting;
 use terms::tensile_control::TensileControl;
 use terms::{Compiled, Optional, Then, surface};
+use walls::{Slip, Walls};
 
 /// A deterministic schedule: one thread for the ECS (parallelism lives inside systems),
 /// and any ambiguity in system order is an error.
@@ -76,8 +78,8 @@ fn add_stage<M>(
 /// The fluid pass of a step: continuity (the leapfrog's; Verlet sums the density instead),
 /// the pressure gradient, the nearest pair, the viscous operator for a viscous fluid, the
 /// stabilisation asked for, the model's terms, shifting after the free surface it reads (the
-/// model's, or its own), and the rates they sum.
-fn fluid_pass(model: &impl Model, disc: &Discretisation, diffusion: bool) -> Compiled {
+/// model's, or its own), and the rates they sum; with `walls`, the walls' state before it.
+fn fluid_pass(model: &impl Model, disc: &Discretisation, diffusion: bool, walls: bool) -> Compiled {
     let mass = disc.mass;
     let support2 = disc.kernel.support() * disc.kernel.support();
     let (mu, operator) = (disc.fluid.viscosity, disc.numerics.viscous_operator);
@@ -99,7 +101,7 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation, diffusion: bool) -> Com
     let surface = FreeSurface { threshold: numerics.surface_threshold };
     let shifting_surface = (shifting.is_some() && !model.finds_free_surface()).then_some(surface);
     let tensile = numerics.tensile_control.then_some(TensileControl { mass });
-    let rates = Optional { term: Some(Rates), next: fluid::Compile };
+    let rates = Optional { term: Some(Rates), next: fluid::Compile { walls } };
     let shifted = Optional { term: shifting_surface, next: Optional { term: shifting, next: rates } };
     let continuity = (numerics.integrator == Integrator::Leapfrog).then_some(Continuity { mass });
     let base = (PressureGradient { mass }, NearestPair { support2 });
@@ -111,7 +113,7 @@ fn fluid_pass(model: &impl Model, disc: &Discretisation, diffusion: bool) -> Com
 
 /// The schedule of one step for `model`, with the density diffusion or without, and the names
 /// of the terms it runs: only the systems its physics needs.
-fn step_schedule(model: &impl Model, disc: &Discretisation, diffusion: bool) -> Step {
+fn step_schedule(model: &impl Model, disc: &Discretisation, diffusion: bool, walls: bool) -> Step {
     let mut schedule = staged_schedule();
     if model.drop_rules(disc).follow_drops() {
         add_stage(
@@ -136,8 +138,12 @@ fn step_schedule(model: &impl Model, disc: &Discretisation, diffusion: bool) -> 
         (false, true) => add_stage(&mut schedule, SphSystems::Density, density::shift_sums),
         (false, false) => {}
     }
-    let fluid = fluid_pass(model, disc, diffusion);
-    add_stage(&mut schedule, SphSystems::Interactions, fluid.system);
+    let fluid = fluid_pass(model, disc, diffusion, walls);
+    if walls {
+        add_stage(&mut schedule, SphSystems::Interactions, (fluid.system, walls::wall_force).chain());
+    } else {
+        add_stage(&mut schedule, SphSystems::Interactions, fluid.system);
+    }
     let mut terms = fluid.terms;
     if let Some(surface) = model.surface_pass(disc) {
         add_stage(&mut schedule, SphSystems::SurfaceTension, surface.system);
@@ -169,6 +175,7 @@ fn search_drops(
     disc: Res<Discretisation>,
     clock: Res<SimClock>,
     rules: Res<DropRules>,
+    walls: Res<Walls>,
     mut drops: ResMut<Drops>,
 ) {
     if !clock.step.is_multiple_of(DROP_STEPS) {
@@ -176,29 +183,33 @@ fn search_drops(
     }
     let (x, surface, curvature) =
         single_table(query.contiguous_iter().expect("dense")).unwrap_or((&[], &[], &[]));
-    drops.find(x.len(), |i| x[i].0, |i| neighbours.of(i), LINK_SPACINGS * disc.spacing);
-    drops.set_rules(&disc, *rules, surface, curvature);
+    let n = walls.fluid;
+    drops.find(n, |i| x[i].0, |i| neighbours.of(i), LINK_SPACINGS * disc.spacing);
+    drops.set_rules(&disc, *rules, &surface[..n], &curvature[..n]);
 }
 
 /// The step schedules of the scene's model: the one it runs and, where each drop's density
 /// diffusion is its own, the one it runs while a drop diffuses, so that a run whose drops
 /// need none pays nothing for the term (5% of a step of the paper's drop at N = 4921).
-fn build_steps(model: &SurfaceTension, disc: &Discretisation) -> (Step, Option<Step>) {
-    model.apply(StepSchedules { disc })
+fn build_steps(model: &SurfaceTension, disc: &Discretisation, walls: bool) -> (Step, Option<Step>) {
+    model.apply(StepSchedules { disc, walls })
 }
 
 /// [`step_schedule`]s for the chosen model.
 struct StepSchedules<'d> {
     disc: &'d Discretisation,
+    walls: bool,
 }
 
 impl<'a> WithModel<'a> for StepSchedules<'_> {
     type Output = (Step, Option<Step>);
     fn with<M: Model + 'a>(self, model: &'a M) -> Self::Output {
-        let disc = self.disc;
+        let (disc, walls) = (self.disc, self.walls);
         match model.drop_rules(disc).diffusion {
-            PerDrop::Fixed(delta) => (step_schedule(model, disc, delta > 0.0), None),
-            PerDrop::Own => (step_schedule(model, disc, false), Some(step_schedule(model, disc, true))),
+            PerDrop::Fixed(delta) => (step_schedule(model, disc, delta > 0.0, walls), None),
+            PerDrop::Own => {
+                (step_schedule(model, disc, false, walls), Some(step_schedule(model, disc, true, walls)))
+            }
         }
     }
 }
@@ -206,9 +217,9 @@ impl<'a> WithModel<'a> for StepSchedules<'_> {
 /// Measures the free surface (flags, normals, curvature) and refreshes the diagnostics at
 /// the current positions, for any model, moving nothing and writing no rate; with `sum_density`
 /// under Verlet, at the density the next step sums.
-fn build_probe(disc: &Discretisation, sum_density: bool) -> Schedule {
+fn build_probe(disc: &Discretisation, sum_density: bool, walls: bool) -> Schedule {
     let support2 = disc.kernel.support() * disc.kernel.support();
-    let detect = fluid::Compile
+    let detect = fluid::Compile { walls }
         .then((FreeSurface { threshold: disc.numerics.surface_threshold }, NearestPair { support2 }));
     let curvature = surface::Compile.then(CurvatureTerm);
     let mut schedule = staged_schedule();
@@ -246,24 +257,47 @@ impl Simulation {
     pub fn moving(
         positions: &[DVec2],
         velocities: &[DVec2],
+        disc: Discretisation,
+        model: &SurfaceTension,
+    ) -> Self {
+        let densities = vec![disc.initial_density; positions.len()];
+        Self::with_walls(positions, velocities, &densities, &[], disc, model)
+    }
+
+    /// [`Simulation::moving`] with each particle's own initial density (a liquid at rest on a
+    /// wall starts hydrostatic) and fixed wall particles at the positions of `walls`, each of
+    /// its slip ([`walls`]), stored after the fluid, in Z-order too. Every particle has the
+    /// one mass of `disc`: the walls fill the liquid's lattice.
+    pub fn with_walls(
+        positions: &[DVec2],
+        velocities: &[DVec2],
+        densities: &[f64],
+        walls: &[(DVec2, Slip)],
         mut disc: Discretisation,
         model: &SurfaceTension,
     ) -> Self {
         assert_eq!(positions.len(), velocities.len(), "a velocity for every particle");
+        assert_eq!(positions.len(), densities.len(), "a density for every particle");
         let scales = disc.scales;
         disc.numerics.resolve(&disc.fluid, &scales);
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
-        let (m, rho) = (disc.mass, disc.initial_density);
-        let order = packing::spatial_order(positions, disc.kernel.support());
+        let (m, rho, support) = (disc.mass, disc.initial_density, disc.kernel.support());
+        let order = packing::spatial_order(positions, support);
         world.spawn_batch(
-            order.into_iter().map(|i| ParticleBundle::moving(positions[i], velocities[i], m, rho)),
+            order.into_iter().map(|i| ParticleBundle::moving(positions[i], velocities[i], m, densities[i])),
         );
-        let (step, diffusing) = build_steps(model, &disc);
-        let probe = build_probe(&disc, true);
+        let wall_x: Vec<DVec2> = walls.iter().map(|w| w.0).collect();
+        let wall_order = packing::spatial_order(&wall_x, support);
+        world.spawn_batch(wall_order.iter().map(|&i| ParticleBundle::wall(wall_x[i], m, rho)));
+        let slip = wall_order.iter().map(|&i| walls[i].1).collect();
+        let has_walls = !walls.is_empty();
+        let (step, diffusing) = build_steps(model, &disc, has_walls);
+        let probe = build_probe(&disc, true, has_walls);
         // The start: the density offsets, then the drops from the starting surface, for the
         // first step and any probe before it (one drop of no p_b when no polygon carries it).
-        let mut start = build_probe(&disc, false);
+        let mut start = build_probe(&disc, false, has_walls);
+        world.insert_resource(Walls { fluid: positions.len(), slip, force: DVec2::ZERO });
         let verlet = disc.numerics.integrator == Integrator::Verlet;
         let rules = model.model().drop_rules(&disc);
         world.insert_resource(disc);
@@ -339,5 +373,10 @@ impl Simulation {
 
     pub fn timings(&self) -> &StageTimings {
         self.world.resource::<StageTimings>()
+    }
+
+    /// The walls: where their particles are stored and the force they exert on the liquid.
+    pub fn walls(&self) -> &Walls {
+        self.world.resource::<Walls>()
     }
 }

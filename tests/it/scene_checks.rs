@@ -10,14 +10,14 @@ use droplet_systems::surface_tension::csf::CsfDelta;
 const SCENE: &str = PAPER_SCENE;
 const IIF: &str = include_str!("../../scenarios/paper/static_iif_331.yaml");
 
-fn rejection(text: &str, overrides: &[&str]) -> SceneError {
+pub(crate) fn rejection(text: &str, overrides: &[&str]) -> SceneError {
     let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
     let err = Scene::parse(text, &overrides).expect_err("the scene must be rejected");
     err.downcast_ref::<SceneError>().cloned().unwrap_or_else(|| panic!("not a SceneError: {err:#}"))
 }
 
 /// `text` with the first `from` replaced by `to`, which must be there.
-fn edit(text: &str, from: &str, to: &str) -> String {
+pub(crate) fn edit(text: &str, from: &str, to: &str) -> String {
     assert!(text.contains(from), "{from:?} is not in the scene");
     text.replacen(from, to, 1)
 }
@@ -31,7 +31,7 @@ fn position(text: &str, line: &str, value: &str) -> Origin {
 
 /// Replaces `key: old` by `key: new` (keeping indentation) and checks that the rejection
 /// names `field`, the new value's position and the value as shown, and says what is allowed.
-fn check_value(text: &str, key_and_old: &str, new: &str, field: &str, shown: &str, allowed: &str) {
+pub(crate) fn check_value(text: &str, key_and_old: &str, new: &str, field: &str, shown: &str, allowed: &str) {
     let key = key_and_old.split(':').next().unwrap();
     let replacement = format!("{key}: {new}");
     let edited = edit(text, key_and_old, &replacement);
@@ -496,7 +496,7 @@ fn bodies_that_may_meet_get_the_sound_speed_of_their_contact() {
 }
 
 /// `message`'s rejection names `field` and its line in the text, and says `what`.
-fn check_message(text: &str, field: &str, line: &str, what: &str) {
+pub(crate) fn check_message(text: &str, field: &str, line: &str, what: &str) {
     let e = rejection(text, &[]);
     assert_eq!(e.field, field, "{e}");
     let expected_line = text.lines().position(|l| l.contains(line)).expect("line in text") + 1;

@@ -43,6 +43,7 @@ fn every_scene_field_and_choice_is_in_the_scene_reference() {
         ("geometry.bodies[k].ellipse", "geometry={spacing: 1.0e-4, bodies: [{ellipse: {zzz: 1}}]}"),
         ("geometry.bodies[k].rectangle", "geometry={spacing: 1.0e-4, bodies: [{rectangle: {zzz: 1}}]}"),
         ("geometry.bodies[k].polygon", "geometry={spacing: 1.0e-4, bodies: [{polygon: {zzz: 1}}]}"),
+        ("walls[i]", "walls=[{zzz: 1}]"),
         ("surface_tension", "surface_tension={model: csf, zzz: 1}"),
         ("surface_tension", "surface_tension={model: iif, strength: 0.01, zzz: 1}"),
         ("output.rerun", "output.rerun={sink: save, path: a.rrd, zzz: 1}"),
@@ -59,6 +60,7 @@ fn every_scene_field_and_choice_is_in_the_scene_reference() {
         "numerics.integrator=zzz",
         "numerics.viscous_operator=zzz",
         "output.rerun={sink: zzz}",
+        "walls=[{contact_angle: 90, slip: zzz}]",
     ] {
         for choice in scene_names(probe) {
             assert_documented(&choice);

@@ -15,6 +15,7 @@ use crate::params::Discretisation;
 use crate::particles::components::{Density, DensityOffset, Position, ShiftSums, Volume, single_table};
 use crate::terms::shifting::PositionLanes;
 use crate::terms::{kernel_w_and_t_lanes, kernel_w_lanes};
+use crate::walls::Walls;
 use bevy_ecs::prelude::*;
 use rayon::prelude::*;
 
@@ -73,14 +74,20 @@ pub fn kernel_sum(x: &[Position], neighbours: &Neighbours, i: usize, disc: &Disc
 type DensityQuery<'w, 's> =
     Query<'w, 's, (&'static Position, &'static DensityOffset, &'static mut Density, &'static mut Volume)>;
 
-/// Stage `Density` (Verlet without shifting): rho_i = c_i + m sum_j W_ij and V_i = m / rho_i.
-pub fn summation_density(mut query: DensityQuery, neighbours: Res<Neighbours>, disc: Res<Discretisation>) {
+/// Stage `Density` (Verlet without shifting): rho_i = c_i + m sum_j W_ij and V_i = m / rho_i
+/// of the fluid, the walls among the j.
+pub fn summation_density(
+    mut query: DensityQuery,
+    neighbours: Res<Neighbours>,
+    disc: Res<Discretisation>,
+    walls: Res<Walls>,
+) {
     let Some((x, offset, mut rho, mut volume)) = single_table(query.contiguous_iter_mut().expect("dense"))
     else {
         return;
     };
-    let m = disc.mass;
-    rho.par_iter_mut().zip(volume.par_iter_mut()).zip(offset.par_iter()).enumerate().for_each(
+    let (m, n) = (disc.mass, walls.fluid);
+    rho[..n].par_iter_mut().zip(volume[..n].par_iter_mut()).zip(offset.par_iter()).enumerate().for_each(
         |(i, ((rho, volume), offset))| {
             rho.0 = offset.0 + kernel_sum(x, &neighbours, i, &disc);
             volume.0 = m / rho.0;
@@ -106,14 +113,15 @@ pub fn summation_density_and_shift_sums(
     mut query: ShiftedDensityQuery,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
+    walls: Res<Walls>,
 ) {
     let Some((x, offset, mut rho, mut volume, mut sums)) =
         single_table(query.contiguous_iter_mut().expect("dense"))
     else {
         return;
     };
-    let m = disc.mass;
-    let rows = rho.par_iter_mut().zip(volume.par_iter_mut()).zip(sums.par_iter_mut());
+    let (m, n) = (disc.mass, walls.fluid);
+    let rows = rho[..n].par_iter_mut().zip(volume[..n].par_iter_mut()).zip(sums[..n].par_iter_mut());
     rows.zip(offset.par_iter()).enumerate().for_each(|(i, (((rho, volume), sums), offset))| {
         let (w_sum, shift) = position_sums::<true>(x, &neighbours, i, &disc);
         rho.0 = offset.0 + w_sum;
@@ -127,26 +135,28 @@ pub fn shift_sums(
     mut query: Query<(&Position, &mut ShiftSums)>,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
+    walls: Res<Walls>,
 ) {
     let Some((x, mut sums)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
-    sums.par_iter_mut().enumerate().for_each(|(i, sums)| {
+    sums[..walls.fluid].par_iter_mut().enumerate().for_each(|(i, sums)| {
         *sums = position_sums::<true>(x, &neighbours, i, &disc).1;
     });
 }
 
-/// Sets c_i so that the summed density is the density each particle holds now: run once,
+/// Sets c_i so that the summed density is the density each fluid particle holds now: run once,
 /// on the initial positions.
 pub fn initial_offsets(
     mut query: Query<(&Position, &Density, &mut DensityOffset)>,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
+    walls: Res<Walls>,
 ) {
     let Some((x, rho, mut offset)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
-    offset.par_iter_mut().zip(rho.par_iter()).enumerate().for_each(|(i, (offset, rho))| {
+    offset[..walls.fluid].par_iter_mut().zip(rho.par_iter()).enumerate().for_each(|(i, (offset, rho))| {
         offset.0 = rho.0 - kernel_sum(x, &neighbours, i, &disc);
     });
 }

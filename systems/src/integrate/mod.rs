@@ -11,6 +11,7 @@ use crate::particles::components::{
     Acceleration, Density, DensityOffset, DensityRate, Position, PreviousDensity, PreviousVelocity, Velocity,
     Volume,
 };
+use crate::walls::Walls;
 use bevy_ecs::prelude::*;
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -97,21 +98,28 @@ type IntegrateQuery<'w, 's> = Query<
 
 /// Stage `Integrate`: advances x, v and rho by one step and the clock by Δt. The body force
 /// joins the accelerations here; being uniform it leaves the time step's force limit alone.
-pub fn integrate(mut query: IntegrateQuery, disc: Res<Discretisation>, mut clock: ResMut<SimClock>) {
+pub fn integrate(
+    mut query: IntegrateQuery,
+    disc: Res<Discretisation>,
+    walls: Res<Walls>,
+    mut clock: ResMut<SimClock>,
+) {
     let Some((mut x, mut v, mut v_prev, mut rho, mut rho_prev, mut volume, a, drho)) =
         single_table(query.contiguous_iter_mut().expect("dense"))
     else {
         return;
     };
-    let dt = step_size(&disc, a);
+    let n = walls.fluid;
+    let dt = step_size(&disc, &a[..n]);
     let (m, g) = (disc.mass, disc.body_force);
     let euler = clock.step.is_multiple_of(u64::from(disc.numerics.euler_interval));
-    x.par_iter_mut()
-        .zip(v.par_iter_mut())
+    x[..n]
+        .par_iter_mut()
+        .zip(v[..n].par_iter_mut())
         .zip(v_prev.par_iter_mut())
-        .zip(rho.par_iter_mut())
+        .zip(rho[..n].par_iter_mut())
         .zip(rho_prev.par_iter_mut())
-        .zip(volume.par_iter_mut())
+        .zip(volume[..n].par_iter_mut())
         .zip(a.par_iter())
         .zip(drho.par_iter())
         .for_each(|(((((((x, v), v_prev), rho), rho_prev), volume), a), drho)| {
@@ -151,15 +159,22 @@ type VerletQuery<'w, 's> = Query<
 /// (from rest: v^(1/2) = dt_0/2 a^0) and x^(n+1) = x^n + dt_n v^(n+1/2). The density follows
 /// from the new positions ([`crate::integrate::density`]); a rate outside Eq. 14 (density diffusion)
 /// moves its offset.
-pub fn verlet(mut query: VerletQuery, disc: Res<Discretisation>, mut clock: ResMut<SimClock>) {
+pub fn verlet(
+    mut query: VerletQuery,
+    disc: Res<Discretisation>,
+    walls: Res<Walls>,
+    mut clock: ResMut<SimClock>,
+) {
     let Some((mut x, mut v, mut offset, a, drho)) = single_table(query.contiguous_iter_mut().expect("dense"))
     else {
         return;
     };
-    let dt = step_size(&disc, a);
+    let n = walls.fluid;
+    let dt = step_size(&disc, &a[..n]);
     let (kick, g) = (0.5 * (clock.dt + dt), disc.body_force);
-    x.par_iter_mut()
-        .zip(v.par_iter_mut())
+    x[..n]
+        .par_iter_mut()
+        .zip(v[..n].par_iter_mut())
         .zip(offset.par_iter_mut())
         .zip(a.par_iter())
         .zip(drho.par_iter())

@@ -5,6 +5,7 @@ use super::SimClock;
 use crate::params::Discretisation;
 use crate::particles::components::{Position, ShiftDirection, Velocity, single_table};
 use crate::terms::shifting::MAX_SHIFT;
+use crate::walls::Walls;
 use bevy_ecs::prelude::*;
 use rayon::prelude::*;
 
@@ -13,15 +14,17 @@ use rayon::prelude::*;
 pub fn shift(
     mut query: Query<(&mut Position, &Velocity, &ShiftDirection)>,
     disc: Res<Discretisation>,
+    walls: Res<Walls>,
     clock: Res<SimClock>,
 ) {
     let Some((x, v, direction)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
-    let u_max = v.par_iter().map(|v| v.0.length()).reduce(|| 0.0, f64::max);
+    let n = walls.fluid;
+    let u_max = v[..n].par_iter().map(|v| v.0.length()).reduce(|| 0.0, f64::max);
     let scale = disc.numerics.shifting_factor() * u_max * clock.dt / disc.h();
     let cap = MAX_SHIFT * disc.spacing;
-    ContiguousMut::bypass_change_detection_split(x).0.par_iter_mut().zip(direction.par_iter()).for_each(
+    ContiguousMut::bypass_change_detection_split(x).0[..n].par_iter_mut().zip(direction.par_iter()).for_each(
         |(x, d)| {
             let dr = scale * d.0;
             x.0 += dr.clamp_length_max(cap);

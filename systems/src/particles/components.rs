@@ -123,6 +123,14 @@ impl ParticleBundle {
     }
 }
 
+impl ParticleBundle {
+    /// A wall particle of mass `m` at `x` with density `rho`, at rest: never on the free surface
+    /// (its div r is infinite, so the alpha shape takes it for no vertex either).
+    pub fn wall(x: DVec2, m: f64, rho: f64) -> Self {
+        Self { divergence: PositionDivergence(f64::INFINITY), ..Self::moving(x, DVec2::ZERO, m, rho) }
+    }
+}
+
 /// The particles' slices from a contiguous query: all particles live in one table (see the
 /// module note), so there is exactly one item, or none for an empty world.
 pub(crate) fn single_table<T>(mut tables: impl Iterator<Item = T>) -> Option<T> {

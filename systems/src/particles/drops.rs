@@ -46,7 +46,8 @@ pub struct Drops {
 
 impl Drops {
     /// Finds the drops of the `n` particles at `x`: the components of the pairs closer than
-    /// `link` among each particle's `candidates` (a superset of those within `link`).
+    /// `link` among each particle's `candidates` (a superset of those within `link`; those from
+    /// `n` on, walls, are in no drop).
     pub fn find<'a>(
         &mut self,
         n: usize,
@@ -59,7 +60,7 @@ impl Drops {
         let link2 = link * link;
         for i in 0..n {
             for &j in candidates(i) {
-                if (j as usize) > i && (x(i) - x(j as usize)).length_squared() < link2 {
+                if (j as usize) > i && (j as usize) < n && (x(i) - x(j as usize)).length_squared() < link2 {
                     let (a, b) = (root(&mut self.parent, i as u32), root(&mut self.parent, j));
                     if a != b {
                         self.parent[a.max(b) as usize] = a.min(b);

@@ -12,6 +12,7 @@ use crate::particles::components::{
     Acceleration, Density, DensityRate, Position, PressureTerm, ShiftSums, Velocity, Volume, single_table,
 };
 use crate::particles::drops::Drops;
+use crate::walls::Walls;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 use rayon::prelude::*;
@@ -120,18 +121,19 @@ impl super::Group for Fluid {
 }
 
 /// p = B ((rho/rho0)^7 - 1), Eq. 3, less the background p_b of the particle's drop that its
-/// surface polygon carries, stored as (p - p_b) / rho^2.
+/// surface polygon carries, stored as (p - p_b) / rho^2, for the fluid (the walls' comes from
+/// [`crate::walls::wall_state`]).
 pub fn equation_of_state(
     mut query: Query<(&Density, &mut PressureTerm)>,
     disc: Res<Discretisation>,
     drops: Res<Drops>,
+    walls: Res<Walls>,
 ) {
     let Some((rho, term)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
     let fluid = &disc.fluid;
-    ContiguousMut::bypass_change_detection_split(term)
-        .0
+    ContiguousMut::bypass_change_detection_split(term).0[..walls.fluid]
         .par_iter_mut()
         .zip(rho.par_iter())
         .zip(drops.particle_backgrounds().par_iter())
@@ -152,13 +154,13 @@ type InputQuery<'w, 's> = Query<
 >;
 
 /// What a fluid pass reads besides its particles: the pairs, the constants and the drops.
-type PassResources<'w> = (Res<'w, Neighbours>, Res<'w, Discretisation>, Res<'w, Drops>);
+type PassResources<'w> = (Res<'w, Neighbours>, Res<'w, Discretisation>, Res<'w, Drops>, Res<'w, Walls>);
 
 /// The pass of the fluid `terms` as a system.
 fn pass<T: PairTerm<Fluid>>(
     terms: T,
 ) -> impl FnMut(InputQuery, Query<T::Out>, PassResources) + Send + Sync + 'static {
-    move |inputs: InputQuery, mut outs: Query<T::Out>, (neighbours, disc, drops): PassResources| {
+    move |inputs: InputQuery, mut outs: Query<T::Out>, (neighbours, disc, drops, walls): PassResources| {
         let Some((x, v, vol, p, rho, shift)) = single_table(inputs.contiguous_iter().expect("dense")) else {
             return;
         };
@@ -173,17 +175,25 @@ fn pass<T: PairTerm<Fluid>>(
             diffusion: drops.particle_diffusions(),
             kernel: disc.kernel,
         };
-        run_pass(&terms, &input, out, x.len(), &neighbours);
+        run_pass(&terms, &input, out, walls.fluid, &neighbours);
     }
 }
 
-/// Compiles the chain: the equation of state, then one pass of the terms.
-pub struct Compile;
+/// Compiles the chain: the equation of state, the walls' state if the scene has walls, then
+/// one pass of the terms.
+pub struct Compile {
+    pub walls: bool,
+}
 
 impl Then<Fluid> for Compile {
     fn then<T: PairTerm<Fluid>>(self, terms: T) -> Compiled {
         let terms_run = names(&terms);
-        Compiled { system: (equation_of_state, pass(terms)).chain(), terms: terms_run }
+        let system = if self.walls {
+            (equation_of_state, crate::walls::wall_state, pass(terms)).chain()
+        } else {
+            (equation_of_state, pass(terms)).chain()
+        };
+        Compiled { system, terms: terms_run }
     }
 }
 

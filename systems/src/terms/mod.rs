@@ -79,7 +79,7 @@ impl Needs {
 /// query conflict, which the schedule rejects when it is built.
 pub trait Stored: ContiguousQueryData + 'static {
     type Row<'w>: Send;
-    /// The rows of `n` particles, in table order, for a parallel loop.
+    /// The rows of the first `n` particles (the fluid's), in table order, for a parallel loop.
     fn rows<'w, 's>(
         columns: Self::Contiguous<'w, 's>,
         n: usize,
@@ -90,10 +90,10 @@ impl<C: Component<Mutability = bevy_ecs::component::Mutable> + Send + Sync> Stor
     type Row<'w> = &'w mut C;
     fn rows<'w, 's>(
         column: Self::Contiguous<'w, 's>,
-        _: usize,
+        n: usize,
     ) -> impl IndexedParallelIterator<Item = &'w mut C> {
         // No system reads change ticks: writing them per step would cost a pass over memory.
-        ContiguousMut::bypass_change_detection_split(column).0.par_iter_mut()
+        ContiguousMut::bypass_change_detection_split(column).0[..n].par_iter_mut()
     }
 }
 
@@ -188,8 +188,8 @@ impl<G: Group, A: PairTerm<G>, B: PairTerm<G>> PairTerm<G> for (A, B) {
     }
 }
 
-/// The pass of `terms` over `n` particles: for each particle, its candidates in lanes, then
-/// the writes in term order.
+/// The pass of `terms` over the first `n` particles (the fluid's; their candidates may be wall
+/// particles): for each particle, its candidates in lanes, then the writes in term order.
 fn run_pass<G: Group, T: PairTerm<G>>(
     terms: &T,
     input: &G::Input<'_>,

@@ -8,6 +8,7 @@ use crate::pairs::lanes::LANES;
 use crate::pairs::neighbours::Neighbours;
 use crate::params::Discretisation;
 use crate::particles::components::{Density, Normal, Position, SurfaceFlag, Volume, single_table};
+use crate::walls::Walls;
 use bevy_ecs::prelude::*;
 
 /// Group 2 of the pair terms.
@@ -97,14 +98,15 @@ impl Then<Surface> for Compile {
         let system = move |inputs: InputQuery,
                            mut outs: Query<T::Out>,
                            neighbours: Res<Neighbours>,
-                           disc: Res<Discretisation>| {
+                           disc: Res<Discretisation>,
+                           walls: Res<Walls>| {
             let Some((x, vol, rho, flag, normal)) = single_table(inputs.contiguous_iter().expect("dense"))
             else {
                 return;
             };
             let out = single_table(outs.contiguous_iter_mut().expect("dense")).expect("the same table");
             let input = SurfaceInput { x, vol, rho, flag, normal, kernel: disc.kernel };
-            run_pass(&terms, &input, out, x.len(), &neighbours);
+            run_pass(&terms, &input, out, walls.fluid, &neighbours);
         };
         Compiled { system: system.into_configs(), terms: terms_run }
     }

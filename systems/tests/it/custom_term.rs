@@ -58,7 +58,7 @@ fn a_term_from_outside_the_engine_counts_the_neighbours() {
     for e in entities {
         sim.world.entity_mut(e).insert(NeighbourCount::default());
     }
-    let pass = fluid::Compile.then(CountNeighbours);
+    let pass = fluid::Compile { walls: false }.then(CountNeighbours);
     assert_eq!(pass.terms, ["count_neighbours"]);
     let mut schedule = Schedule::default();
     schedule.add_systems((build_neighbours, pass.system).chain());

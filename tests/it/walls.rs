@@ -1,0 +1,95 @@
+//! Walls against what is exact for them: water at rest in a tank under gravity is pushed by
+//! the walls with its weight, its pressure grows with depth at rho g from zero at its
+//! surface, and no liquid particle crosses a wall's face.
+
+use droplet::analysis::slope;
+use droplet::scene::Scene;
+use droplet::scene::bodies::ROW;
+
+const TANK: &str = include_str!("../../scenarios/walls/hydrostatic_tank.yaml");
+const G: f64 = 9.81;
+const RHO: f64 = 1000.0;
+
+/// The tank at Δs = 0.1 mm (H/20) for 20 ms, started hydrostatic. The walls' force against the
+/// weight within 1%: at rest the two balance exactly, and 1% holds the acoustic ringing left
+/// over the last half (0.3% of the weight at its peaks). The pressure's slope within 3% of
+/// rho g: the kernel's first moment on the lattice at h = Δs falls 0.5% short of one, and the
+/// particles steepen the gradient by as much to hold the liquid. The pressure at the floor's
+/// face within 1% of rho g H, H the liquid's height to the top row's half row: the same 0.5%
+/// and a half row of surface. No liquid particle past a wall's face at any snapshot.
+#[test]
+fn a_tank_at_rest_pushes_its_weight_and_holds_the_hydrostatic_pressure() {
+    let spacing = 1.0e-4;
+    let overrides = [
+        format!("geometry.spacing={spacing:e}"),
+        "run.end_time=0.02".to_string(),
+        "output={sample_interval: 1.0e-4, snapshot_times: [0.005, 0.01, 0.015, 0.02]}".to_string(),
+    ];
+    let scene = Scene::parse(TANK, &overrides).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let r = droplet::run::run(&scene, out.path()).unwrap();
+    assert!(r.summary.completed(), "{:?}", r.summary.ending);
+
+    let last = r.snapshots.last().unwrap();
+    let weight = last.particles.iter().map(|p| p.mass).sum::<f64>() * G;
+    let late: Vec<f64> = r.samples.iter().filter(|s| s.time > 0.01).map(|s| s.wall_force_y).collect();
+    let force = late.iter().sum::<f64>() / late.len() as f64;
+    assert!((force / weight - 1.0).abs() < 0.01, "wall force {force} N/m against the weight {weight} N/m");
+    let sideways = r.samples.iter().map(|s| s.wall_force_x.abs()).fold(0.0, f64::max);
+    assert!(sideways < 0.01 * weight, "sideways wall force {sideways} N/m");
+
+    for snapshot in &r.snapshots {
+        for p in &snapshot.particles {
+            assert!(
+                p.x.y > 0.0 && p.x.x.abs() < 2.0e-3,
+                "a liquid particle at {} past a face at {} s",
+                p.x,
+                snapshot.time
+            );
+        }
+    }
+
+    let top = last.particles.iter().map(|p| p.x.y).fold(f64::NEG_INFINITY, f64::max) + 0.5 * ROW * spacing;
+    // The interior: a row of kernel support from the walls and the surface.
+    let interior: Vec<(f64, f64)> = last
+        .particles
+        .iter()
+        .filter(|p| p.x.x.abs() < 1.6e-3 && p.x.y > 3.0e-4 && p.x.y < top - 3.0e-4)
+        .map(|p| (p.x.y, p.pressure))
+        .collect();
+    let gradient = slope(&interior).unwrap();
+    assert!((gradient / (-RHO * G) - 1.0).abs() < 0.03, "dp/dy {gradient} Pa/m against {}", -RHO * G);
+    let mean = |f: fn(&(f64, f64)) -> f64| interior.iter().map(f).sum::<f64>() / interior.len() as f64;
+    let at_floor = mean(|s| s.1) - gradient * mean(|s| s.0);
+    let exact = RHO * G * top;
+    assert!(
+        (at_floor / exact - 1.0).abs() < 0.01,
+        "pressure at the floor {at_floor} Pa against rho g H = {exact} Pa"
+    );
+}
+
+/// Under a body force the default sound speed holds a fall across the scene, sqrt(2 g D) for its
+/// extent D along g, at the flow Mach number of the bodies' speeds: a 10 cm tank gets at least
+/// 28 m/s, where its capillary scale alone would give a few.
+#[test]
+fn a_tall_tank_gets_the_sound_speed_of_a_fall_across_it() {
+    let tall = [
+        "geometry={spacing: 2.0e-3, bodies: [{rectangle: {center: [0.0, 0.05], size: [0.2, 0.1]}}]}",
+        "walls=[{rectangle: {center: [0.0, -0.004], size: [0.216, 0.008]}, contact_angle: 90}]",
+    ];
+    let overrides: Vec<String> = tall.iter().map(|s| s.to_string()).collect();
+    let scene = Scene::parse(TANK, &overrides).unwrap();
+    let fall = (2.0 * G * 0.108).sqrt() / droplet_systems::params::FLOW_MACH;
+    assert!(
+        scene.fluid.sound_speed >= fall * (1.0 - 1e-12),
+        "{} m/s against {fall} m/s",
+        scene.fluid.sound_speed
+    );
+    let without: Vec<String> = vec![overrides[0].clone(), "walls=[]".to_string()];
+    let free = Scene::parse(TANK, &without).unwrap();
+    assert!(
+        free.fluid.sound_speed < 0.5 * fall,
+        "a free body falls without pressure: {} m/s",
+        free.fluid.sound_speed
+    );
+}
