@@ -34,6 +34,7 @@ mod with_sdk {
     use droplet_systems::pairs::neighbours::Neighbours;
     use droplet_systems::particles::components::{Curvature, Density, Normal, Position, SurfaceFlag};
     use droplet_systems::particles::drops::{Drops, LINK_SPACINGS};
+    use droplet_systems::walls::Walls;
     use glam::DVec2;
     use plotters::style::colors::colormaps::ViridisRGB;
     use rerun::{
@@ -134,19 +135,21 @@ mod with_sdk {
             sim.add_sample_systems(log_frame);
         }
 
-        /// Logs the state at the current sample (after the free surface was probed).
+        /// Logs the state of the first `liquid` particles (the walls after them) at the current
+        /// sample (after the free surface was probed).
         fn frame(
             &self,
             clock: SimClock,
             d: &Diagnostics,
             neighbours: &Neighbours,
             particles: &Query<(&Position, &Density, &SurfaceFlag, &Normal, &Curvature)>,
+            liquid: usize,
         ) -> Result<()> {
             let mut points = Vec::new();
             let mut colours = Vec::new();
             let (mut origins, mut normals) = (Vec::new(), Vec::new());
             let (mut x, mut surface) = (Vec::new(), Vec::new());
-            for (p, rho, s, n, kappa) in particles {
+            for (p, rho, s, n, kappa) in particles.iter().take(liquid) {
                 points.push(f32x2(p.0));
                 x.push(p.0);
                 surface.push(s.0);
@@ -219,10 +222,11 @@ mod with_sdk {
         diagnostics: Res<Diagnostics>,
         neighbours: Res<Neighbours>,
         particles: Query<(&Position, &Density, &SurfaceFlag, &Normal, &Curvature)>,
+        walls: Res<Walls>,
         mut error: ResMut<FrameError>,
     ) {
         if error.0.is_none() {
-            error.0 = logger.frame(*clock, &diagnostics, &neighbours, &particles).err();
+            error.0 = logger.frame(*clock, &diagnostics, &neighbours, &particles, walls.fluid).err();
         }
     }
 

@@ -19,7 +19,6 @@ use crate::scene::Scene;
 use anyhow::{Context, Result};
 use droplet_systems::Simulation;
 use droplet_systems::integrate::SimClock;
-use droplet_systems::particles::components::Position;
 use files::{SeriesWriter, remove_earlier_run, write_snapshot};
 use indicatif::{ProgressBar, ProgressStyle};
 use sampling::{sample, take_snapshot};
@@ -66,7 +65,7 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
     if let Some(logger) = logger {
         logger.attach(&mut sim);
     }
-    let particles = sim.world.query::<&Position>().iter(&sim.world).len();
+    let particles = sim.walls().fluid;
     let mut series = SeriesWriter::create(&out.join("timeseries.csv"))?;
     let mut drop_rows = SeriesWriter::create(&out.join("drops.csv"))?;
     let mut drop_counts: Vec<(f64, usize)> = Vec::new();
