@@ -93,3 +93,41 @@ fn a_tall_tank_gets_the_sound_speed_of_a_fall_across_it() {
         free.fluid.sound_speed
     );
 }
+
+const LAYER: &str = include_str!("../../scenarios/walls/sliding_layer.yaml");
+
+/// The floor's impulse on a viscous layer sliding at U over a no-slip floor, against Stokes's
+/// first problem, 2 mu U L sqrt(t / (pi nu)) per metre of depth (exact while the shear layer
+/// sqrt(nu t) is thin against the layer: 0.14 mm of 0.5 mm at 2 ms), within 3% from 0.2 ms on,
+/// where the shear layer spans two spacings; on a free-slip floor under 1e-3 of it: the wall
+/// particles then move with the liquid above them, and only the layer's ends see a difference.
+#[test]
+fn a_no_slip_floor_shears_a_sliding_layer_as_stokes_first_problem_and_a_free_slip_one_not() {
+    let (mu, nu, u, length) = (0.01, 1.0e-5, 0.01, 4.0e-3);
+    let stokes = |t: f64| 2.0 * mu * u * length * (t / (std::f64::consts::PI * nu)).sqrt();
+    let loss = |overrides: &[&str]| {
+        let mut all = vec!["output={sample_interval: 2.0e-4}".to_string()];
+        all.extend(overrides.iter().map(|s| s.to_string()));
+        let scene = Scene::parse(LAYER, &all).unwrap();
+        let out = tempfile::tempdir().unwrap();
+        let r = droplet::run::run(&scene, out.path()).unwrap();
+        assert!(r.summary.completed(), "{:?}", r.summary.ending);
+        let p0 = r.samples[0].momentum_x;
+        r.samples[1..].iter().map(|s| (s.time, p0 - s.momentum_x)).collect::<Vec<_>>()
+    };
+    for (t, lost) in loss(&[]) {
+        assert!(
+            (lost / stokes(t) - 1.0).abs() < 0.03,
+            "at {t} s the floor took {lost}, Stokes {}",
+            stokes(t)
+        );
+    }
+    let free = "walls=[{rectangle: {center: [0.0, -2.0e-4], size: [6.0e-3, 4.0e-4]}, contact_angle: 90, slip: free_slip}]";
+    for (t, lost) in loss(&["geometry.spacing=5.0e-5", free]) {
+        assert!(
+            lost.abs() < 1e-3 * stokes(t),
+            "at {t} s a free-slip floor took {lost}, Stokes {}",
+            stokes(t)
+        );
+    }
+}
