@@ -2,6 +2,14 @@
 //! pressure and velocity the fluid around it implies, so the fluid's own pair terms push off
 //! the wall and shear along it (docs/theory.md section 2, Walls).
 
+use crate::pairs::neighbours::Neighbours;
+use crate::params::Discretisation;
+use crate::particles::components::{
+    Acceleration, Density, Position, PressureTerm, Velocity, Volume, single_table,
+};
+use bevy_ecs::prelude::*;
+use glam::DVec2;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// How a wall holds the liquid along it.
@@ -15,15 +23,6 @@ pub enum Slip {
     FreeSlip,
 }
 
-use crate::pairs::neighbours::Neighbours;
-use crate::params::Discretisation;
-use crate::particles::components::{
-    Acceleration, Density, Position, PressureTerm, Velocity, Volume, single_table,
-};
-use bevy_ecs::prelude::*;
-use glam::DVec2;
-use rayon::prelude::*;
-
 /// Where the wall particles are: the rows from `fluid` on, after every fluid particle, so that
 /// the passes over the fluid read the walls as neighbours and write the fluid's rows alone.
 #[derive(Resource, Debug, Clone, Default)]
@@ -35,13 +34,6 @@ pub struct Walls {
     /// The force the walls exert on the liquid (N per metre of depth) in the last step's fluid
     /// pass: the fluid's pairs cancel, so it is the pass's sum of m a over the fluid.
     pub force: DVec2,
-}
-
-impl Walls {
-    /// Whether the scene has walls.
-    pub fn any(&self) -> bool {
-        !self.slip.is_empty()
-    }
 }
 
 /// Stage `Interactions`, between the equation of state and the fluid pass: each wall particle
