@@ -16,7 +16,8 @@ const RHO: f64 = 1000.0;
 /// rho g: the kernel's first moment on the lattice at h = Δs falls 0.5% short of one, and the
 /// particles steepen the gradient by as much to hold the liquid. The pressure at the floor's
 /// face within 1% of rho g H, H the liquid's height to the top row's half row: the same 0.5%
-/// and a half row of surface. No liquid particle past a wall's face at any snapshot.
+/// and a half row of surface. No liquid particle past a wall's face at any snapshot, and none
+/// of the floor's rows flagged as free surface.
 #[test]
 fn a_tank_at_rest_pushes_its_weight_and_holds_the_hydrostatic_pressure() {
     let spacing = 1.0e-4;
@@ -49,6 +50,12 @@ fn a_tank_at_rest_pushes_its_weight_and_holds_the_hydrostatic_pressure() {
         }
     }
 
+    // Free-surface detection reads the walls as neighbours: no particle of the floor's rows is flagged.
+    let at_floor: Vec<_> = last.particles.iter().filter(|p| p.x.y < 2.0 * ROW * spacing).collect();
+    assert!(
+        !at_floor.is_empty() && at_floor.iter().all(|p| !p.surface),
+        "a particle at the floor flagged as surface"
+    );
     let top = last.particles.iter().map(|p| p.x.y).fold(f64::NEG_INFINITY, f64::max) + 0.5 * ROW * spacing;
     // The interior: a row of kernel support from the walls and the surface.
     let interior: Vec<(f64, f64)> = last
