@@ -32,9 +32,9 @@ use summary::{End, summarise};
 /// Builds the scene's particles, its walls' and the simulation.
 pub fn build(scene: &Scene) -> Simulation {
     let (x, v) = scene.geometry.particles_start();
-    let disc = scene.discretisation();
-    let rho = scene.start_densities(&x, &disc);
-    Simulation::with_walls(&x, &v, &rho, &scene.wall_particles(), disc, &scene.surface_tension)
+    let (disc, walls) = (scene.discretisation(), scene.wall_particles());
+    let rho = scene.start_densities(&x, &walls, &disc);
+    Simulation::with_walls(&x, &v, &rho, &walls, disc, &scene.surface_tension)
 }
 
 /// What a run leaves in memory beside its files.

@@ -87,24 +87,24 @@ impl Scene {
         particles
     }
 
-    /// Each liquid particle's starting density, for the particles at `x` in the order of
+    /// Each liquid particle's starting density beside the wall particles `walls` (of
+    /// [`Scene::wall_particles`]), for the particles at `x` in the order of
     /// [`super::Geometry::particles_start`]: in a body that touches a wall (a particle within
     /// the drop link of a wall particle) under a body force g, hydrostatic, Eq. 3 inverted at
     /// p = rho0 |g| (top - height), height against g and top the body's highest particle,
     /// since it rests on the wall from the start and a uniform start rings with the column's
     /// sound (rho0 g H of amplitude, which the density diffusion damps over tens of ms); the
     /// layout's density elsewhere.
-    pub fn start_densities(&self, x: &[DVec2], disc: &Discretisation) -> Vec<f64> {
+    pub fn start_densities(&self, x: &[DVec2], walls: &[(DVec2, Slip)], disc: &Discretisation) -> Vec<f64> {
         let mut rho = vec![disc.initial_density; x.len()];
         let g = disc.body_force;
-        let walls = self.wall_particles();
         if g == DVec2::ZERO || walls.is_empty() {
             return rho;
         }
         let link = LINK_SPACINGS * disc.spacing;
         let cell = |p: DVec2| ((p.x / link).floor() as i64, (p.y / link).floor() as i64);
         let mut grid: HashMap<(i64, i64), Vec<DVec2>> = HashMap::new();
-        for (p, _) in &walls {
+        for (p, _) in walls {
             grid.entry(cell(*p)).or_default().push(*p);
         }
         let touches = |p: DVec2| {
