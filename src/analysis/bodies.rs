@@ -176,6 +176,13 @@ mod tests {
             xmax: x + 0.5 * w,
             ymin: -1e-4,
             ymax: 1e-4,
+            contact_ax: None,
+            contact_ay: None,
+            contact_bx: None,
+            contact_by: None,
+            base_width: None,
+            height: None,
+            contact_angle: None,
         }
     }
 

@@ -1,7 +1,9 @@
 //! Drops as the run sees them: the particles' connected components, two particles linked when
 //! closer than [`LINK_SPACINGS`] Δs, and each drop's area, centroid, mean velocity,
-//! equivalent radius, shape modes and bounding box (one row of drops.csv).
+//! equivalent radius, shape modes and bounding box, and on a wall its contact (one row of
+//! drops.csv).
 
+use super::contact;
 use droplet_systems::particles::drops::Drops;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -35,6 +37,15 @@ pub struct Drop {
     pub xmax: f64,
     pub ymin: f64,
     pub ymax: f64,
+    /// On a wall ([`contact`]): its contact points (m), base width (m), height (m) and
+    /// contact angle (degrees, the mean of its two sides'); empty off every wall.
+    pub contact_ax: Option<f64>,
+    pub contact_ay: Option<f64>,
+    pub contact_bx: Option<f64>,
+    pub contact_by: Option<f64>,
+    pub base_width: Option<f64>,
+    pub height: Option<f64>,
+    pub contact_angle: Option<f64>,
 }
 
 /// The particle state the drops are found from, in the engine's storage order.
@@ -44,6 +55,8 @@ pub struct Particles<'a> {
     /// m / rho (m^2)
     pub area: &'a [f64],
     pub surface: &'a [bool],
+    /// The wall particles, particle x.len() + k of the candidates being wall particle k.
+    pub walls: &'a [DVec2],
     /// Candidate neighbours of each particle (a superset of those within the link distance).
     pub candidates: &'a dyn Fn(usize) -> &'a [u32],
 }
@@ -56,7 +69,8 @@ pub fn find(p: &Particles, spacing: f64, time: f64) -> (Vec<usize>, Vec<Drop>) {
     for (i, &label) in components.label.iter().enumerate() {
         members[label as usize].push(i);
     }
-    let mut drops: Vec<(Drop, Vec<usize>)> = members.into_iter().map(|m| (measure(p, &m, time), m)).collect();
+    let mut drops: Vec<(Drop, Vec<usize>)> =
+        members.into_iter().map(|m| (measure(p, &m, spacing, time), m)).collect();
     drops.sort_by(|(a, _), (b, _)| {
         b.particles.cmp(&a.particles).then(a.x.total_cmp(&b.x)).then(a.y.total_cmp(&b.y))
     });
@@ -71,7 +85,7 @@ pub fn find(p: &Particles, spacing: f64, time: f64) -> (Vec<usize>, Vec<Drop>) {
 }
 
 /// The measures of the drop of particles `m`.
-fn measure(p: &Particles, m: &[usize], time: f64) -> Drop {
+fn measure(p: &Particles, m: &[usize], spacing: f64, time: f64) -> Drop {
     let area: f64 = m.iter().map(|&i| p.area[i]).sum();
     let centroid = m.iter().map(|&i| p.area[i] * p.x[i]).sum::<DVec2>() / area;
     let velocity = m.iter().map(|&i| p.v[i]).sum::<DVec2>() / m.len() as f64;
@@ -89,6 +103,7 @@ fn measure(p: &Particles, m: &[usize], time: f64) -> Drop {
         .collect();
     polar.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mode = |n: u32| fourier_magnitude(&polar, n) / r_eq;
+    let contact = contact::measure(m, p.x, p.walls, p.surface, p.candidates, spacing);
     Drop {
         time,
         drop: 0,
@@ -106,6 +121,13 @@ fn measure(p: &Particles, m: &[usize], time: f64) -> Drop {
         xmax: hi.x,
         ymin: lo.y,
         ymax: hi.y,
+        contact_ax: contact.map(|c| c.a.x),
+        contact_ay: contact.map(|c| c.a.y),
+        contact_bx: contact.map(|c| c.b.x),
+        contact_by: contact.map(|c| c.b.y),
+        base_width: contact.map(|c| c.base_width),
+        height: contact.map(|c| c.height),
+        contact_angle: contact.map(|c| c.angle()),
     }
 }
 
@@ -148,7 +170,14 @@ mod tests {
             let surface = vec![true; x.len()];
             let all: Vec<u32> = (0..x.len() as u32).collect();
             let candidates = |_: usize| all.as_slice();
-            let p = Particles { x: &x, v: &v, area: &area, surface: &surface, candidates: &candidates };
+            let p = Particles {
+                x: &x,
+                v: &v,
+                area: &area,
+                surface: &surface,
+                walls: &[],
+                candidates: &candidates,
+            };
             let (label, drops) = find(&p, dx, 0.5);
             assert_eq!(drops.len(), count, "gap {gap}");
             if count == 2 {

@@ -3,14 +3,16 @@
 //! period and damping from maxima ([`peaks`]); the settled surface ([`settled`]); the exact
 //! linear theory of a viscous 2D drop (docs/theory.md section 8, [`theory`]); Hopper's exact
 //! coalescence and the neck a run's particles give ([`coalescence`]); what the bodies'
-//! validations read from the drops ([`bodies`]).
+//! validations read from the drops ([`bodies`]); the exact 2D sessile drop ([`sessile`]).
 
 pub mod bodies;
 pub mod coalescence;
+pub mod contact;
 pub mod drops;
 mod peaks;
 #[cfg(test)]
 mod potential_drop;
+pub mod sessile;
 mod settled;
 pub mod theory;
 
@@ -62,6 +64,11 @@ pub struct Sample {
     /// with none.
     pub wall_force_x: f64,
     pub wall_force_y: f64,
+    /// The surface tension model's net force on the liquid in the last step (N per metre of
+    /// depth): at rest it and the walls' hold the weight; on a free drop, the model's
+    /// momentum error.
+    pub surface_force_x: f64,
+    pub surface_force_y: f64,
 }
 
 /// Eq. 34: T = 2 pi sqrt(rho R^3 / (6 sigma)), the 2D mode-2 period (s).

@@ -138,7 +138,9 @@ pub fn run_until(scene: &Scene, out: &Path, stop: &AtomicBool, progress: Progres
     series.finish()?;
     drop_rows.finish()?;
 
-    let summary = summarise(scene, &sim, &samples, &drop_counts, particles, wall, end);
+    let last_time = samples.last().map(|s| s.time);
+    let last_drops: Vec<_> = all_drops.iter().filter(|d| Some(d.time) == last_time).cloned().collect();
+    let summary = summarise(scene, &sim, &samples, (&drop_counts, &last_drops), particles, wall, end);
     let json = serde_json::to_string_pretty(&summary)?;
     write_atomic(&out.join("summary.json"), (json + "\n").as_bytes())?;
     rerun_log::finish(&mut sim, &summary)?;

@@ -75,6 +75,8 @@ pub(super) fn sample(sim: &mut Simulation) -> (Sample, Vec<Drop>) {
         angular_momentum,
         wall_force_x: wall_force.x,
         wall_force_y: wall_force.y,
+        surface_force_x: d.force.x - wall_force.x,
+        surface_force_y: d.force.y - wall_force.y,
     };
     (sample, drops)
 }
@@ -86,14 +88,21 @@ struct Arrays {
     /// m / rho (m^2)
     area: Vec<f64>,
     surface: Vec<bool>,
+    /// The wall particles' positions.
+    walls: Vec<DVec2>,
 }
 
 impl Arrays {
-    /// The first `n` particles': the fluid's.
+    /// The first `n` particles', the fluid's, and the walls' positions.
     fn of(world: &mut World, n: usize) -> Self {
         let mut q = world.query::<(&Position, &Velocity, &Volume, &SurfaceFlag)>();
-        let mut a = Self { x: Vec::new(), v: Vec::new(), area: Vec::new(), surface: Vec::new() };
-        for (p, u, vol, s) in q.iter(world).take(n) {
+        let mut a =
+            Self { x: Vec::new(), v: Vec::new(), area: Vec::new(), surface: Vec::new(), walls: Vec::new() };
+        for (k, (p, u, vol, s)) in q.iter(world).enumerate() {
+            if k >= n {
+                a.walls.push(p.0);
+                continue;
+            }
             a.x.push(p.0);
             a.v.push(u.0);
             a.area.push(vol.0);
@@ -113,6 +122,7 @@ impl Arrays {
             v: &self.v,
             area: &self.area,
             surface: &self.surface,
+            walls: &self.walls,
             candidates: &candidates,
         };
         drops::find(&particles, spacing, time)

@@ -1,6 +1,7 @@
 //! What summary.json holds: the run's outcome, cost and the measured quantities of docs/theory.md
 //! section 4, from the samples of a finished run.
 
+use crate::analysis::drops::Drop;
 use crate::analysis::{self, Peak, Sample, SettledSurface, theory};
 use crate::scene::{RingDrop, Scene};
 use droplet_systems::Simulation;
@@ -226,6 +227,39 @@ pub struct Summary {
     pub theory_error: Option<String>,
     /// How many drops there were at the first and the last sample, and each change.
     pub drops: DropCount,
+    /// The drops on a wall at the last sample: their contact points, base width, height and
+    /// contact angle (drops.csv has them at every sample).
+    pub contacts: Vec<DropContact>,
+}
+
+/// A drop on a wall at the last sample.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DropContact {
+    /// Its rank in drops.csv, largest first.
+    pub drop: usize,
+    /// The two contact points (m).
+    pub a: [f64; 2],
+    pub b: [f64; 2],
+    /// m
+    pub base_width: f64,
+    /// m
+    pub height: f64,
+    /// Degrees, inside the liquid.
+    pub contact_angle: f64,
+}
+
+impl DropContact {
+    /// The contact of `d`, if it is on a wall.
+    fn of(d: &Drop) -> Option<Self> {
+        Some(Self {
+            drop: d.drop,
+            a: [d.contact_ax?, d.contact_ay?],
+            b: [d.contact_bx?, d.contact_by?],
+            base_width: d.base_width?,
+            height: d.height?,
+            contact_angle: d.contact_angle?,
+        })
+    }
 }
 
 /// The drops of a run over its samples (drops.csv has each drop).
@@ -255,7 +289,7 @@ pub(super) fn summarise(
     scene: &Scene,
     sim: &Simulation,
     samples: &[Sample],
-    drop_counts: &[(f64, usize)],
+    (drop_counts, last_drops): (&[(f64, usize)], &[Drop]),
     particles: usize,
     wall: f64,
     end: End,
@@ -328,6 +362,7 @@ pub(super) fn summarise(
             end: drop_counts.last().map_or(0, |&(_, n)| n),
             changes: drop_counts.iter().skip(1).copied().collect(),
         },
+        contacts: last_drops.iter().filter_map(DropContact::of).collect(),
     }
 }
 

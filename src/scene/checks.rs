@@ -41,13 +41,23 @@ impl Scene {
             check_body_layout(b, n.h_over_dx, c)?;
         }
         check_wall_layout(self, c)?;
-        // Until the engine wets, a surface force would take the liquid along a wall for a
-        // free surface, with no contact angle to hold.
-        if !self.walls.is_empty() && !matches!(self.surface_tension, SurfaceTension::None {}) {
-            return Err(c.message(
-                "surface_tension.model",
-                "walls need surface_tension: {model: none} until wetting is built (a contact line force for CSF, fluid-solid pair forces for IIF)",
-            ));
+        // The CSF contact angle is set where the boundary polygon ends at a wall (T35).
+        if !self.walls.is_empty() {
+            match &self.surface_tension {
+                SurfaceTension::Csf(_) if !self.surface_tension.has_boundary_polygon() => {
+                    return Err(c.message(
+                        "surface_tension.delta",
+                        "walls need the CSF delta `tangents`: the contact angle is set where its boundary polygon meets the wall",
+                    ));
+                }
+                SurfaceTension::Iif(_) => {
+                    return Err(c.message(
+                        "surface_tension.model",
+                        "walls take `none` or `csf`: IIF's fluid-solid pair forces are not calibrated to a contact angle yet",
+                    ));
+                }
+                _ => {}
+            }
         }
         // div r is about 2 inside the fluid (Eq. 27).
         c.number("numerics.surface_threshold", n.surface_threshold, Allowed::open(0.0, 2.0, ""))?;

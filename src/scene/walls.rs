@@ -11,7 +11,7 @@ use super::{Geometry, Scene};
 use droplet_systems::kernel::Wendland2D;
 use droplet_systems::params::Discretisation;
 use droplet_systems::particles::drops::LINK_SPACINGS;
-use droplet_systems::walls::Slip;
+use droplet_systems::walls::{Slip, WallParticle};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use std::collections::{HashMap, HashSet};
@@ -69,10 +69,10 @@ impl Scene {
         Wendland2D::new(self.numerics.h_over_dx * self.geometry.spacing()).support()
     }
 
-    /// The walls' particles, each with its wall's slip: every wall's [`Wall::lattice`] in
-    /// the scene's order, a point that two walls share once, with the first one's slip.
-    /// Empty without walls.
-    pub fn wall_particles(&self) -> Vec<(DVec2, Slip)> {
+    /// The walls' particles, each with its wall's slip and contact angle: every wall's
+    /// [`Wall::lattice`] in the scene's order, a point that two walls share once, with the
+    /// first one's. Empty without walls.
+    pub fn wall_particles(&self) -> Vec<WallParticle> {
         let (spacing, support) = (self.geometry.spacing(), self.kernel_support());
         let mut seen = HashSet::new();
         let mut particles = Vec::new();
@@ -80,7 +80,11 @@ impl Scene {
             for ij in wall.lattice(spacing, support) {
                 // One lattice: a shared point has the same indices, and so the same position.
                 if seen.insert(ij) {
-                    particles.push((bodies::lattice_point(ij, spacing), wall.slip));
+                    particles.push(WallParticle {
+                        position: bodies::lattice_point(ij, spacing),
+                        slip: wall.slip,
+                        contact_angle: wall.contact_angle.to_radians(),
+                    });
                 }
             }
         }
@@ -95,7 +99,7 @@ impl Scene {
     /// since it rests on the wall from the start and a uniform start rings with the column's
     /// sound (rho0 g H of amplitude, which the density diffusion damps over tens of ms); the
     /// layout's density elsewhere.
-    pub fn start_densities(&self, x: &[DVec2], walls: &[(DVec2, Slip)], disc: &Discretisation) -> Vec<f64> {
+    pub fn start_densities(&self, x: &[DVec2], walls: &[WallParticle], disc: &Discretisation) -> Vec<f64> {
         let mut rho = vec![disc.initial_density; x.len()];
         let g = disc.body_force;
         if g == DVec2::ZERO || walls.is_empty() {
@@ -104,8 +108,8 @@ impl Scene {
         let link = LINK_SPACINGS * disc.spacing;
         let cell = |p: DVec2| ((p.x / link).floor() as i64, (p.y / link).floor() as i64);
         let mut grid: HashMap<(i64, i64), Vec<DVec2>> = HashMap::new();
-        for (p, _) in walls {
-            grid.entry(cell(*p)).or_default().push(*p);
+        for w in walls {
+            grid.entry(cell(w.position)).or_default().push(w.position);
         }
         let touches = |p: DVec2| {
             let (i, j) = cell(p);

@@ -2,7 +2,9 @@
 
 use crate::integrate::SimClock;
 use crate::params::Discretisation;
-use crate::particles::components::{Density, NearestNeighbour, Position, Velocity, Volume, single_table};
+use crate::particles::components::{
+    Acceleration, Density, NearestNeighbour, Position, Velocity, Volume, single_table,
+};
 use crate::stages::SphSystems;
 use crate::walls::Walls;
 use bevy_ecs::prelude::*;
@@ -74,6 +76,9 @@ pub struct Diagnostics {
     pub mass: f64,
     /// Total momentum (kg m/s per metre of depth).
     pub momentum: DVec2,
+    /// The net force of the last step on the liquid but its body force, sum_i m a_i (N per
+    /// metre of depth): the liquid's pairs cancel, so the walls' force and the surface model's.
+    pub force: DVec2,
     /// Kinetic energy (J per metre of depth).
     pub kinetic_energy: f64,
     /// max |rho/rho0 - 1|.
@@ -101,6 +106,7 @@ const CHUNK: usize = 1024;
 pub(crate) struct Partial {
     mass: f64,
     momentum: DVec2,
+    force: DVec2,
     kinetic_energy: f64,
     max_density_error: f64,
     max_speed: f64,
@@ -114,14 +120,14 @@ pub(crate) struct Partial {
 
 /// Stage `Diagnostics`: refreshes [`Diagnostics`] of the fluid and records the first failure.
 pub(crate) fn diagnose(
-    query: Query<(&Position, &Velocity, &Density, &Volume, &NearestNeighbour)>,
+    query: Query<(&Position, &Velocity, &Acceleration, &Density, &Volume, &NearestNeighbour)>,
     disc: Res<Discretisation>,
     walls: Res<Walls>,
     clock: Res<SimClock>,
     mut diag: ResMut<Diagnostics>,
     mut partials: Local<Vec<Partial>>,
 ) {
-    let Some((x, v, rho, vol, nearest)) = single_table(query.contiguous_iter().expect("dense")) else {
+    let Some((x, v, a, rho, vol, nearest)) = single_table(query.contiguous_iter().expect("dense")) else {
         return;
     };
     let (m, rho0) = (disc.mass, disc.fluid.density);
@@ -131,14 +137,16 @@ pub(crate) fn diagnose(
     x[..f]
         .par_chunks(CHUNK)
         .zip(v[..f].par_chunks(CHUNK))
+        .zip(a[..f].par_chunks(CHUNK))
         .zip(rho[..f].par_chunks(CHUNK))
         .zip(vol[..f].par_chunks(CHUNK))
         .zip(nearest[..f].par_chunks(CHUNK))
         .enumerate()
-        .map(|(c, ((((x, v), rho), vol), nearest))| {
+        .map(|(c, (((((x, v), a), rho), vol), nearest))| {
             let mut p = Partial {
                 mass: 0.0,
                 momentum: DVec2::ZERO,
+                force: DVec2::ZERO,
                 kinetic_energy: 0.0,
                 max_density_error: 0.0,
                 max_speed: 0.0,
@@ -149,8 +157,8 @@ pub(crate) fn diagnose(
                 non_finite: None,
                 escaped: None,
             };
-            for (k, ((((x, v), rho), vol), nearest)) in
-                x.iter().zip(v).zip(rho).zip(vol).zip(nearest).enumerate()
+            for (k, (((((x, v), a), rho), vol), nearest)) in
+                x.iter().zip(v).zip(a).zip(rho).zip(vol).zip(nearest).enumerate()
             {
                 let particle = c * CHUNK + k;
                 if p.non_finite.is_none() {
@@ -169,6 +177,7 @@ pub(crate) fn diagnose(
                 }
                 p.mass += rho.0 * vol.0;
                 p.momentum += m * v.0;
+                p.force += m * a.0;
                 p.kinetic_energy += 0.5 * m * v.0.length_squared();
                 p.max_density_error = p.max_density_error.max((rho.0 / rho0 - 1.0).abs());
                 p.max_speed = p.max_speed.max(v.0.length());
@@ -187,6 +196,7 @@ pub(crate) fn diagnose(
     for p in partials.iter() {
         d.mass += p.mass;
         d.momentum += p.momentum;
+        d.force += p.force;
         d.kinetic_energy += p.kinetic_energy;
         d.max_density_error = d.max_density_error.max(p.max_density_error);
         d.max_speed = d.max_speed.max(p.max_speed);

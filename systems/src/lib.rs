@@ -43,7 +43,7 @@ use terms::pressure_gradient::PressureGradient;
 use terms::shifting::Shifting;
 use terms::tensile_control::TensileControl;
 use terms::{Compiled, Optional, Then, surface};
-use walls::{Slip, Walls};
+use walls::{WallParticle, Walls};
 
 /// A deterministic schedule: one thread for the ECS (parallelism lives inside systems),
 /// and any ambiguity in system order is an error.
@@ -272,7 +272,7 @@ impl Simulation {
         positions: &[DVec2],
         velocities: &[DVec2],
         densities: &[f64],
-        walls: &[(DVec2, Slip)],
+        walls: &[WallParticle],
         mut disc: Discretisation,
         model: &SurfaceTension,
     ) -> Self {
@@ -287,17 +287,18 @@ impl Simulation {
         world.spawn_batch(
             order.into_iter().map(|i| ParticleBundle::moving(positions[i], velocities[i], m, densities[i])),
         );
-        let wall_x: Vec<DVec2> = walls.iter().map(|w| w.0).collect();
+        let wall_x: Vec<DVec2> = walls.iter().map(|w| w.position).collect();
         let wall_order = packing::spatial_order(&wall_x, support);
         world.spawn_batch(wall_order.iter().map(|&i| ParticleBundle::wall(wall_x[i], m, rho)));
-        let slip = wall_order.iter().map(|&i| walls[i].1).collect();
+        let slip = wall_order.iter().map(|&i| walls[i].slip).collect();
+        let cos_angle = wall_order.iter().map(|&i| walls[i].contact_angle.cos()).collect();
         let has_walls = !walls.is_empty();
         let (step, diffusing) = build_steps(model, &disc, has_walls);
         let probe = build_probe(&disc, true, has_walls);
         // The start: the density offsets, then the drops from the starting surface, for the
         // first step and any probe before it (one drop of no p_b when no polygon carries it).
         let mut start = build_probe(&disc, false, has_walls);
-        world.insert_resource(Walls { fluid: positions.len(), slip, force: DVec2::ZERO });
+        world.insert_resource(Walls { fluid: positions.len(), slip, cos_angle, force: DVec2::ZERO });
         let verlet = disc.numerics.integrator == Integrator::Verlet;
         let rules = model.model().drop_rules(&disc);
         world.insert_resource(disc);

@@ -181,6 +181,13 @@ pub struct Numerics {
 /// 42.7 ms with 0 (docs/liquids.md).
 pub const LAPLACE_PRESSURE_IN_PARTICLES: f64 = 0.2;
 
+/// The share of the Laplace pressure in the particles of a scene with walls unless it sets
+/// one (T36): all of it. The contact line's unbalanced pull spreads the liquid along the wall
+/// under tension, and the particles' pressure must stay positive there: a water-glycerol drop
+/// (Oh 0.22, whose own share is 0) spreading from 90 to 60 degrees clumped at its contact
+/// line at 2.6 ms with its own share and ran its 30 ms with all of it (docs/walls.md).
+pub const WALL_LAPLACE_PRESSURE_IN_PARTICLES: f64 = 1.0;
+
 /// The Ohnesorge number mu / sqrt(rho0 sigma R_eq) from which a drop gets no stabilisation of
 /// its lattice, neither a share of its Laplace pressure in its particles nor shifting:
 /// viscosity holds the lattice, and the share's shear elasticity (d2/3 of mode 2's stiffness

@@ -23,6 +23,15 @@ pub enum Slip {
     FreeSlip,
 }
 
+/// A wall particle as a scene places it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WallParticle {
+    pub position: DVec2,
+    pub slip: Slip,
+    /// The static contact angle of the liquid on its wall (radians, inside the liquid).
+    pub contact_angle: f64,
+}
+
 /// Where the wall particles are: the rows from `fluid` on, after every fluid particle, so that
 /// the passes over the fluid read the walls as neighbours and write the fluid's rows alone.
 #[derive(Resource, Debug, Clone, Default)]
@@ -31,6 +40,8 @@ pub struct Walls {
     pub fluid: usize,
     /// The slip of each wall particle, in row order from `fluid` on.
     pub slip: Vec<Slip>,
+    /// cos theta of each wall particle's contact angle, in the same order.
+    pub cos_angle: Vec<f64>,
     /// The force the walls exert on the liquid (N per metre of depth) in the last step's fluid
     /// pass: the fluid's pairs cancel, so it is the pass's sum of m a over the fluid.
     pub force: DVec2,

@@ -64,7 +64,12 @@ fn a_tank_of_walls_is_the_lattice_within_the_support_of_its_boundaries() {
             }
         }
     }
-    let particles = scene.wall_particles();
+    let walls = scene.wall_particles();
+    // Each particle carries its wall's angle in radians: the floor's between the side walls.
+    let angles = [60.0, 90.0, 120.0].map(f64::to_radians);
+    assert!(walls.iter().all(|w| angles.contains(&w.contact_angle)));
+    assert!(walls.iter().filter(|w| w.position.x.abs() < 1.5e-3).all(|w| w.contact_angle == angles[1]));
+    let particles: Vec<(DVec2, Slip)> = walls.iter().map(|w| (w.position, w.slip)).collect();
     assert_eq!(particles, expected);
     // The walls' middles lie deeper than the support; the points of the floor's corners
     // that it keeps are in the side walls too, and keep the floor's slip.
@@ -105,7 +110,7 @@ fn walls_are_a_section_of_any_scene_and_absent_are_none() {
     assert!((support - 3.0e-4).abs() < 1e-18, "{support}");
     let shape = scene.walls[0].shape().unwrap();
     let on_lattice: Vec<DVec2> = shape.lattice(dx).into_iter().map(|ij| lattice_point(ij, dx)).collect();
-    let particles = scene.wall_particles();
+    let particles: Vec<(DVec2, Slip)> = scene.wall_particles().iter().map(|w| (w.position, w.slip)).collect();
     assert!(!particles.is_empty() && particles.len() < on_lattice.len());
     for &(x, slip) in &particles {
         assert!(on_lattice.contains(&x) && shape.depth(x) < support && slip == Slip::NoSlip, "{x}");
@@ -179,9 +184,15 @@ fn a_wall_may_touch_the_liquid_but_not_overlap_it() {
 }
 
 #[test]
-fn walls_need_the_surface_force_off_until_wetting_is_built() {
-    let wetting = "walls need surface_tension: {model: none} until wetting is built";
-    check_message(&edit(TANK, "model: none", "model: csf"), "surface_tension.model", "model: csf", wetting);
+fn walls_take_csf_with_its_polygon_and_refuse_iif_until_it_is_calibrated() {
+    assert!(Scene::parse(&edit(TANK, "model: none", "model: csf"), &[]).is_ok());
+    let literal = edit(TANK, "model: none", "model: csf\n  delta: literal");
+    check_message(&literal, "surface_tension.delta", "delta: literal", "walls need the CSF delta `tangents`");
     let iif = edit(TANK, "model: none", "model: iif\n  strength: 0.01");
-    check_message(&iif, "surface_tension.model", "model: iif", wetting);
+    check_message(
+        &iif,
+        "surface_tension.model",
+        "model: iif",
+        "IIF's fluid-solid pair forces are not calibrated",
+    );
 }

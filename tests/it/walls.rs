@@ -2,7 +2,7 @@
 //! the walls with its weight, its pressure grows with depth at rho g from zero at its
 //! surface, and no liquid particle crosses a wall's face.
 
-use droplet::analysis::slope;
+use droplet::analysis::{sessile, slope};
 use droplet::scene::Scene;
 use droplet::scene::bodies::ROW;
 
@@ -136,5 +136,43 @@ fn a_no_slip_floor_shears_a_sliding_layer_as_stokes_first_problem_and_a_free_sli
             "at {t} s a free-slip floor took {lost}, Stokes {}",
             stokes(t)
         );
+    }
+}
+
+const SESSILE: &str = include_str!("../../scenarios/walls/sessile_drop.yaml");
+
+/// The sessile drop at Δs = 50 µm (N = 629) on walls of 60 and 90 degrees, without gravity,
+/// released from its block with 90 degree corners: at 30 ms the measured contact angle within
+/// 3 degrees of the wall's, the height and base within 2% of the exact cap of the drop's
+/// area (the targets; at 60 degrees it reads 60.6, the cap within 0.8%), and the walls' force
+/// and the surface force summing to zero within 1% of 2 sigma sin theta, the pull each
+/// balances (the liquid's pairs cancel exactly). At 120 degrees this resolution gives a base
+/// 2.6% wide at 30 ms and clumps at 36 ms (docs/theory.md, Contact line).
+#[test]
+fn a_sessile_drop_takes_the_walls_angle_and_the_cap_of_its_area() {
+    for theta_deg in [60.0_f64, 90.0] {
+        let overrides = [
+            "geometry.spacing=5.0e-5".to_string(),
+            format!(
+                "walls=[{{rectangle: {{center: [0.0, -2.0e-4], size: [6.0e-3, 4.0e-4]}}, contact_angle: {theta_deg}}}]"
+            ),
+        ];
+        let scene = Scene::parse(SESSILE, &overrides).unwrap();
+        let out = tempfile::tempdir().unwrap();
+        let r = droplet::run::run(&scene, out.path()).unwrap();
+        assert!(r.summary.completed(), "{theta_deg}: {:?}", r.summary.ending);
+        let drop = r.drops.last().unwrap();
+        let (sigma, theta) = (scene.fluid.surface_tension, theta_deg.to_radians());
+        let cap = sessile::cap(drop.area, theta, sigma).unwrap();
+        let angle = drop.contact_angle.expect("the drop touches the floor");
+        assert!((angle - theta_deg).abs() < 3.0, "{theta_deg}: measured {angle} degrees");
+        let height = drop.height.unwrap() / cap.height - 1.0;
+        assert!(height.abs() < 0.02, "{theta_deg}: height {:+.2}% off the cap", 100.0 * height);
+        let base = drop.base_width.unwrap() / cap.base_width - 1.0;
+        assert!(base.abs() < 0.02, "{theta_deg}: base {:+.2}% off the cap", 100.0 * base);
+        let s = r.samples.last().unwrap();
+        let pull = 2.0 * sigma * theta.sin();
+        let sum = (s.wall_force_y + s.surface_force_y).hypot(s.wall_force_x + s.surface_force_x);
+        assert!(sum < 0.01 * pull, "{theta_deg}: walls and surface force sum to {sum} N/m against {pull}");
     }
 }

@@ -35,6 +35,7 @@ use crate::params::Discretisation;
 use crate::particles::components::{Acceleration, Position, PositionDivergence, single_table};
 use crate::particles::drops::Drops;
 use crate::terms::free_surface::SURFACE_REGION_DIV_R;
+use crate::walls::Walls;
 use bevy_ecs::prelude::*;
 use glam::DVec2;
 use rayon::prelude::*;
@@ -153,27 +154,91 @@ pub fn boundary(x: &[Position], div_r: &[PositionDivergence], neighbours: &Neigh
 /// Adds -grad(sigma L - p_b (A + L Δs/2)) / m to every particle: (sigma - p_b Δs/2)
 /// (x_j - x_i)/|x_j - x_i| and p_b times half the outward normal -perp(x_q - x_p) of each of
 /// its edges, p_b the mean of the edge's ends' drops' (one drop's, but across a gap of under
-/// 2 alpha between two drops, which the alpha shape bridges).
+/// 2 alpha between two drops, which the alpha shape bridges). Where the boundary ends at a
+/// wall, its end vertex is a contact point, whose force [`contact`] sets and spreads.
 pub fn line_tension(
     mut query: Query<(&Position, &PositionDivergence, &mut Acceleration)>,
     neighbours: Res<Neighbours>,
     disc: Res<Discretisation>,
     drops: Res<Drops>,
+    walls: Res<Walls>,
+    mut contacts: Local<Vec<(usize, DVec2)>>,
 ) {
     let Some((x, div_r, acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
     };
     let alpha = ALPHA_OVER_H * disc.h();
     let m = disc.mass;
-    ContiguousMut::bypass_change_detection_split(acc).0.par_iter_mut().enumerate().for_each(|(i, acc)| {
+    let acc = &mut ContiguousMut::bypass_change_detection_split(acc).0[..walls.fluid];
+    contacts.clear();
+    contacts.par_extend(acc.par_iter_mut().enumerate().filter_map(|(i, acc)| {
         let p_i = drops.background_of(i);
-        acc.0 += edges(i, x, div_r, &neighbours, alpha)
-            .map(|(j, sides)| {
-                let p_b = 0.5 * (p_i + drops.background_of(j));
-                let pull = f64::from(sides.count_ones()) * (x[j].0 - x[i].0).normalize();
-                let push: DVec2 = directed(i, j, x, sides).map(|d| -d.perp()).sum();
-                line_coefficient(&disc, p_b) / m * pull + 0.5 * p_b / m * push
-            })
-            .sum::<DVec2>();
-    });
+        let (mut a, mut open, mut leaves) = (DVec2::ZERO, 0, false);
+        for (j, sides) in edges(i, x, div_r, &neighbours, alpha) {
+            let p_b = 0.5 * (p_i + drops.background_of(j));
+            let pull = f64::from(sides.count_ones()) * (x[j].0 - x[i].0).normalize();
+            let push: DVec2 = directed(i, j, x, sides).map(|d| -d.perp()).sum();
+            a += line_coefficient(&disc, p_b) / m * pull + 0.5 * p_b / m * push;
+            open += sides.count_ones();
+            leaves = directed(i, j, x, sides).any(|d| d.dot(x[j].0 - x[i].0) > 0.0);
+        }
+        // Every vertex of a closed boundary has two open sides; one, its boundary ends at a wall.
+        if open == 1
+            && let Some((normal, cos_angle)) = wall_beside(i, x, &neighbours, &walls, &disc)
+        {
+            return Some((i, contact(a, normal, cos_angle, leaves, disc.fluid.surface_tension / m)));
+        }
+        acc.0 += a;
+        None
+    }));
+    // The liquid at a contact line moves as one: each contact force is shared among the
+    // vertex's liquid neighbours with the weight 1 - r/3h (T35). On the vertex alone it tore
+    // the vertex off along the wall; shared by the kernel's weights a drop spreading to 45
+    // degrees clumped at its tip, shared evenly one receding to 135 degrees.
+    for &(c, a) in contacts.iter() {
+        let others = neighbours.of(c).iter().map(|&j| j as usize).filter(|&j| j < walls.fluid);
+        let near = || std::iter::once(c).chain(others.clone());
+        let weight = |j: usize| (1.0 - (x[j].0 - x[c].0).length() / disc.kernel.support()).max(0.0);
+        let total: f64 = near().map(weight).sum();
+        for j in near() {
+            acc[j].0 += weight(j) / total * a;
+        }
+    }
+}
+
+/// The wall at particle i: its unit normal into the liquid and the cosine of its contact
+/// angle, weighted by the kernel over the wall particles among i's neighbours; `None` with none.
+fn wall_beside(
+    i: usize,
+    x: &[Position],
+    neighbours: &Neighbours,
+    walls: &Walls,
+    disc: &Discretisation,
+) -> Option<(DVec2, f64)> {
+    let (mut away, mut cos_sum, mut w_sum) = (DVec2::ZERO, 0.0, 0.0);
+    for &k in neighbours.of(i) {
+        let k = k as usize;
+        if k < walls.fluid {
+            continue;
+        }
+        let r = x[i].0 - x[k].0;
+        let w = disc.kernel.w(r.length());
+        away += w * r;
+        cos_sum += w * walls.cos_angle[k - walls.fluid];
+        w_sum += w;
+    }
+    (w_sum > 0.0).then(|| (away.normalize_or_zero(), cos_sum / w_sum))
+}
+
+/// The force (over m) of the contact line at a contact vertex, the end of the boundary at a
+/// wall of unit normal `normal` (into the liquid) and contact angle theta, from `a`, the
+/// boundary's forces on the vertex (T35): the wall holds the contact line on it, so only the
+/// part of `a` along the wall moves it, and the wall's own energy, -sigma cos(theta) times the
+/// wetted length, pulls it outward along the wall with sigma cos(theta) (Young's balance: at
+/// rest the boundary's last edge meets the wall at theta). `leaves`: the boundary leaves the
+/// vertex (the liquid on its left), so that outward is -perp(normal); else it arrives, and
+/// outward is perp(normal).
+fn contact(a: DVec2, normal: DVec2, cos_angle: f64, leaves: bool, sigma_over_m: f64) -> DVec2 {
+    let outward = if leaves { -normal.perp() } else { normal.perp() };
+    outward * (outward.dot(a) + sigma_over_m * cos_angle)
 }

@@ -1,0 +1,172 @@
+//! A drop on a wall as a run measures it (docs/theory.md section 3, Walls): its contact points,
+//! base width, height and contact angle, from its particles and the wall particles beside them.
+//!
+//! The wall's face is taken as flat where the drop touches it: its normal n is the mean
+//! direction from the wall particles to the drop's wetted particles (those within the drop
+//! link of a wall particle), and it lies half a row beyond the wall's outer particles, as the
+//! liquid's outline lies half a row beyond its own. On each side, a circle fitted to the
+//! drop's free-surface particles near the contact line (within the drop's height of the
+//! outermost wetted particle, above the first row), widened by the half row to the outline,
+//! meets the face at the contact point, and its angle there, inside the liquid, is the contact
+//! angle: cos(theta) = -d / R for a centre d above the face.
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+/// Where and how a drop meets a wall.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Contact {
+    /// The two contact points on the face (m), in the order of the face's tangent perp(n).
+    pub a: DVec2,
+    pub b: DVec2,
+    /// |b - a| (m).
+    pub base_width: f64,
+    /// The outline's greatest distance from the face (m).
+    pub height: f64,
+    /// The contact angle at a and at b (degrees, inside the liquid).
+    pub angle_a: f64,
+    pub angle_b: f64,
+}
+
+impl Contact {
+    /// The mean of the two angles (degrees).
+    pub fn angle(&self) -> f64 {
+        0.5 * (self.angle_a + self.angle_b)
+    }
+}
+
+/// The drop of particles `members` of the liquid particles at `x` (surface flags `surface`)
+/// on the wall particles at `walls`, particle j >= x.len() of the neighbour `candidates` of
+/// each (a superset of those within the drop link) being wall particle j - x.len(), `spacing`
+/// apart: `None` if it touches no wall or its surface near a contact line has too few
+/// particles for a circle.
+pub fn measure<'a>(
+    members: &[usize],
+    x: &[DVec2],
+    walls: &[DVec2],
+    surface: &[bool],
+    candidates: &dyn Fn(usize) -> &'a [u32],
+    spacing: f64,
+) -> Option<Contact> {
+    let link = super::drops::LINK_SPACINGS * spacing;
+    let n = x.len();
+    let near = |i: usize| {
+        let walls_of_i = candidates(i).iter().filter_map(move |&j| walls.get((j as usize).checked_sub(n)?));
+        walls_of_i.copied().filter(move |w| (x[i] - *w).length() < link)
+    };
+    let wetted: Vec<usize> = members.iter().copied().filter(|&i| near(i).next().is_some()).collect();
+    let away: DVec2 = wetted.iter().flat_map(|&i| near(i).map(move |w| x[i] - w)).sum();
+    let normal = away.try_normalize()?;
+    let t = normal.perp();
+    let outer = wetted.iter().flat_map(|&i| near(i)).map(|w| w.dot(normal)).fold(f64::NEG_INFINITY, f64::max);
+    let face = outer + 0.5 * spacing;
+    let top = members.iter().map(|&i| x[i].dot(normal)).fold(f64::NEG_INFINITY, f64::max);
+    let height = top - face + 0.5 * spacing;
+    let along = |i: &usize| x[*i].dot(t);
+    let lo = *wetted.iter().min_by(|a, b| along(a).total_cmp(&along(b)))?;
+    let hi = *wetted.iter().max_by(|a, b| along(a).total_cmp(&along(b)))?;
+    let side = |edge: usize, outward: f64| -> Option<(DVec2, f64)> {
+        let fit: Vec<DVec2> = members
+            .iter()
+            .map(|&i| x[i])
+            .zip(members.iter().map(|&i| surface[i]))
+            .filter(|&(p, s)| s && p.dot(normal) - face > spacing && (p - x[edge]).length() < height)
+            .map(|(p, _)| p)
+            .collect();
+        let (centre, r) = fit_circle(&fit)?;
+        let radius = r + 0.5 * spacing;
+        let d = centre.dot(normal) - face;
+        let half_chord = (radius * radius - d * d).max(0.0).sqrt();
+        let point = centre - d * normal + outward * half_chord * t;
+        Some((point, (-d / radius).clamp(-1.0, 1.0).acos().to_degrees()))
+    };
+    let (a, angle_a) = side(lo, -1.0)?;
+    let (b, angle_b) = side(hi, 1.0)?;
+    Some(Contact { a, b, base_width: (b - a).length(), height, angle_a, angle_b })
+}
+
+/// The circle through points `p` in the least-squares sense of x^2 + y^2 = 2 c.x + k (Kasa's
+/// algebraic fit: exact for points on a circle): its centre and radius; `None` for fewer than
+/// three points or points on a line.
+fn fit_circle(p: &[DVec2]) -> Option<(DVec2, f64)> {
+    if p.len() < 3 {
+        return None;
+    }
+    // Centred on the points' mean, for the conditioning of the normal equations.
+    let mean = p.iter().sum::<DVec2>() / p.len() as f64;
+    let (mut sxx, mut sxy, mut syy, mut sxz, mut syz) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for q in p {
+        let d = *q - mean;
+        let z = d.length_squared();
+        (sxx, sxy, syy, sxz, syz) =
+            (sxx + d.x * d.x, sxy + d.x * d.y, syy + d.y * d.y, sxz + d.x * z, syz + d.y * z);
+    }
+    let det = sxx * syy - sxy * sxy;
+    if det.abs() <= 1e-12 * (sxx * syy).max(f64::MIN_POSITIVE) {
+        return None;
+    }
+    let c = DVec2::new(syy * sxz - sxy * syz, sxx * syz - sxy * sxz) / (2.0 * det);
+    let r2 =
+        c.length_squared() + p.iter().map(|q| (*q - mean).length_squared()).sum::<f64>() / p.len() as f64;
+    Some((mean + c, r2.sqrt()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A cap of radius R at angle theta on a floor of lattice rows, its particles on arcs half
+    /// a row inside its outline: the measure reads back theta, the base 2 R sin(theta) and the
+    /// height R (1 - cos theta).
+    #[test]
+    fn a_cap_on_a_floor_reads_back_its_angle_base_and_height() {
+        let dx = 1.0e-5;
+        for theta_deg in [30.0_f64, 60.0, 90.0, 120.0, 150.0] {
+            let theta = theta_deg.to_radians();
+            let radius = 1.0e-3;
+            let centre = DVec2::new(0.0, -radius * theta.cos());
+            let walls: Vec<DVec2> = (-400..=400)
+                .flat_map(|i| (0..3).map(move |j| DVec2::new(i as f64 * dx, -(j as f64 + 0.5) * dx)))
+                .collect();
+            // Rows of particles inside the outline, the outermost on the arc of R - dx/2.
+            let (mut x, mut surface) = (Vec::new(), Vec::new());
+            for row in 0.. {
+                let y = (row as f64 + 0.5) * dx;
+                if y > radius * (1.0 - theta.cos()) {
+                    break;
+                }
+                let half = ((radius - 0.5 * dx).powi(2) - (y - centre.y).powi(2)).max(0.0).sqrt();
+                let count = (2.0 * half / dx).floor() as i64;
+                for k in 0..=count {
+                    x.push(DVec2::new(-half + k as f64 * 2.0 * half / count.max(1) as f64, y));
+                    surface.push(k == 0 || k == count);
+                }
+            }
+            let all: Vec<u32> = (0..(x.len() + walls.len()) as u32).collect();
+            let members: Vec<usize> = (0..x.len()).collect();
+            let c = measure(&members, &x, &walls, &surface, &|_| all.as_slice(), dx).expect("a contact");
+            // The rows quantise the outline's height to a row and the fit's points lie on the arc to 1e-9.
+            assert!((c.angle() - theta_deg).abs() < 1.0, "theta {theta_deg}: {}", c.angle());
+            let base = 2.0 * radius * theta.sin();
+            assert!(
+                (c.base_width - base).abs() < 2.0 * dx,
+                "theta {theta_deg}: base {} against {base}",
+                c.base_width
+            );
+            let height = radius * (1.0 - theta.cos());
+            assert!(
+                (c.height - height).abs() < dx,
+                "theta {theta_deg}: height {} against {height}",
+                c.height
+            );
+        }
+    }
+
+    /// A drop away from every wall has no contact.
+    #[test]
+    fn a_free_drop_has_none() {
+        let x = vec![DVec2::new(0.0, 1.0), DVec2::new(1.0, 1.0), DVec2::new(0.5, 2.0)];
+        let all = [0, 1, 2, 3];
+        assert_eq!(measure(&[0, 1, 2], &x, &[DVec2::ZERO], &[true; 3], &|_| all.as_slice(), 0.1), None);
+    }
+}
