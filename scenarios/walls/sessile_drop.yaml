@@ -6,8 +6,10 @@
 #   R (1 - cos theta) = 0.800 mm; the walls push 2 sigma sin theta per metre of depth.
 # Target: the measured angle within 3 degrees of the wall's, height and base within 2% of
 #   the cap's, the walls' and the surface force's sum within 1% of 2 sigma sin theta.
-# Today: 60.35 degrees, height +0.31%, base -0.36% at 30 ms (still spreading slowly);
-#   wall force -3.2% off 2 sigma sin theta; sum 2e-4 of it. Run time: about 90 s on 2 threads.
+# Today: 60.6 degrees, height +0.6%, base -0.7% at 30 ms (still spreading slowly); the
+#   walls' force -3.2% off 2 sigma sin theta; with the surface force it sums to 2e-4 of it.
+#   At 45-135 degrees (--set walls=[...]) within 3 degrees; 30 and 150 clump at the contact
+#   line (docs/theory.md section 2, Contact line). Run time: about 90 s on 2 threads.
 # The liquid has water's density and surface tension and fifty times its viscosity
 #   (Oh = 0.22), so that the drop settles within its 30 ms.
 geometry:
