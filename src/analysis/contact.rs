@@ -1,9 +1,9 @@
 //! A drop on a wall as a run measures it (docs/theory.md section 3, Walls): its contact points,
 //! base width, height and contact angle, from its particles and the wall particles beside them.
 //!
-//! The wall's face is taken as flat where the drop touches it: its normal n is the mean
-//! direction from the wall particles to the drop's wetted particles (those within the drop
-//! link of a wall particle), and it lies half a row beyond the wall's outer particles, as the
+//! The wall's face is taken as flat where the drop touches it: its normal n is across the line
+//! that best fits the drop's wetted particles (those within the drop link of a wall
+//! particle), and it lies half a row beyond the wall's outer particles, as the
 //! liquid's outline lies half a row beyond its own. On each side, a circle fitted to the
 //! drop's free-surface particles near the contact line (within the drop's height of the
 //! outermost wetted particle, above the first row), widened by the half row to the outline,
@@ -55,8 +55,7 @@ pub fn measure<'a>(
         walls_of_i.copied().filter(move |w| (x[i] - *w).length() < link)
     };
     let wetted: Vec<usize> = members.iter().copied().filter(|&i| near(i).next().is_some()).collect();
-    let away: DVec2 = wetted.iter().flat_map(|&i| near(i).map(move |w| x[i] - w)).sum();
-    let normal = away.try_normalize()?;
+    let normal = face_normal(&wetted.iter().map(|&i| x[i]).collect::<Vec<_>>(), members, x)?;
     let t = normal.perp();
     let outer = wetted.iter().flat_map(|&i| near(i)).map(|w| w.dot(normal)).fold(f64::NEG_INFINITY, f64::max);
     let face = outer + 0.5 * spacing;
@@ -83,6 +82,28 @@ pub fn measure<'a>(
     let (a, angle_a) = side(lo, -1.0)?;
     let (b, angle_b) = side(hi, 1.0)?;
     Some(Contact { a, b, base_width: (b - a).length(), height, angle_a, angle_b })
+}
+
+/// The unit normal of the face under the wetted particles at `p`, towards the drop's particles
+/// `members`: across the line that fits them best (their principal axis), since the liquid's
+/// row along a flat face lies on a line; `None` for fewer than two. The mean direction from
+/// the wall particles to them tilts by as much as 3 degrees where the links at the base's two
+/// ends differ, which a 3 mm base turns into a 0.15 mm error in the height.
+fn face_normal(p: &[DVec2], members: &[usize], x: &[DVec2]) -> Option<DVec2> {
+    if p.len() < 2 {
+        return None;
+    }
+    let mean = p.iter().sum::<DVec2>() / p.len() as f64;
+    let (mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0);
+    for q in p {
+        let d = *q - mean;
+        (sxx, sxy, syy) = (sxx + d.x * d.x, sxy + d.x * d.y, syy + d.y * d.y);
+    }
+    // The principal axis of the scatter [[sxx, sxy], [sxy, syy]] is at half the angle atan2(2 sxy, sxx - syy).
+    let along = DVec2::from_angle(0.5 * (2.0 * sxy).atan2(sxx - syy));
+    let centroid = members.iter().map(|&i| x[i]).sum::<DVec2>() / members.len() as f64;
+    let normal = along.perp();
+    Some(if (centroid - mean).dot(normal) >= 0.0 { normal } else { -normal })
 }
 
 /// The circle through points `p` in the least-squares sense of x^2 + y^2 = 2 c.x + k (Kasa's

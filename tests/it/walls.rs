@@ -176,3 +176,37 @@ fn a_sessile_drop_takes_the_walls_angle_and_the_cap_of_its_area() {
         assert!(sum < 0.01 * pull, "{theta_deg}: walls and surface force sum to {sum} N/m against {pull}");
     }
 }
+
+/// The sessile drop on a 60 degree floor under gravity at Bond numbers 0.1 and 1 (g = 14.7
+/// and 147 m/s^2 on its 1.57 mm^2, N = 629) at 40 ms: its height and base within 3% of the
+/// exact 2D Young-Laplace drop of its area and angle (S1-S5; the target; it reads +0.1% and
+/// -0.4% at Bo 0.1, +0.9% and -1.0% at Bo 1), and the walls' force and the surface force
+/// holding its weight within 1% of the larger of the weight and 2 sigma sin theta (the
+/// liquid's pairs cancel, so at rest the three balance exactly).
+#[test]
+fn a_sessile_drop_under_gravity_takes_the_young_laplace_shape() {
+    for g in [14.7_f64, 147.0] {
+        let overrides = [
+            "geometry.spacing=5.0e-5".to_string(),
+            "run.end_time=0.04".to_string(),
+            format!("body_force=[0.0, -{g}]"),
+        ];
+        let scene = Scene::parse(SESSILE, &overrides).unwrap();
+        let out = tempfile::tempdir().unwrap();
+        let r = droplet::run::run(&scene, out.path()).unwrap();
+        assert!(r.summary.completed(), "g {g}: {:?}", r.summary.ending);
+        let drop = r.drops.last().unwrap();
+        let (rho, sigma, theta) = (scene.fluid.density, scene.fluid.surface_tension, 60f64.to_radians());
+        let exact = sessile::sessile(drop.area, theta, rho, sigma, g).unwrap();
+        let height = drop.height.unwrap() / exact.height - 1.0;
+        assert!(height.abs() < 0.03, "g {g}: height {:+.2}% off Young-Laplace", 100.0 * height);
+        let base = drop.base_width.unwrap() / exact.base_width - 1.0;
+        assert!(base.abs() < 0.03, "g {g}: base {:+.2}% off Young-Laplace", 100.0 * base);
+        // The particles' mass is rho0 times their lattice area, the drop's sum of m/rho to 1e-3.
+        let weight = rho * g * drop.area;
+        let s = r.samples.last().unwrap();
+        let held = s.wall_force_y + s.surface_force_y;
+        let scale = weight.max(2.0 * sigma * theta.sin());
+        assert!((held - weight).abs() < 0.01 * scale, "g {g}: walls and surface hold {held} N/m of {weight}");
+    }
+}
