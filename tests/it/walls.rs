@@ -144,7 +144,7 @@ const SESSILE: &str = include_str!("../../scenarios/walls/sessile_drop.yaml");
 /// The sessile drop at Δs = 50 µm (N = 629) on walls of 60 and 90 degrees, without gravity,
 /// released from its block with 90 degree corners: at 30 ms the measured contact angle within
 /// 3 degrees of the wall's, the height and base within 2% of the exact cap of the drop's
-/// area (the targets; at 60 degrees it reads 60.6, the cap within 0.8%), and the walls' force
+/// area (the targets; at 60 degrees it reads 60.7, the cap within 0.8%), and the walls' force
 /// and the surface force summing to zero within 1% of 2 sigma sin theta, the pull each
 /// balances (the liquid's pairs cancel exactly). At 120 degrees this resolution gives a base
 /// 2.6% wide at 30 ms and clumps at 36 ms (docs/theory.md, Contact line).
