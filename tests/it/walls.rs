@@ -140,6 +140,7 @@ fn a_no_slip_floor_shears_a_sliding_layer_as_stokes_first_problem_and_a_free_sli
 }
 
 const SESSILE: &str = include_str!("../../scenarios/walls/sessile_drop.yaml");
+const SESSILE_GRAVITY: &str = include_str!("../../scenarios/walls/sessile_drop_gravity.yaml");
 
 /// The sessile drop at Δs = 50 µm (N = 629) on walls of 60 and 90 degrees, without gravity,
 /// released from its block with 90 degree corners: at 30 ms the measured contact angle within
@@ -178,7 +179,7 @@ fn a_sessile_drop_takes_the_walls_angle_and_the_cap_of_its_area() {
 }
 
 /// The sessile drop on a 60 degree floor under gravity at Bond numbers 0.1 and 1 (g = 14.7
-/// and 147 m/s^2 on its 1.57 mm^2, N = 629) at 40 ms: its height and base within 3% of the
+/// and 147 m/s^2 on its 1.57 mm^2, N = 629, the scene of `sessile_drop_gravity.yaml`) at 40 ms: its height and base within 3% of the
 /// exact 2D Young-Laplace drop of its area and angle (S1-S5; the target; it reads +0.1% and
 /// -0.4% at Bo 0.1, +0.9% and -1.0% at Bo 1), and the walls' force and the surface force
 /// holding its weight within 1% of the larger of the weight and 2 sigma sin theta (the
@@ -186,12 +187,7 @@ fn a_sessile_drop_takes_the_walls_angle_and_the_cap_of_its_area() {
 #[test]
 fn a_sessile_drop_under_gravity_takes_the_young_laplace_shape() {
     for g in [14.7_f64, 147.0] {
-        let overrides = [
-            "geometry.spacing=5.0e-5".to_string(),
-            "run.end_time=0.04".to_string(),
-            format!("body_force=[0.0, -{g}]"),
-        ];
-        let scene = Scene::parse(SESSILE, &overrides).unwrap();
+        let scene = Scene::parse(SESSILE_GRAVITY, &[format!("body_force=[0.0, -{g}]")]).unwrap();
         let out = tempfile::tempdir().unwrap();
         let r = droplet::run::run(&scene, out.path()).unwrap();
         assert!(r.summary.completed(), "g {g}: {:?}", r.summary.ending);
