@@ -206,3 +206,30 @@ fn a_sessile_drop_under_gravity_takes_the_young_laplace_shape() {
         assert!((held - weight).abs() < 0.01 * scale, "g {g}: walls and surface hold {held} N/m of {weight}");
     }
 }
+
+/// The sessile drop released narrow (a 1 x 1.57 mm block, its contact line advancing) and wide
+/// (3 x 0.52 mm, receding) on a 60 degree floor without gravity (N = 629): at 50 ms the two
+/// measured angles within 2 degrees of each other (the target; contact line pinning would
+/// show as a gap) and each within 3 degrees of the wall's. It reads 60.3 and 59.7 degrees,
+/// 60.2 and 60.0 at 70 ms.
+#[test]
+fn advancing_and_receding_drops_settle_at_one_angle() {
+    let angle = |size: [f64; 2]| {
+        let body = format!(
+            "geometry={{spacing: 5.0e-5, bodies: [{{rectangle: {{center: [0.0, {}], size: [{}, {}]}}}}]}}",
+            0.5 * size[1],
+            size[0],
+            size[1]
+        );
+        let scene = Scene::parse(SESSILE, &[body, "run.end_time=0.05".to_string()]).unwrap();
+        let out = tempfile::tempdir().unwrap();
+        let r = droplet::run::run(&scene, out.path()).unwrap();
+        assert!(r.summary.completed(), "{size:?}: {:?}", r.summary.ending);
+        r.drops.last().unwrap().contact_angle.expect("the drop touches the floor")
+    };
+    let (advancing, receding) = (angle([1.0e-3, 1.5708e-3]), angle([3.0e-3, 5.236e-4]));
+    assert!((advancing - receding).abs() < 2.0, "advancing {advancing}, receding {receding} degrees");
+    for a in [advancing, receding] {
+        assert!((a - 60.0).abs() < 3.0, "{a} degrees on a 60 degree wall");
+    }
+}
