@@ -177,10 +177,14 @@ pub fn line_tension(
         for (j, sides) in edges(i, x, div_r, &neighbours, alpha) {
             let p_b = 0.5 * (p_i + drops.background_of(j));
             let pull = f64::from(sides.count_ones()) * (x[j].0 - x[i].0).normalize();
-            let push: DVec2 = directed(i, j, x, sides).map(|d| -d.perp()).sum();
+            let mut push = DVec2::ZERO;
+            for d in directed(i, j, x, sides) {
+                push -= d.perp();
+                // Read only when this is i's one open side: whether the boundary leaves i.
+                leaves = d.dot(x[j].0 - x[i].0) > 0.0;
+            }
             a += line_coefficient(&disc, p_b) / m * pull + 0.5 * p_b / m * push;
             open += sides.count_ones();
-            leaves = directed(i, j, x, sides).any(|d| d.dot(x[j].0 - x[i].0) > 0.0);
         }
         // Every vertex of a closed boundary has two open sides; one, its boundary ends at a wall.
         if open == 1
