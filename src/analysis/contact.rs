@@ -5,8 +5,10 @@
 //! that best fits the drop's wetted particles (those within the drop link of a wall
 //! particle), and it lies half a row beyond the wall's outer particles, as the
 //! liquid's outline lies half a row beyond its own. On each side, a circle fitted to the
-//! drop's free-surface particles near the contact line (within the drop's height of the
-//! outermost wetted particle, above the first row), widened by the half row to the outline,
+//! drop's free-surface particles near the contact line (above the first row, within half the
+//! distance from the outermost wetted particle to the drop's top, and within the capillary
+//! length under gravity, over which the meniscus bends away from a circle; each point half a
+//! spacing or more inside the circle dropped), widened by the half row to the outline,
 //! meets the face at the contact point, and its angle there, inside the liquid, is the contact
 //! angle: cos(theta) = -d / R for a centre d above the face.
 
@@ -38,8 +40,8 @@ impl Contact {
 /// The drop of particles `members` of the liquid particles at `x` (surface flags `surface`)
 /// on the wall particles at `walls`, particle j >= x.len() of the neighbour `candidates` of
 /// each (a superset of those within the drop link) being wall particle j - x.len(), `spacing`
-/// apart: `None` if it touches no wall or its surface near a contact line has too few
-/// particles for a circle.
+/// apart, under gravity of capillary length `capillary_length` (infinite without): `None` if
+/// it touches no wall or its surface near a contact line has too few particles for a circle.
 pub fn measure<'a>(
     members: &[usize],
     x: &[DVec2],
@@ -47,6 +49,7 @@ pub fn measure<'a>(
     surface: &[bool],
     candidates: &dyn Fn(usize) -> &'a [u32],
     spacing: f64,
+    capillary_length: f64,
 ) -> Option<Contact> {
     let link = super::drops::LINK_SPACINGS * spacing;
     let n = x.len();
@@ -64,15 +67,17 @@ pub fn measure<'a>(
     let along = |i: &usize| x[*i].dot(t);
     let lo = *wetted.iter().min_by(|a, b| along(a).total_cmp(&along(b)))?;
     let hi = *wetted.iter().max_by(|a, b| along(a).total_cmp(&along(b)))?;
+    let apex = *members.iter().max_by(|&&a, &&b| x[a].dot(normal).total_cmp(&x[b].dot(normal)))?;
     let side = |edge: usize, outward: f64| -> Option<(DVec2, f64)> {
-        let fit: Vec<DVec2> = members
+        let window = (0.5 * (x[apex] - x[edge]).length()).min(capillary_length);
+        let mut fit: Vec<DVec2> = members
             .iter()
             .map(|&i| x[i])
             .zip(members.iter().map(|&i| surface[i]))
-            .filter(|&(p, s)| s && p.dot(normal) - face > spacing && (p - x[edge]).length() < height)
+            .filter(|&(p, s)| s && p.dot(normal) - face > spacing && (p - x[edge]).length() < window)
             .map(|(p, _)| p)
             .collect();
-        let (centre, r) = fit_circle(&fit)?;
+        let (centre, r) = fit_outline(&mut fit, spacing)?;
         let radius = r + 0.5 * spacing;
         let d = centre.dot(normal) - face;
         let half_chord = (radius * radius - d * d).max(0.0).sqrt();
@@ -106,6 +111,23 @@ fn face_normal(p: &[DVec2], members: &[usize], x: &[DVec2]) -> Option<DVec2> {
     Some(if (centroid - mean).dot(normal) >= 0.0 { normal } else { -normal })
 }
 
+/// The circle of the outline through points `p`: [`fit_circle`], refitted without the point
+/// furthest inside it while one lies half a spacing or more inside. A particle flagged as
+/// surface under the outermost row, on the flat arc of a 30 degree drop, turned its angle to
+/// 88 degrees.
+fn fit_outline(p: &mut Vec<DVec2>, spacing: f64) -> Option<(DVec2, f64)> {
+    loop {
+        let (centre, r) = fit_circle(p)?;
+        let inside = |q: &DVec2| r - (*q - centre).length();
+        let (k, depth) =
+            p.iter().map(inside).enumerate().max_by(|a, b| a.1.total_cmp(&b.1)).expect("three points");
+        if depth < 0.5 * spacing || p.len() == 3 {
+            return Some((centre, r));
+        }
+        p.swap_remove(k);
+    }
+}
+
 /// The circle through points `p` in the least-squares sense of x^2 + y^2 = 2 c.x + k (Kasa's
 /// algebraic fit: exact for points on a circle): its centre and radius; `None` for fewer than
 /// three points or points on a line.
@@ -136,50 +158,80 @@ fn fit_circle(p: &[DVec2]) -> Option<(DVec2, f64)> {
 mod tests {
     use super::*;
 
-    /// A cap of radius R at angle theta on a floor of lattice rows, its particles on arcs half
-    /// a row inside its outline: the measure reads back theta, the base 2 R sin(theta) and the
-    /// height R (1 - cos theta).
+    const DX: f64 = 1.0e-5;
+    const RADIUS: f64 = 1.0e-3;
+
+    /// A cap of radius RADIUS at angle theta on a floor of three lattice rows, its particles in
+    /// rows DX apart with the outermost of each on the arc of RADIUS - DX/2, flagged as surface:
+    /// the particles, their flags and the wall particles.
+    fn cap(theta: f64) -> (Vec<DVec2>, Vec<bool>, Vec<DVec2>) {
+        let centre = DVec2::new(0.0, -RADIUS * theta.cos());
+        let walls = (-400..=400)
+            .flat_map(|i| (0..3).map(move |j| DVec2::new(i as f64 * DX, -(j as f64 + 0.5) * DX)))
+            .collect();
+        let (mut x, mut surface) = (Vec::new(), Vec::new());
+        for row in 0.. {
+            let y = (row as f64 + 0.5) * DX;
+            if y > RADIUS * (1.0 - theta.cos()) {
+                break;
+            }
+            let half = ((RADIUS - 0.5 * DX).powi(2) - (y - centre.y).powi(2)).max(0.0).sqrt();
+            let count = (2.0 * half / DX).floor() as i64;
+            for k in 0..=count {
+                x.push(DVec2::new(-half + k as f64 * 2.0 * half / count.max(1) as f64, y));
+                surface.push(k == 0 || k == count);
+            }
+        }
+        (x, surface, walls)
+    }
+
+    fn measure_all(x: &[DVec2], surface: &[bool], walls: &[DVec2]) -> Contact {
+        let all: Vec<u32> = (0..(x.len() + walls.len()) as u32).collect();
+        let members: Vec<usize> = (0..x.len()).collect();
+        measure(&members, x, walls, surface, &|_| all.as_slice(), DX, f64::INFINITY).expect("a contact")
+    }
+
+    /// The cap reads back theta, the base 2 R sin(theta) and the height R (1 - cos theta).
     #[test]
     fn a_cap_on_a_floor_reads_back_its_angle_base_and_height() {
-        let dx = 1.0e-5;
         for theta_deg in [30.0_f64, 60.0, 90.0, 120.0, 150.0] {
             let theta = theta_deg.to_radians();
-            let radius = 1.0e-3;
-            let centre = DVec2::new(0.0, -radius * theta.cos());
-            let walls: Vec<DVec2> = (-400..=400)
-                .flat_map(|i| (0..3).map(move |j| DVec2::new(i as f64 * dx, -(j as f64 + 0.5) * dx)))
-                .collect();
-            // Rows of particles inside the outline, the outermost on the arc of R - dx/2.
-            let (mut x, mut surface) = (Vec::new(), Vec::new());
-            for row in 0.. {
-                let y = (row as f64 + 0.5) * dx;
-                if y > radius * (1.0 - theta.cos()) {
-                    break;
-                }
-                let half = ((radius - 0.5 * dx).powi(2) - (y - centre.y).powi(2)).max(0.0).sqrt();
-                let count = (2.0 * half / dx).floor() as i64;
-                for k in 0..=count {
-                    x.push(DVec2::new(-half + k as f64 * 2.0 * half / count.max(1) as f64, y));
-                    surface.push(k == 0 || k == count);
-                }
-            }
-            let all: Vec<u32> = (0..(x.len() + walls.len()) as u32).collect();
-            let members: Vec<usize> = (0..x.len()).collect();
-            let c = measure(&members, &x, &walls, &surface, &|_| all.as_slice(), dx).expect("a contact");
+            let (x, surface, walls) = cap(theta);
+            let c = measure_all(&x, &surface, &walls);
             // The rows quantise the outline's height to a row and the fit's points lie on the arc to 1e-9.
             assert!((c.angle() - theta_deg).abs() < 1.0, "theta {theta_deg}: {}", c.angle());
-            let base = 2.0 * radius * theta.sin();
+            let base = 2.0 * RADIUS * theta.sin();
             assert!(
-                (c.base_width - base).abs() < 2.0 * dx,
+                (c.base_width - base).abs() < 2.0 * DX,
                 "theta {theta_deg}: base {} against {base}",
                 c.base_width
             );
-            let height = radius * (1.0 - theta.cos());
+            let height = RADIUS * (1.0 - theta.cos());
             assert!(
-                (c.height - height).abs() < dx,
+                (c.height - height).abs() < DX,
                 "theta {theta_deg}: height {} against {height}",
                 c.height
             );
+        }
+    }
+
+    /// A particle flagged as surface 0.8 DX inside the outline, four rows up near each contact
+    /// line, leaves the angle within a degree: the fit drops it.
+    #[test]
+    fn a_surface_particle_under_the_outline_does_not_move_the_angle() {
+        for theta_deg in [30.0_f64, 60.0, 120.0, 150.0] {
+            let theta = theta_deg.to_radians();
+            let (mut x, mut surface, walls) = cap(theta);
+            let centre = DVec2::new(0.0, -RADIUS * theta.cos());
+            let y = 4.5 * DX;
+            let half = ((RADIUS - 0.5 * DX).powi(2) - (y - centre.y).powi(2)).sqrt();
+            for side in [-1.0, 1.0] {
+                let outline = DVec2::new(side * half, y);
+                x.push(outline - 0.8 * DX * (outline - centre).normalize());
+                surface.push(true);
+            }
+            let c = measure_all(&x, &surface, &walls);
+            assert!((c.angle() - theta_deg).abs() < 1.0, "theta {theta_deg}: {}", c.angle());
         }
     }
 
@@ -188,6 +240,9 @@ mod tests {
     fn a_free_drop_has_none() {
         let x = vec![DVec2::new(0.0, 1.0), DVec2::new(1.0, 1.0), DVec2::new(0.5, 2.0)];
         let all = [0, 1, 2, 3];
-        assert_eq!(measure(&[0, 1, 2], &x, &[DVec2::ZERO], &[true; 3], &|_| all.as_slice(), 0.1), None);
+        assert_eq!(
+            measure(&[0, 1, 2], &x, &[DVec2::ZERO], &[true; 3], &|_| all.as_slice(), 0.1, f64::INFINITY),
+            None
+        );
     }
 }

@@ -59,6 +59,9 @@ pub struct Particles<'a> {
     pub walls: &'a [DVec2],
     /// Candidate neighbours of each particle (a superset of those within the link distance).
     pub candidates: &'a dyn Fn(usize) -> &'a [u32],
+    /// sqrt(sigma / (rho |g|)) (m), infinite without a body force: how far from a contact
+    /// line its meniscus is a circle ([`contact::measure`]).
+    pub capillary_length: f64,
 }
 
 /// The drop label of every particle (0 the largest drop) and the drops, at `time`.
@@ -103,7 +106,7 @@ fn measure(p: &Particles, m: &[usize], spacing: f64, time: f64) -> Drop {
         .collect();
     polar.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mode = |n: u32| fourier_magnitude(&polar, n) / r_eq;
-    let contact = contact::measure(m, p.x, p.walls, p.surface, p.candidates, spacing);
+    let contact = contact::measure(m, p.x, p.walls, p.surface, p.candidates, spacing, p.capillary_length);
     Drop {
         time,
         drop: 0,
@@ -177,6 +180,7 @@ mod tests {
                 surface: &surface,
                 walls: &[],
                 candidates: &candidates,
+                capillary_length: f64::INFINITY,
             };
             let (label, drops) = find(&p, dx, 0.5);
             assert_eq!(drops.len(), count, "gap {gap}");

@@ -114,7 +114,9 @@ impl Arrays {
     /// The drop of every particle and the drops ([`drops::find`]), from the probe's neighbour
     /// lists and surface flags.
     fn drops(&self, world: &World, time: f64) -> (Vec<usize>, Vec<Drop>) {
-        let spacing = world.resource::<Discretisation>().spacing;
+        let disc = world.resource::<Discretisation>();
+        let (spacing, fluid) = (disc.spacing, &disc.fluid);
+        let capillary_length = (fluid.surface_tension / (fluid.density * disc.body_force.length())).sqrt();
         let nb = world.resource::<Neighbours>();
         let candidates = |i: usize| nb.of(i);
         let particles = drops::Particles {
@@ -124,6 +126,7 @@ impl Arrays {
             surface: &self.surface,
             walls: &self.walls,
             candidates: &candidates,
+            capillary_length,
         };
         drops::find(&particles, spacing, time)
     }

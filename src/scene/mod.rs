@@ -23,9 +23,7 @@ use anyhow::{Context, Result};
 use bodies::{Bodies, Body};
 use checks::Checker;
 use droplet_systems::integrate::time_step;
-use droplet_systems::params::{
-    Discretisation, Fluid, Layout, Numerics, Scales, Start, WALL_LAPLACE_PRESSURE_IN_PARTICLES,
-};
+use droplet_systems::params::{Discretisation, Fluid, Layout, Numerics, Scales, Start};
 use droplet_systems::particles::packing::{ring_area_per_particle, ring_packing, stretch};
 use droplet_systems::surface_tension::SurfaceTension;
 use glam::DVec2;
@@ -103,10 +101,7 @@ impl From<SceneFile> for Scene {
             sound_speed.unwrap_or_else(|| scales.sound_speed(density, surface_tension, g.spacing()));
         let fluid = Fluid { density, viscosity, surface_tension, sound_speed };
         let mut numerics = s.numerics;
-        numerics.resolve(&fluid, &scales);
-        if !s.walls.is_empty() && s.surface_tension.has_boundary_polygon() {
-            numerics.laplace_pressure_in_particles.get_or_insert(WALL_LAPLACE_PRESSURE_IN_PARTICLES);
-        }
+        numerics.resolve(&fluid, &scales, !s.walls.is_empty() && s.surface_tension.has_boundary_polygon());
         Self {
             geometry: s.geometry,
             walls: s.walls,

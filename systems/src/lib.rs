@@ -279,7 +279,8 @@ impl Simulation {
         assert_eq!(positions.len(), velocities.len(), "a velocity for every particle");
         assert_eq!(positions.len(), densities.len(), "a density for every particle");
         let scales = disc.scales;
-        disc.numerics.resolve(&disc.fluid, &scales);
+        let contact_line = !walls.is_empty() && model.has_boundary_polygon();
+        disc.numerics.resolve(&disc.fluid, &scales, contact_line);
         let mut world = World::new();
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho, support) = (disc.mass, disc.initial_density, disc.kernel.support());

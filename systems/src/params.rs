@@ -185,7 +185,7 @@ pub const LAPLACE_PRESSURE_IN_PARTICLES: f64 = 0.2;
 /// one (T36): all of it. The contact line's unbalanced pull spreads the liquid along the wall
 /// under tension, and the particles' pressure must stay positive there: a water-glycerol drop
 /// (Oh 0.22, whose own share is 0) spreading from 90 to 60 degrees clumped at its contact
-/// line at 2.6 ms with its own share and ran its 30 ms with all of it (docs/walls.md).
+/// line at 2.6 ms with its own share and ran its 30 ms with all of it (docs/theory.md section 2).
 pub const WALL_LAPLACE_PRESSURE_IN_PARTICLES: f64 = 1.0;
 
 /// The Ohnesorge number mu / sqrt(rho0 sigma R_eq) from which a drop gets no stabilisation of
@@ -201,6 +201,14 @@ pub const VISCOUS_OHNESORGE: f64 = 0.1;
 /// shifting the paper's drop clumps at N = 4921, with it the inviscid drop runs 20 periods
 /// (docs/liquids.md).
 pub const SHIFTING: f64 = 1.0;
+
+/// The shifting factor C of a scene whose liquid meets a wall at a contact line, unless it sets
+/// one (T38): without shifting, a viscous drop (Oh 0.22, whose own C is 0) spreading to 30
+/// degrees clumped at its contact line at 2.2 ms and one receding to 150 degrees at 13.2 ms
+/// (N = 2516); with it both run their course. At C = 1 the shifts pushed the liquid into the
+/// wall, whose force then exceeded a resting drop's weight by 1.1-2.7% (Bo 1, N = 629); at 0.3
+/// by 0.1-0.3%, as without shifting (docs/theory.md section 2, Contact line).
+pub const CONTACT_LINE_SHIFTING: f64 = 0.3;
 
 /// The shifting factor C of a drop at Ohnesorge number `ohnesorge`: none from
 /// [`VISCOUS_OHNESORGE`] up, where the drop needs none to hold its lattice and shifting's own
@@ -297,15 +305,21 @@ impl ViscousOperator {
 }
 
 impl Numerics {
-    /// Fills every option left unset from the fluid, the scene's scales and whether the model
-    /// carries a boundary polygon: the one place the defaults are chosen (docs/theory.md
-    /// section 10), called by a scene loader and again by [`crate::Simulation`], so that a
-    /// program that builds the engine directly gets the same physics. Shifting follows Oh
-    /// ([`shifting_for`]); bodies get [`BODIES_DENSITY_DIFFUSION`]. Left unset, the share of the
+    /// Fills every option left unset from the fluid, the scene's scales and whether the liquid
+    /// has a `contact_line` (walls and a model whose boundary polygon ends at them): the one
+    /// place the defaults are chosen (docs/theory.md section 10), called by a scene loader and
+    /// again by [`crate::Simulation`], so that a program that builds the engine directly gets
+    /// the same physics. A contact line gets [`CONTACT_LINE_SHIFTING`] and
+    /// [`WALL_LAPLACE_PRESSURE_IN_PARTICLES`]; else shifting follows Oh ([`shifting_for`]);
+    /// bodies get [`BODIES_DENSITY_DIFFUSION`]. Left unset, the share of the
     /// Laplace pressure in the particles and, with the polygon, the ring's density diffusion
     /// are each drop's own, chosen by the engine from its particles as it runs
     /// ([`laplace_pressure_in_particles`], [`density_diffusion_of_drop`]).
-    pub fn resolve(&mut self, fluid: &Fluid, scales: &Scales) {
+    pub fn resolve(&mut self, fluid: &Fluid, scales: &Scales, contact_line: bool) {
+        if contact_line {
+            self.shifting.get_or_insert(CONTACT_LINE_SHIFTING);
+            self.laplace_pressure_in_particles.get_or_insert(WALL_LAPLACE_PRESSURE_IN_PARTICLES);
+        }
         let oh = fluid.viscosity / (fluid.density * fluid.surface_tension * scales.equivalent_radius).sqrt();
         self.shifting.get_or_insert(shifting_for(oh));
         if scales.start == Start::Bodies {

@@ -2,7 +2,7 @@
 //! the walls with its weight, its pressure grows with depth at rho g from zero at its
 //! surface, and no liquid particle crosses a wall's face.
 
-use droplet::analysis::{sessile, slope};
+use droplet::analysis::{Sample, sessile, slope};
 use droplet::scene::Scene;
 use droplet::scene::bodies::ROW;
 
@@ -140,18 +140,27 @@ fn a_no_slip_floor_shears_a_sliding_layer_as_stokes_first_problem_and_a_free_sli
 }
 
 const SESSILE: &str = include_str!("../../scenarios/walls/sessile_drop.yaml");
+
+/// The mean of `f` over the samples of a run's last 10 ms: a resting drop's forces balance on
+/// average, while each step the contact force moves between particles as the contact line's
+/// last vertex changes, a kick of up to 4% of 2 sigma sin theta in a single sample.
+fn last_10_ms(samples: &[Sample], f: impl Fn(&Sample) -> f64) -> f64 {
+    let end = samples.last().unwrap().time;
+    let late: Vec<f64> = samples.iter().filter(|s| s.time >= end - 0.01).map(f).collect();
+    late.iter().sum::<f64>() / late.len() as f64
+}
 const SESSILE_GRAVITY: &str = include_str!("../../scenarios/walls/sessile_drop_gravity.yaml");
 
-/// The sessile drop at Δs = 50 µm (N = 629) on walls of 60 and 90 degrees, without gravity,
-/// released from its block with 90 degree corners: at 30 ms the measured contact angle within
-/// 3 degrees of the wall's, the height and base within 2% of the exact cap of the drop's
-/// area (the targets; at 60 degrees it reads 60.7, the cap within 0.8%), and the walls' force
-/// and the surface force summing to zero within 1% of 2 sigma sin theta, the pull each
-/// balances (the liquid's pairs cancel exactly). At 120 degrees this resolution gives a base
-/// 2.6% wide at 30 ms and clumps at 36 ms (docs/theory.md, Contact line).
+/// The sessile drop at Δs = 50 µm (N = 629) on walls of 60, 120 and 150 degrees, without
+/// gravity, released from its block with 90 degree corners: at 30 ms the measured contact
+/// angle within 3 degrees of the wall's, the height within 2% of the exact cap of the drop's
+/// area and the base within 2% (5% above 135 degrees, where it is a short chord: the targets;
+/// they read 60.2, 120.4 and 149.7 degrees, the base -0.5%, -0.8% and +0.4%), and the walls'
+/// force and the surface force summing to zero within 1% of 2 sigma sin theta, the pull each
+/// balances (the liquid's pairs cancel exactly), averaged over the last 10 ms.
 #[test]
 fn a_sessile_drop_takes_the_walls_angle_and_the_cap_of_its_area() {
-    for theta_deg in [60.0_f64, 90.0] {
+    for theta_deg in [60.0_f64, 120.0, 150.0] {
         let overrides = [
             "geometry.spacing=5.0e-5".to_string(),
             format!(
@@ -170,10 +179,11 @@ fn a_sessile_drop_takes_the_walls_angle_and_the_cap_of_its_area() {
         let height = drop.height.unwrap() / cap.height - 1.0;
         assert!(height.abs() < 0.02, "{theta_deg}: height {:+.2}% off the cap", 100.0 * height);
         let base = drop.base_width.unwrap() / cap.base_width - 1.0;
-        assert!(base.abs() < 0.02, "{theta_deg}: base {:+.2}% off the cap", 100.0 * base);
-        let s = r.samples.last().unwrap();
+        let base_tolerance = if theta_deg > 135.0 { 0.05 } else { 0.02 };
+        assert!(base.abs() < base_tolerance, "{theta_deg}: base {:+.2}% off the cap", 100.0 * base);
         let pull = 2.0 * sigma * theta.sin();
-        let sum = (s.wall_force_y + s.surface_force_y).hypot(s.wall_force_x + s.surface_force_x);
+        let sum = last_10_ms(&r.samples, |s| s.wall_force_y + s.surface_force_y)
+            .hypot(last_10_ms(&r.samples, |s| s.wall_force_x + s.surface_force_x));
         assert!(sum < 0.01 * pull, "{theta_deg}: walls and surface force sum to {sum} N/m against {pull}");
     }
 }
@@ -181,9 +191,10 @@ fn a_sessile_drop_takes_the_walls_angle_and_the_cap_of_its_area() {
 /// The sessile drop on a 60 degree floor under gravity at Bond numbers 0.1 and 1 (g = 14.7
 /// and 147 m/s^2 on its 1.57 mm^2, N = 629, the scene of `sessile_drop_gravity.yaml`) at 40 ms: its height and base within 3% of the
 /// exact 2D Young-Laplace drop of its area and angle (S1-S5; the target; it reads +0.1% and
-/// -0.4% at Bo 0.1, +0.9% and -1.0% at Bo 1), and the walls' force and the surface force
-/// holding its weight within 1% of the larger of the weight and 2 sigma sin theta (the
-/// liquid's pairs cancel, so at rest the three balance exactly).
+/// -0.4% at Bo 0.1, -0.0% and -0.5% at Bo 1), and the walls' force and the surface force
+/// holding its weight within 1% of the larger of the weight and 2 sigma sin theta over the
+/// last 10 ms (the liquid's pairs cancel, so at rest the three balance exactly; it holds it
+/// to 0.1% and 0.2%).
 #[test]
 fn a_sessile_drop_under_gravity_takes_the_young_laplace_shape() {
     for g in [14.7_f64, 147.0] {
@@ -200,18 +211,36 @@ fn a_sessile_drop_under_gravity_takes_the_young_laplace_shape() {
         assert!(base.abs() < 0.03, "g {g}: base {:+.2}% off Young-Laplace", 100.0 * base);
         // The particles' mass is rho0 times their lattice area, the drop's sum of m/rho to 1e-3.
         let weight = rho * g * drop.area;
-        let s = r.samples.last().unwrap();
-        let held = s.wall_force_y + s.surface_force_y;
+        let held = last_10_ms(&r.samples, |s| s.wall_force_y + s.surface_force_y);
         let scale = weight.max(2.0 * sigma * theta.sin());
         assert!((held - weight).abs() < 0.01 * scale, "g {g}: walls and surface hold {held} N/m of {weight}");
     }
 }
 
+/// The drop of `spreading.yaml`, placed at 90 degrees on a 30 degree floor (N = 629), at 40 ms:
+/// its angle within 3 degrees of the wall's, its height and base within 2% of the exact cap
+/// (the targets; it reads 30.2 degrees, -0.2% and -1.2%), having spread from a base of
+/// 44% of the cap's.
+#[test]
+fn a_drop_spreads_on_a_30_degree_wall_to_the_cap_of_its_area() {
+    let scene = Scene::parse(include_str!("../../scenarios/walls/spreading.yaml"), &[]).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let r = droplet::run::run(&scene, out.path()).unwrap();
+    assert!(r.summary.completed(), "{:?}", r.summary.ending);
+    let drop = r.drops.last().unwrap();
+    let cap = sessile::cap(drop.area, 30f64.to_radians(), scene.fluid.surface_tension).unwrap();
+    let angle = drop.contact_angle.expect("the drop touches the floor");
+    assert!((angle - 30.0).abs() < 3.0, "measured {angle} degrees");
+    let height = drop.height.unwrap() / cap.height - 1.0;
+    assert!(height.abs() < 0.02, "height {:+.2}% off the cap", 100.0 * height);
+    let base = drop.base_width.unwrap() / cap.base_width - 1.0;
+    assert!(base.abs() < 0.02, "base {:+.2}% off the cap", 100.0 * base);
+}
+
 /// The sessile drop released narrow (a 1 x 1.57 mm block, its contact line advancing) and wide
 /// (3 x 0.52 mm, receding) on a 60 degree floor without gravity (N = 629): at 50 ms the two
 /// measured angles within 2 degrees of each other (the target; contact line pinning would
-/// show as a gap) and each within 3 degrees of the wall's. It reads 60.3 and 59.7 degrees,
-/// 60.2 and 60.0 at 70 ms.
+/// show as a gap) and each within 3 degrees of the wall's. It reads 60.1 and 60.2 degrees.
 #[test]
 fn advancing_and_receding_drops_settle_at_one_angle() {
     let angle = |size: [f64; 2]| {

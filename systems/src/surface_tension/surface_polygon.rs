@@ -162,7 +162,7 @@ pub fn line_tension(
     disc: Res<Discretisation>,
     drops: Res<Drops>,
     walls: Res<Walls>,
-    mut contacts: Local<Vec<(usize, DVec2)>>,
+    mut contacts: Local<Vec<ContactEnd>>,
 ) {
     let Some((x, div_r, acc)) = single_table(query.contiguous_iter_mut().expect("dense")) else {
         return;
@@ -188,50 +188,131 @@ pub fn line_tension(
         }
         // Every vertex of a closed boundary has two open sides; one, its boundary ends at a wall.
         if open == 1
-            && let Some((normal, cos_angle)) = wall_beside(i, x, &neighbours, &walls, &disc)
+            && let Some(wall) = wall_beside(i, x, &neighbours, &walls, &disc)
         {
-            return Some((i, contact(a, normal, cos_angle, leaves, disc.fluid.surface_tension / m)));
+            return Some(ContactEnd { vertex: i, a, wall, leaves });
         }
         acc.0 += a;
         None
     }));
-    // The liquid at a contact line moves as one: each contact force is shared among the
-    // vertex's liquid neighbours with the weight 1 - r/3h (T35). On the vertex alone it tore
-    // the vertex off along the wall; shared by the kernel's weights a drop spreading to 45
-    // degrees clumped at its tip, shared evenly one receding to 135 degrees.
-    for &(c, a) in contacts.iter() {
-        let others = neighbours.of(c).iter().map(|&j| j as usize).filter(|&j| j < walls.fluid);
-        let near = || std::iter::once(c).chain(others.clone());
-        let weight = |j: usize| (1.0 - (x[j].0 - x[c].0).length() / disc.kernel.support()).max(0.0);
+    for end in contacts.iter() {
+        let ContactEnd { mut vertex, mut a, mut wall, leaves } = *end;
+        // Where the liquid meets the wall at more than about 90 degrees, the gas's wedge is
+        // narrower than alpha's discs and the boundary ends rows above the wall: its last
+        // vertex steps down to the wall along the liquid's outermost particles, each step an
+        // edge of the line tension, so that the foot below it is held too (T37).
+        let line = line_coefficient(&disc, drops.background_of(vertex)) / m;
+        while wall.height > FIRST_ROW * disc.spacing {
+            let Some((next, next_wall)) = step_down(vertex, wall, leaves, x, &neighbours, &walls, &disc)
+            else {
+                break;
+            };
+            let pull = line * (x[next].0 - x[vertex].0).normalize();
+            acc[vertex].0 += a + pull;
+            (vertex, a, wall) = (next, -pull, next_wall);
+        }
+        // The liquid at a contact line moves as one: each contact force is shared among the
+        // vertex's liquid neighbours with the weight 1 - r/3h (T35). On the vertex alone it
+        // tore the vertex off along the wall; shared by the kernel's weights a drop spreading
+        // to 45 degrees clumped at its tip, shared evenly one receding to 135 degrees.
+        let force = contact(a, wall.normal, wall.cos_angle, leaves, disc.fluid.surface_tension / m);
+        let others = neighbours.of(vertex).iter().map(|&j| j as usize).filter(|&j| j < walls.fluid);
+        let near = || std::iter::once(vertex).chain(others.clone());
+        let weight = |j: usize| (1.0 - (x[j].0 - x[vertex].0).length() / disc.kernel.support()).max(0.0);
         let total: f64 = near().map(weight).sum();
         for j in near() {
-            acc[j].0 += weight(j) / total * a;
+            acc[j].0 += weight(j) / total * force;
         }
     }
 }
 
-/// The wall at particle i: its unit normal into the liquid and the cosine of its contact
-/// angle, weighted by the kernel over the wall particles among i's neighbours; `None` with none.
+/// The end of the boundary at a wall, before [`line_tension`] applies its contact force.
+#[derive(Clone, Copy, Debug)]
+pub struct ContactEnd {
+    vertex: usize,
+    /// The boundary's forces on the vertex (over m).
+    a: DVec2,
+    wall: WallSide,
+    /// The boundary leaves the vertex (the liquid on its left); else it arrives there.
+    leaves: bool,
+}
+
+/// The wall beside a liquid particle.
+#[derive(Clone, Copy, Debug)]
+struct WallSide {
+    /// Its unit normal, into the liquid.
+    normal: DVec2,
+    /// The cosine of its contact angle.
+    cos_angle: f64,
+    /// The particle's height above the wall's first row of particles, along `normal`.
+    height: f64,
+}
+
+/// The height over the wall's first row, in spacings, below which a liquid particle is in the
+/// liquid's first row: a lattice's first row stands one spacing over it, its second 1.87.
+const FIRST_ROW: f64 = 1.5;
+
+/// The wall at particle i: the kernel-weighted means of the normal and cos theta over the wall
+/// particles among i's neighbours, and i's height over the nearest; `None` with none.
 fn wall_beside(
     i: usize,
     x: &[Position],
     neighbours: &Neighbours,
     walls: &Walls,
     disc: &Discretisation,
-) -> Option<(DVec2, f64)> {
+) -> Option<WallSide> {
+    let wall = || neighbours.of(i).iter().map(|&k| k as usize).filter(|&k| k >= walls.fluid);
     let (mut away, mut cos_sum, mut w_sum) = (DVec2::ZERO, 0.0, 0.0);
-    for &k in neighbours.of(i) {
-        let k = k as usize;
-        if k < walls.fluid {
-            continue;
-        }
+    for k in wall() {
         let r = x[i].0 - x[k].0;
         let w = disc.kernel.w(r.length());
         away += w * r;
         cos_sum += w * walls.cos_angle[k - walls.fluid];
         w_sum += w;
     }
-    (w_sum > 0.0).then(|| (away.normalize_or_zero(), cos_sum / w_sum))
+    if w_sum == 0.0 {
+        return None;
+    }
+    let normal = away.normalize_or_zero();
+    let height = wall().map(|k| (x[i].0 - x[k].0).dot(normal)).fold(f64::INFINITY, f64::min);
+    Some(WallSide { normal, cos_angle: cos_sum / w_sum, height })
+}
+
+/// The next vertex down from a boundary's end `vertex` toward its wall: of the liquid
+/// neighbours at least a quarter row lower, the outermost (gift wrapping: none lies outside the
+/// edge to it), with its wall; `None` if there is none.
+fn step_down(
+    vertex: usize,
+    wall: WallSide,
+    leaves: bool,
+    x: &[Position],
+    neighbours: &Neighbours,
+    walls: &Walls,
+    disc: &Discretisation,
+) -> Option<(usize, WallSide)> {
+    let xv = x[vertex].0;
+    // Outside the edge between the vertex and the liquid's next particle down: on the edge's
+    // right, directed with the liquid on its left (toward the vertex if the boundary leaves it).
+    let outside = |best: DVec2, k: DVec2| {
+        if leaves { (xv - best).perp_dot(k - best) < 0.0 } else { (best - xv).perp_dot(k - xv) < 0.0 }
+    };
+    let mut next: Option<(usize, WallSide)> = None;
+    for &k in neighbours.of(vertex) {
+        let k = k as usize;
+        if k >= walls.fluid {
+            continue;
+        }
+        let Some(side) = wall_beside(k, x, neighbours, walls, disc) else {
+            continue;
+        };
+        if side.height > wall.height - 0.25 * disc.spacing {
+            continue;
+        }
+        if next.is_none_or(|(best, _)| outside(x[best].0, x[k].0)) {
+            next = Some((k, side));
+        }
+    }
+    next
 }
 
 /// The force (over m) of the contact line at a contact vertex, the end of the boundary at a
