@@ -6,11 +6,11 @@
 #   S1-S5), at Bo = rho g (A/pi) / sigma = 10: height 0.2225 mm, base 7.444 mm; the
 #   large-puddle limit h = 2 l_c sin(theta/2) = 0.2225 mm, l_c = sqrt(sigma / (rho g)).
 # Target: height and base within 3% of the exact puddle's.
-# Today: at 20 ms height -1.3%, base +2.5% (with shifting C = 1; measured before the contact
-#   line's C of 0.3). At N = 629, five rows thick, it stopped 19% narrow and 25% high. The
-#   fitted contact angle under gravity reads low (54.7 degrees): the circle is fitted over a
-#   capillary length, over which the meniscus's curvature changes. Run time: about 19 min on
-#   1 thread.
+# Today: at 20 ms height -1.2%, base +2.4%, the walls and the surface force holding the weight
+#   to 0.2% over 10-20 ms. At N = 629, five rows thick, it stopped 19% narrow and 25% high. The
+#   fitted contact angle under gravity reads low (54.9 degrees): the circle is fitted over a
+#   capillary length, over which the meniscus's curvature changes. Run time: about 20-30 min
+#   on 1 thread.
 geometry:
   spacing: 1.25e-5          # m: the puddle's height over 18
   bodies:
