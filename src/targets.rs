@@ -88,3 +88,23 @@ pub const SHEET_SPEED: f64 = 0.05;
 pub const SHEET_MOMENTUM: f64 = 0.01;
 /// Free fall: the centroid's acceleration within 0.1% of g.
 pub const FREE_FALL: f64 = 0.001;
+/// The tank: the walls' force within 1% of the weight, the pressure's gradient within 3% of
+/// rho g and its value at the floor within 1% of rho g H, the largest speed after settling below
+/// 1e-3 sqrt(g H).
+pub const WALL_WEIGHT: f64 = 0.01;
+pub const HYDROSTATIC_GRADIENT: f64 = 0.03;
+pub const HYDROSTATIC_PRESSURE: f64 = 0.01;
+pub const SPURIOUS_SPEED: f64 = 1e-3;
+/// A drop at rest on a wall: its measured contact angle within 3 degrees of the wall's (the
+/// advancing and receding drops' within 2 degrees of each other); without gravity its height
+/// and base within 2% of the exact cap's (the base within 5% above 135 degrees, a short chord),
+/// under gravity within 3% of the exact Young-Laplace drop's; the walls' force within 2% of its
+/// exact value, and with the surface force the weight within 1% of the larger of the weight and
+/// 2 sigma sin theta.
+pub const CONTACT_ANGLE: f64 = 3.0;
+pub const ANGLE_GAP: f64 = 2.0;
+pub const CAP_SHAPE: f64 = 0.02;
+pub const CAP_SHORT_BASE: f64 = 0.05;
+pub const GRAVITY_HEIGHT: f64 = 0.03;
+pub const WALL_FORCE: f64 = 0.02;
+pub const FORCE_BALANCE: f64 = 0.01;

@@ -6,10 +6,12 @@
 #   R (1 - cos theta) = 0.800 mm; the walls push 2 sigma sin theta per metre of depth.
 # Target: the measured angle within 3 degrees of the wall's, height and base within 2% of
 #   the cap's, the walls' and the surface force's sum within 1% of 2 sigma sin theta.
-# Today: 60.6 degrees, height +0.6%, base -0.7% at 30 ms (still spreading slowly); the
-#   walls' force -3.2% off 2 sigma sin theta; with the surface force it sums to 2e-4 of it.
-#   At 45-135 degrees (--set walls=[...]) within 3 degrees; 30 and 150 clump at the contact
-#   line (docs/theory.md section 2, Contact line). Run time: about 90 s on 2 threads.
+# Today (measured at C = 1, before T38 set 0.3): 60.3 degrees, height +0.3%, base -0.5% at
+#   30 ms; the walls' force -2.0% off 2 sigma sin theta; with the surface force it sums to
+#   2e-4 of it. On other walls (--set walls=[...]) 46.4 to 148.9 degrees at 45 to 150, the
+#   height within 1.9% and the base within 2.3% (+3.0% at 150); 31.0 degrees at 80 ms at 30,
+#   still spreading (docs/theory.md section 2, Contact line). `droplet report` runs it at
+#   30 to 150 degrees at N = 629. Run time: about 90 s on 2 threads.
 # The liquid has water's density and surface tension and fifty times its viscosity
 #   (Oh = 0.22), so that the drop settles within its 30 ms.
 geometry:

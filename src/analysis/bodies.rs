@@ -176,6 +176,7 @@ mod tests {
             xmax: x + 0.5 * w,
             ymin: -1e-4,
             ymax: 1e-4,
+            wetted_width: None,
             contact_ax: None,
             contact_ay: None,
             contact_bx: None,

@@ -10,7 +10,9 @@
 //! length under gravity, over which the meniscus bends away from a circle; each point half a
 //! spacing or more inside the circle dropped), widened by the half row to the outline,
 //! meets the face at the contact point, and its angle there, inside the liquid, is the contact
-//! angle: cos(theta) = -d / R for a centre d above the face.
+//! angle: cos(theta) = -d / R for a centre d above the face. The wetted width, the extent of
+//! the wetted particles along the face and a half row at each end, needs no circle: it is an
+//! impact's spreading diameter while the drop is no cap.
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -37,11 +39,21 @@ impl Contact {
     }
 }
 
+/// How a drop touches a wall: how wide it wets it, and its contact where its surface near
+/// both contact lines fits a circle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Touch {
+    /// The wetted particles' extent along the face and a half row at each end (m).
+    pub wetted_width: f64,
+    pub contact: Option<Contact>,
+}
+
 /// The drop of particles `members` of the liquid particles at `x` (surface flags `surface`)
 /// on the wall particles at `walls`, particle j >= x.len() of the neighbour `candidates` of
 /// each (a superset of those within the drop link) being wall particle j - x.len(), `spacing`
 /// apart, under gravity of capillary length `capillary_length` (infinite without): `None` if
-/// it touches no wall or its surface near a contact line has too few particles for a circle.
+/// it touches no wall; its contact `None` if its surface near a contact line has too few
+/// particles for a circle.
 pub fn measure<'a>(
     members: &[usize],
     x: &[DVec2],
@@ -50,7 +62,7 @@ pub fn measure<'a>(
     candidates: &dyn Fn(usize) -> &'a [u32],
     spacing: f64,
     capillary_length: f64,
-) -> Option<Contact> {
+) -> Option<Touch> {
     let link = super::drops::LINK_SPACINGS * spacing;
     let n = x.len();
     let near = |i: usize| {
@@ -84,9 +96,15 @@ pub fn measure<'a>(
         let point = centre - d * normal + outward * half_chord * t;
         Some((point, (-d / radius).clamp(-1.0, 1.0).acos().to_degrees()))
     };
-    let (a, angle_a) = side(lo, -1.0)?;
-    let (b, angle_b) = side(hi, 1.0)?;
-    Some(Contact { a, b, base_width: (b - a).length(), height, angle_a, angle_b })
+    let contact = side(lo, -1.0).zip(side(hi, 1.0)).map(|((a, angle_a), (b, angle_b))| Contact {
+        a,
+        b,
+        base_width: (b - a).length(),
+        height,
+        angle_a,
+        angle_b,
+    });
+    Some(Touch { wetted_width: along(&hi) - along(&lo) + spacing, contact })
 }
 
 /// The unit normal of the face under the wetted particles at `p`, towards the drop's particles
@@ -188,7 +206,8 @@ mod tests {
     fn measure_all(x: &[DVec2], surface: &[bool], walls: &[DVec2]) -> Contact {
         let all: Vec<u32> = (0..(x.len() + walls.len()) as u32).collect();
         let members: Vec<usize> = (0..x.len()).collect();
-        measure(&members, x, walls, surface, &|_| all.as_slice(), DX, f64::INFINITY).expect("a contact")
+        let touch = measure(&members, x, walls, surface, &|_| all.as_slice(), DX, f64::INFINITY);
+        touch.and_then(|t| t.contact).expect("a contact")
     }
 
     /// The cap reads back theta, the base 2 R sin(theta) and the height R (1 - cos theta).
@@ -212,6 +231,23 @@ mod tests {
                 "theta {theta_deg}: height {} against {height}",
                 c.height
             );
+        }
+    }
+
+    /// The wetted width is the cap's base to the bottom row's offset: that row sits half a row
+    /// above the face, where the outline's chord is DX cot(theta/2) - DX shorter (longer above
+    /// 90 degrees), within the row's DX quantisation.
+    #[test]
+    fn the_wetted_width_is_the_base_of_the_bottom_row() {
+        for theta_deg in [30.0_f64, 60.0, 90.0, 120.0, 150.0] {
+            let theta = theta_deg.to_radians();
+            let (x, surface, walls) = cap(theta);
+            let all: Vec<u32> = (0..(x.len() + walls.len()) as u32).collect();
+            let members: Vec<usize> = (0..x.len()).collect();
+            let touch = measure(&members, &x, &walls, &surface, &|_| all.as_slice(), DX, f64::INFINITY);
+            let width = touch.expect("a touch").wetted_width;
+            let expected = 2.0 * RADIUS * theta.sin() - DX * (1.0 / (0.5 * theta).tan() - 1.0);
+            assert!((width - expected).abs() < 0.1 * DX, "theta {theta_deg}: {width} against {expected}");
         }
     }
 

@@ -37,8 +37,10 @@ pub struct Drop {
     pub xmax: f64,
     pub ymin: f64,
     pub ymax: f64,
-    /// On a wall ([`contact`]): its contact points (m), base width (m), height (m) and
-    /// contact angle (degrees, the mean of its two sides'); empty off every wall.
+    /// On a wall ([`contact`]): how wide it wets it (m); its contact points (m), base width
+    /// (m), height (m) and contact angle (degrees, the mean of its two sides'), where its
+    /// surface fits a circle at both contact lines. Empty off every wall.
+    pub wetted_width: Option<f64>,
     pub contact_ax: Option<f64>,
     pub contact_ay: Option<f64>,
     pub contact_bx: Option<f64>,
@@ -106,7 +108,8 @@ fn measure(p: &Particles, m: &[usize], spacing: f64, time: f64) -> Drop {
         .collect();
     polar.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mode = |n: u32| fourier_magnitude(&polar, n) / r_eq;
-    let contact = contact::measure(m, p.x, p.walls, p.surface, p.candidates, spacing, p.capillary_length);
+    let touch = contact::measure(m, p.x, p.walls, p.surface, p.candidates, spacing, p.capillary_length);
+    let contact = touch.and_then(|t| t.contact);
     Drop {
         time,
         drop: 0,
@@ -124,6 +127,7 @@ fn measure(p: &Particles, m: &[usize], spacing: f64, time: f64) -> Drop {
         xmax: hi.x,
         ymin: lo.y,
         ymax: hi.y,
+        wetted_width: touch.map(|t| t.wetted_width),
         contact_ax: contact.map(|c| c.a.x),
         contact_ay: contact.map(|c| c.a.y),
         contact_bx: contact.map(|c| c.b.x),

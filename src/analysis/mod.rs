@@ -3,7 +3,8 @@
 //! period and damping from maxima ([`peaks`]); the settled surface ([`settled`]); the exact
 //! linear theory of a viscous 2D drop (docs/theory.md section 8, [`theory`]); Hopper's exact
 //! coalescence and the neck a run's particles give ([`coalescence`]); what the bodies'
-//! validations read from the drops ([`bodies`]); the exact 2D sessile drop ([`sessile`]).
+//! validations read from the drops ([`bodies`]); the exact 2D sessile drop ([`sessile`]); a
+//! pool's pressure and a drop's impact on a wall ([`walls`]).
 
 pub mod bodies;
 pub mod coalescence;
@@ -15,6 +16,7 @@ mod potential_drop;
 pub mod sessile;
 mod settled;
 pub mod theory;
+pub mod walls;
 
 pub use peaks::{Peak, damping_rate, first_trough, maxima, period, slope, trough_damping_rate};
 pub use settled::{SettledSurface, settled_surface};

@@ -172,7 +172,7 @@ impl BodiesPlan {
 }
 
 /// `text` with every body's `velocity: [x, y]` times `factor`.
-fn scaled_speeds(text: &str, factor: f64) -> String {
+pub(super) fn scaled_speeds(text: &str, factor: f64) -> String {
     text.lines()
         .map(|line| {
             let Some((head, rest)) = line.split_once("velocity: [") else { return line.to_owned() };
@@ -199,7 +199,13 @@ pub struct Measure {
 }
 
 impl Measure {
-    fn against(quantity: String, measured: f64, exact: f64, unit: Unit, target: Option<f64>) -> Self {
+    pub(super) fn against(
+        quantity: String,
+        measured: f64,
+        exact: f64,
+        unit: Unit,
+        target: Option<f64>,
+    ) -> Self {
         let error = measured / exact - 1.0;
         Self {
             quantity,
@@ -212,7 +218,7 @@ impl Measure {
     }
 
     /// A quantity with no exact value, held to `target` as `met` says.
-    fn stated(quantity: &str, measured: String, target: Option<(&str, bool)>) -> Self {
+    pub(super) fn stated(quantity: &str, measured: String, target: Option<(&str, bool)>) -> Self {
         Self {
             quantity: quantity.into(),
             measured,
@@ -223,7 +229,7 @@ impl Measure {
     }
 
     /// A quantity that could not be measured, against a target it then misses.
-    fn missing(quantity: String, why: &str, exact: String, target: Option<f64>) -> Self {
+    pub(super) fn missing(quantity: String, why: &str, exact: String, target: Option<f64>) -> Self {
         Self {
             quantity,
             measured: why.into(),
@@ -236,11 +242,13 @@ impl Measure {
 
 /// How a value is shown.
 #[derive(Clone, Copy)]
-enum Unit {
+pub(super) enum Unit {
     Millimetres,
     Milliseconds,
     PerSecond,
     Pascals,
+    PascalsPerMetre,
+    NewtonsPerMetre,
     MetresPerSecond,
     Accel,
     /// a fraction of a length, shown as such.
@@ -257,6 +265,8 @@ impl Unit {
             Self::Milliseconds => format!("{:.3} ms", 1e3 * x),
             Self::PerSecond => format!("{x:.2} 1/s"),
             Self::Pascals => format!("{x:.2} Pa"),
+            Self::PascalsPerMetre => format!("{x:.1} Pa/m"),
+            Self::NewtonsPerMetre => format!("{:.4} mN/m", 1e3 * x),
             Self::MetresPerSecond => format!("{x:.3} m/s"),
             Self::Accel => format!("{x:.4} m/s²"),
             Self::Ratio => format!("{x:.3}"),

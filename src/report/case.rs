@@ -127,6 +127,8 @@ pub enum Role {
         scene: &'static str,
         speed: f64,
     },
+    /// A case of the Walls section.
+    Wall(super::walls::WallCase),
 }
 
 /// A case to run: its directory under `cases/`, what it is for, and its scene.

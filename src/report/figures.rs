@@ -7,7 +7,9 @@ use super::case::{Role, Technique};
 use super::liquids::{LiquidKind, LiquidRow, LiquidsResults, configuration};
 use super::plan::PAPER_WORST_DENSITY_TIME;
 use super::results::Results;
+use super::walls::{self, WallCase};
 use crate::analysis::rayleigh_period;
+use crate::analysis::sessile;
 use crate::charts::{
     CategoryCell, CategoryMap, CategoryPanel, LineChart, ParticleMaps, Particles, Series, SeriesStyle,
 };
@@ -33,6 +35,18 @@ pub(super) struct Figures {
     pub liquids_map: String,
     /// The Bodies section's shapes, by scene.
     pub bodies: Vec<(&'static str, String)>,
+    /// The Walls section's: the tank's pressure, the sessile drops against their caps, the
+    /// spreading drop's base, the impacts' spreading factors and the impact's shapes.
+    pub walls: WallFigures,
+}
+
+#[derive(Default)]
+pub(super) struct WallFigures {
+    pub tank: String,
+    pub sessile: String,
+    pub spreading: String,
+    pub impact: String,
+    pub impact_shapes: String,
 }
 
 /// Writes a figure with `draw` and returns its markdown image line.
@@ -53,6 +67,7 @@ pub(super) fn draw(
     statics: &[&CaseRun],
     oscillating: &[&CaseRun],
     bodies: &[&CaseRun],
+    walls: &[&CaseRun],
 ) -> Result<Figures> {
     Ok(Figures {
         static_curvature: static_curvature(out, statics)?,
@@ -69,6 +84,211 @@ pub(super) fn draw(
             liquids_map(out, &results.liquids)?
         },
         bodies: body_shapes(out, bodies)?,
+        walls: wall_figures(out, walls)?,
+    })
+}
+
+/// The run of `runs` with the most particles.
+fn finest(runs: Vec<&CaseRun>) -> Option<&CaseRun> {
+    runs.into_iter().max_by_key(|r| r.result.particles)
+}
+
+/// The Walls section's figures, each from the runs it needs (empty where none ran).
+fn wall_figures(out: &Path, runs: &[&CaseRun]) -> Result<WallFigures> {
+    let of = |pick: &dyn Fn(&WallCase) -> bool| -> Vec<&CaseRun> {
+        runs.iter().copied().filter(|r| matches!(&r.result.role, Role::Wall(w) if pick(w))).collect()
+    };
+    let mut f = WallFigures::default();
+    if let Some(tank) = finest(of(&|w| *w == WallCase::Tank)) {
+        f.tank = tank_pressure(out, tank)?;
+    }
+    let mut sessile = Vec::new();
+    for angle in walls::ANGLES {
+        sessile.extend(finest(of(&|w| *w == WallCase::Sessile { angle, release: None })));
+    }
+    if !sessile.is_empty() {
+        f.sessile = sessile_shapes(out, &sessile)?;
+    }
+    if let Some(run) = finest(of(&|w| *w == WallCase::Spreading)) {
+        f.spreading = spreading_base(out, run)?;
+    }
+    let impacts = of(&|w| matches!(w, WallCase::Impact { .. }));
+    if !impacts.is_empty() {
+        f.impact = impact_spread(out, &impacts)?;
+    }
+    if let Some(run) = impacts.iter().find(|r| r.result.role == Role::Wall(WallCase::Impact { speed: 1.0 })) {
+        f.impact_shapes = impact_shapes(out, run)?;
+    }
+    Ok(f)
+}
+
+/// The tank's pressure against height at its last snapshot, and rho g (H - y).
+fn tank_pressure(out: &Path, run: &CaseRun) -> Result<String> {
+    let Some(last) = run.record.snapshots.last() else { return Ok(String::new()) };
+    let scene = &run.result.scene;
+    let g = scene.body_force.map_or(0.0, |g| g.length());
+    let x: Vec<_> = last.particles.iter().map(|p| p.x).collect();
+    let p: Vec<f64> = last.particles.iter().map(|p| p.pressure).collect();
+    let dx = scene.geometry.spacing();
+    let Some(pool) = crate::analysis::walls::pool(&x, &p, dx, crate::scene::bodies::ROW * dx) else {
+        return Ok(String::new());
+    };
+    let rho_g = scene.fluid.density * g;
+    let series = [
+        Series {
+            label: format!("particles, N={}", run.result.particles),
+            points: last.particles.iter().map(|q| (1e3 * q.x.y, q.pressure)).collect(),
+            style: SeriesStyle::Markers,
+        },
+        Series {
+            label: "ρ g (H - y)".into(),
+            points: vec![(0.0, rho_g * pool.height), (1e3 * pool.height, 0.0)],
+            style: SeriesStyle::Dashed,
+        },
+    ];
+    let caption = format!("The tank at rest at {:.0} ms: pressure against height", 1e3 * last.time);
+    figure(out, "fig_walls_tank", &caption, |stem| {
+        LineChart {
+            title: "Tank at rest",
+            x_label: "y (mm)",
+            y_label: "p (Pa)",
+            series: &series,
+            log_x: false,
+            log_y: false,
+        }
+        .write(stem)
+    })
+}
+
+/// The sessile drops at their last snapshot (0) and the exact cap of each one's area (1).
+fn sessile_shapes(out: &Path, runs: &[&CaseRun]) -> Result<String> {
+    let mut panels = Vec::new();
+    for run in runs {
+        let (Some(last), Some(drop)) = (run.record.snapshots.last(), run.record.drops.last()) else {
+            continue;
+        };
+        let scene = &run.result.scene;
+        let angle = scene.walls.first().map_or(f64::NAN, |w| w.contact_angle);
+        let mut points: Vec<(f64, f64, f64)> = last.particles.iter().map(|p| (p.x.x, p.x.y, 0.0)).collect();
+        if let Ok(cap) = sessile::cap(drop.area, angle.to_radians(), scene.fluid.surface_tension) {
+            let (radius, theta) = (1.0 / cap.apex_curvature, angle.to_radians());
+            let centre = glam::DVec2::new(drop.x, -radius * theta.cos());
+            points.extend((0..=400).map(|k| {
+                let phi = std::f64::consts::FRAC_PI_2 + theta * (f64::from(k) / 200.0 - 1.0);
+                let q = centre + radius * glam::DVec2::from_angle(phi);
+                (q.x, q.y, 1.0)
+            }));
+        }
+        panels.push(Particles {
+            title: format!("{angle}°, N={} t={:.0} ms", run.result.particles, 1e3 * last.time),
+            points,
+        });
+    }
+    let caption = "The sessile drops without gravity at their end: particles (0) and the exact cap of each drop's area at the wall's angle (1)";
+    figure(out, "fig_walls_sessile", caption, |stem| {
+        ParticleMaps {
+            title: "Sessile drops and their caps",
+            panels: &panels,
+            columns: panels.len().min(3),
+            range: (0.0, 1.0),
+            value_label: "0 particle, 1 exact cap",
+            marker_px: 2,
+        }
+        .write(stem)
+    })
+}
+
+/// The spreading drop's wetted width and fitted base against the exact cap's base.
+fn spreading_base(out: &Path, run: &CaseRun) -> Result<String> {
+    let rows: Vec<_> = run.record.drops.iter().filter(|d| d.drop == 0).collect();
+    let Some(last) = rows.last() else { return Ok(String::new()) };
+    let scene = &run.result.scene;
+    let angle = scene.walls.first().map_or(f64::NAN, |w| w.contact_angle);
+    let Ok(cap) = sessile::cap(last.area, angle.to_radians(), scene.fluid.surface_tension) else {
+        return Ok(String::new());
+    };
+    let series_of = |label: &str, f: &dyn Fn(&crate::analysis::drops::Drop) -> Option<f64>| Series {
+        label: label.into(),
+        points: rows.iter().filter_map(|d| Some((1e3 * d.time, f(d)? / cap.base_width))).collect(),
+        style: SeriesStyle::Line,
+    };
+    let series = [
+        series_of("wetted width", &|d| d.wetted_width),
+        series_of("base of the fitted circles", &|d| d.base_width),
+    ];
+    let caption = format!(
+        "The drop placed at 90° on a {angle}° wall (N={}): its base against the exact cap's",
+        run.result.particles
+    );
+    figure(out, "fig_walls_spreading", &caption, |stem| {
+        LineChart {
+            title: "Spreading",
+            x_label: "t (ms)",
+            y_label: "base / cap's base",
+            series: &series,
+            log_x: false,
+            log_y: false,
+        }
+        .write(stem)
+    })
+}
+
+/// The impacts' spreading factor, wetted width over D, against time.
+fn impact_spread(out: &Path, runs: &[&CaseRun]) -> Result<String> {
+    let series: Vec<Series> = runs
+        .iter()
+        .filter_map(|r| {
+            let first = r.record.drops.first()?;
+            let scene = &r.result.scene;
+            let (u, d, f) = (scene.geometry.speed_differences(), 2.0 * first.r_eq, &scene.fluid);
+            Some(Series {
+                label: format!("We = {:.1}", f.density * u * u * d / f.surface_tension),
+                points: crate::analysis::walls::spreading(&r.record.drops, d)
+                    .into_iter()
+                    .map(|(t, b)| (1e3 * t, b))
+                    .collect(),
+                style: SeriesStyle::Line,
+            })
+        })
+        .collect();
+    let caption = "The drop's impact: spreading factor, its wetted width over its diameter, against time";
+    figure(out, "fig_walls_impact", caption, |stem| {
+        LineChart {
+            title: "Impact",
+            x_label: "t (ms)",
+            y_label: "wetted width / D",
+            series: &series,
+            log_x: false,
+            log_y: false,
+        }
+        .write(stem)
+    })
+}
+
+/// The impact at the scene's speed at each snapshot, coloured by speed over the impact speed.
+fn impact_shapes(out: &Path, run: &CaseRun) -> Result<String> {
+    let u = run.result.scene.geometry.speed_differences();
+    let panels: Vec<Particles> = run
+        .record
+        .snapshots
+        .iter()
+        .map(|s| Particles {
+            title: format!("t={:.1} ms", 1e3 * s.time),
+            points: s.particles.iter().map(|p| (p.x.x, p.x.y, p.v.length() / u)).collect(),
+        })
+        .collect();
+    let caption =
+        format!("The impact at U = {u} m/s (N={}): the particles coloured by |v|/U", run.result.particles);
+    figure(out, "fig_walls_impact_shapes", &caption, |stem| {
+        ParticleMaps {
+            title: "Impact",
+            panels: &panels,
+            columns: panels.len().min(3),
+            range: (0.0, 1.5),
+            value_label: "|v| / U",
+            marker_px: 1,
+        }
+        .write(stem)
     })
 }
 

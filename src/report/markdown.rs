@@ -12,10 +12,12 @@ use super::plan::{
     IIF_SOUND_SPEED,
 };
 use super::results::Results;
+use super::walls::{Release, WallCase};
 use crate::analysis::viscous_damping_rate;
 use crate::report::case::ring;
 use crate::run::{Ending, Outcome};
 use crate::sweep::charts::milliseconds;
+use crate::targets;
 use droplet_systems::surface_tension::{csf, iif};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -34,6 +36,7 @@ pub(super) fn render(report: &Report, figures: &Figures) -> String {
     budget_section(&mut md, r);
     liquids_section(&mut md, r, figures);
     bodies_section(&mut md, report, figures);
+    walls_section(&mut md, report, figures);
     md
 }
 
@@ -554,6 +557,105 @@ fn bodies_section(md: &mut String, report: &Report, figures: &Figures) {
         md.push('\n');
         if let Some((_, figure)) = figures.bodies.iter().find(|(name, _)| *name == b.name) {
             md.push_str(figure);
+        }
+    }
+}
+
+/// The label of a Walls case in its table.
+fn wall_case(w: &WallCase) -> String {
+    match w {
+        WallCase::Tank => "tank".into(),
+        WallCase::Sessile { angle, release: None } => format!("{angle}°"),
+        WallCase::Sessile { angle, release: Some(Release::Advancing) } => {
+            format!("{angle}°, released narrow")
+        }
+        WallCase::Sessile { angle, release: Some(Release::Receding) } => format!("{angle}°, released wide"),
+        WallCase::Gravity { gravity } => format!("g = {gravity} m/s²"),
+        WallCase::Spreading => "90° → 30°".into(),
+        WallCase::Impact { speed } => format!("speed × {speed}"),
+    }
+}
+
+fn walls_section(md: &mut String, report: &Report, figures: &Figures) {
+    let r = &report.results.walls;
+    if r.rows.is_empty() {
+        return;
+    }
+    let _ = writeln!(md, "## Walls\n");
+    let _ = writeln!(
+        md,
+        "The scenes of `scenarios/walls/` with the engine's defaults (CSF; IIF does not yet wet walls), {}. \
+         Each is set against its exact reference, read as docs/theory.md section 3 says (*Walls*): the hydrostatic \
+         pool, the circular cap of the drop's area at the wall's angle (S6) and the exact 2D Young-Laplace drop \
+         (S1-S5), whose walls push 2 w p0 = ρ g A + 2 σ sin θ (S3); the contact angle, height and base are read \
+         from the drop's particles as drops.csv gives them, the forces as their mean over the last 10 ms. The \
+         impact has no exact reference: its spreading factor and outcome are reported. A run that fails is \
+         reported with what it measured until then.\n",
+        match report.depth {
+            Depth::Quick =>
+                "`--quick`: the tank, the 60° drop and the impact at its scene's speed, for a short time",
+            Depth::Default =>
+                "the sessile drops at 30°, 90° and 150° at N = 629 (`--full` adds 60° and 120°, N = 2516, the advancing and receding pair, the tank at its scene's Δs, Bo 0.1, the Bo 10 puddle, the spreading drop at half its Δs and the impact at half and twice its speed)",
+            Depth::Full =>
+                "the sessile drops at N = 629 and 2516, the tank at two Δs, the spreading drop at two, Bo 0.1, 1 and the Bo 10 puddle, the impact at three speeds",
+        }
+    );
+    // Title, scene, which cases, figure.
+    type Group<'a> = (&'a str, &'a str, fn(&WallCase) -> bool, &'a str);
+    let groups: [Group; 5] = [
+        ("Tank at rest", "hydrostatic_tank", |w| *w == WallCase::Tank, &figures.walls.tank),
+        (
+            "Sessile drops without gravity",
+            "sessile_drop",
+            |w| matches!(w, WallCase::Sessile { .. }),
+            &figures.walls.sessile,
+        ),
+        (
+            "Drops and a puddle under gravity",
+            "sessile_drop_gravity",
+            |w| matches!(w, WallCase::Gravity { .. }),
+            "",
+        ),
+        ("Spreading", "spreading", |w| *w == WallCase::Spreading, &figures.walls.spreading),
+        ("Impact", "impact", |w| matches!(w, WallCase::Impact { .. }), &figures.walls.impact),
+    ];
+    for (title, scene, pick, figure) in groups {
+        let rows: Vec<_> = r.rows.iter().filter(|row| pick(&row.what)).collect();
+        if rows.is_empty() {
+            continue;
+        }
+        let _ = writeln!(md, "### {title} (`scenarios/walls/{scene}.yaml`)\n");
+        let _ = writeln!(md, "| case | N | quantity | measured | exact | error | target | met |");
+        let _ = writeln!(md, "|---|---|---|---|---|---|---|---|");
+        for row in rows {
+            let head = format!("| {} | {} |", wall_case(&row.what), row.case.particles);
+            let _ = writeln!(md, "{head} outcome | {} | — | — | — | — |", outcome(&row.case.ending));
+            for m in &row.measures {
+                let (text, met) = target(&m.target);
+                let _ = writeln!(
+                    md,
+                    "{head} {} | {} | {} | {} | {text} | {met} |",
+                    m.quantity,
+                    m.measured,
+                    m.exact,
+                    m.error.map_or_else(|| "—".into(), fine_pct)
+                );
+            }
+        }
+        md.push('\n');
+        if scene == "sessile_drop"
+            && let Some(gap) = r.angle_gap()
+        {
+            let _ = writeln!(
+                md,
+                "Released narrow (advancing) and wide (receding), the drop's angles differ by {gap:+.1}° (target: within {}°: {}).\n",
+                targets::ANGLE_GAP,
+                yes_no(gap.abs() <= targets::ANGLE_GAP)
+            );
+        }
+        md.push_str(figure);
+        if scene == "impact" {
+            md.push_str(&figures.walls.impact_shapes);
         }
     }
 }

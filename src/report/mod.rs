@@ -15,6 +15,7 @@ pub mod liquids;
 mod markdown;
 pub mod plan;
 pub mod results;
+pub mod walls;
 
 pub use case::CaseResult;
 pub use results::{Calibration, ClaimRow, Claims, Results};
@@ -32,6 +33,7 @@ use std::fs;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
+use walls::WallsResults;
 
 /// What a report run found, and how it ran.
 pub struct Report {
@@ -171,6 +173,7 @@ pub fn report(depth: Depth, jobs: usize, out: &Path, rerun: bool) -> Result<Repo
     let sigma = Plan::static_scene()?.fluid.surface_tension;
     let mut independent = plan.independent_cases()?;
     independent.extend(plan.bodies.csf_cases()?);
+    independent.extend(plan.walls.cases()?);
     // The IIF cases cost the same at any strength: the bar knows them before the calibration.
     let mut dependent = plan.iif_cases(|_| plan::IIF_REFERENCE_STRENGTH)?;
     dependent.extend(plan.liquids.cases()?);
@@ -228,6 +231,7 @@ pub fn report(depth: Depth, jobs: usize, out: &Path, rerun: bool) -> Result<Repo
     let claims = Claims::new(&results_of(&statics), &results_of(&oscillating));
     let liquids = LiquidsResults::new(&plan.liquids, &second.iter().map(|r| &r.result).collect::<Vec<_>>());
     let bodies = BodiesResults::new(&first.iter().chain(&second).collect::<Vec<_>>());
+    let walls = WallsResults::new(&first.iter().collect::<Vec<_>>());
     let results = Results {
         calibrations,
         failed_calibrations,
@@ -239,6 +243,7 @@ pub fn report(depth: Depth, jobs: usize, out: &Path, rerun: bool) -> Result<Repo
         claims,
         liquids,
         bodies,
+        walls,
     };
 
     note(format_args!("figures"));
@@ -247,7 +252,8 @@ pub fn report(depth: Depth, jobs: usize, out: &Path, rerun: bool) -> Result<Repo
     let report = Report { depth, runner, wall_seconds, cached, cases: first.len() + second.len(), results };
     let body_runs: Vec<&CaseRun> =
         first.iter().chain(&second).filter(|r| matches!(r.result.role, Role::Body { .. })).collect();
-    let figures = figures::draw(out, &report.results, &statics, &oscillating, &body_runs)?;
+    let wall_runs: Vec<&CaseRun> = first.iter().filter(|r| matches!(r.result.role, Role::Wall(_))).collect();
+    let figures = figures::draw(out, &report.results, &statics, &oscillating, &body_runs, &wall_runs)?;
     let md = markdown::render(&report, &figures);
     write_atomic(&out.join("report.md"), md.as_bytes())?;
     note(format_args!("report written to {} in {:.0} s", out.join("report.md").display(), wall_seconds));

@@ -1,13 +1,14 @@
 //! What the report runs: the paper's cases for both models as the shipped scenes with
 //! overrides (so the report and the scenes cannot drift apart), the IIF calibration runs,
 //! the one-factor-at-a-time error budget of the period; the Liquids section's cases are
-//! [`LiquidsPlan`]'s and the Bodies section's [`BodiesPlan`]'s. The default report runs the paper's tables to N = 2791 and the liquids
+//! [`LiquidsPlan`]'s and the Bodies section's [`BodiesPlan`]'s and the Walls section's [`WallsPlan`]'s. The default report runs the paper's tables to N = 2791 and the liquids
 //! at N = 1261; `--full` adds N = 4921, the liquids at N = 4921, their ablation and stability
 //! map; `--quick` runs the same sections as `--full` on the coarsest cases and shorter times.
 
 use super::bodies::BodiesPlan;
 use super::case::{Case, Depth, Role};
 use super::liquids::LiquidsPlan;
+use super::walls::WallsPlan;
 use crate::analysis::rayleigh_period;
 use crate::report::case::ring;
 use crate::scene::Scene;
@@ -57,11 +58,13 @@ pub struct Plan {
     pub budget: bool,
     pub liquids: LiquidsPlan,
     pub bodies: BodiesPlan,
+    pub walls: WallsPlan,
 }
 
 impl Plan {
     pub fn new(depth: Depth) -> Self {
-        let (liquids, bodies) = (LiquidsPlan::new(depth), BodiesPlan::new(depth));
+        let (liquids, bodies, walls) =
+            (LiquidsPlan::new(depth), BodiesPlan::new(depth), WallsPlan::new(depth));
         match depth {
             Depth::Quick => Self {
                 depth,
@@ -74,6 +77,7 @@ impl Plan {
                 budget: false,
                 liquids,
                 bodies,
+                walls,
             },
             Depth::Default => Self {
                 depth,
@@ -86,6 +90,7 @@ impl Plan {
                 budget: true,
                 liquids,
                 bodies,
+                walls,
             },
             Depth::Full => Self {
                 depth,
@@ -98,6 +103,7 @@ impl Plan {
                 budget: true,
                 liquids,
                 bodies,
+                walls,
             },
         }
     }

@@ -65,6 +65,7 @@ pub struct Results {
     pub claims: Claims,
     pub liquids: LiquidsResults,
     pub bodies: BodiesResults,
+    pub walls: super::walls::WallsResults,
 }
 
 /// The worst numbers over the resolutions run, CSF unless named: what the report's table

@@ -202,8 +202,10 @@ pub const VISCOUS_OHNESORGE: f64 = 0.1;
 /// (docs/liquids.md).
 pub const SHIFTING: f64 = 1.0;
 
-/// The shifting factor C of a scene whose liquid meets a wall at a contact line, unless it sets
-/// one (T38): without shifting, a viscous drop (Oh 0.22, whose own C is 0) spreading to 30
+/// The least shifting factor C of a scene whose liquid meets a wall at a contact line, unless
+/// it sets one (T38): a liquid whose own C is larger ([`shifting_for`]) keeps it (a water drop
+/// on a 60 degree wall clumped at its contact line at 0.5 ms with 0.3, and ran 40 ms with its
+/// own 1; so did a water drop hitting a wall at 1 m/s, at 0.3 ms). Without shifting, a viscous drop (Oh 0.22, whose own C is 0) spreading to 30
 /// degrees clumped at its contact line at 2.2 ms and one receding to 150 degrees at 13.2 ms
 /// (N = 2516); with it both run their course. At C = 1 the shifts pushed the liquid into the
 /// wall, whose force then exceeded a resting drop's weight by 1.1-2.7% (Bo 1, N = 629); at 0.3
@@ -309,19 +311,20 @@ impl Numerics {
     /// has a `contact_line` (walls and a model whose boundary polygon ends at them): the one
     /// place the defaults are chosen (docs/theory.md section 10), called by a scene loader and
     /// again by [`crate::Simulation`], so that a program that builds the engine directly gets
-    /// the same physics. A contact line gets [`CONTACT_LINE_SHIFTING`] and
-    /// [`WALL_LAPLACE_PRESSURE_IN_PARTICLES`]; else shifting follows Oh ([`shifting_for`]);
-    /// bodies get [`BODIES_DENSITY_DIFFUSION`]. Left unset, the share of the
+    /// the same physics. Shifting follows Oh ([`shifting_for`]), and a contact line gets at
+    /// least [`CONTACT_LINE_SHIFTING`] and [`WALL_LAPLACE_PRESSURE_IN_PARTICLES`]; bodies get
+    /// [`BODIES_DENSITY_DIFFUSION`]. Left unset, the share of the
     /// Laplace pressure in the particles and, with the polygon, the ring's density diffusion
     /// are each drop's own, chosen by the engine from its particles as it runs
     /// ([`laplace_pressure_in_particles`], [`density_diffusion_of_drop`]).
     pub fn resolve(&mut self, fluid: &Fluid, scales: &Scales, contact_line: bool) {
+        let oh = fluid.viscosity / (fluid.density * fluid.surface_tension * scales.equivalent_radius).sqrt();
+        let own = shifting_for(oh);
         if contact_line {
-            self.shifting.get_or_insert(CONTACT_LINE_SHIFTING);
+            self.shifting.get_or_insert(own.max(CONTACT_LINE_SHIFTING));
             self.laplace_pressure_in_particles.get_or_insert(WALL_LAPLACE_PRESSURE_IN_PARTICLES);
         }
-        let oh = fluid.viscosity / (fluid.density * fluid.surface_tension * scales.equivalent_radius).sqrt();
-        self.shifting.get_or_insert(shifting_for(oh));
+        self.shifting.get_or_insert(own);
         if scales.start == Start::Bodies {
             self.density_diffusion.get_or_insert(BODIES_DENSITY_DIFFUSION);
         }

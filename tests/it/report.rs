@@ -9,6 +9,7 @@ use droplet::report::bodies::BODY_SCENES;
 use droplet::report::case::{Depth, Role, Technique};
 use droplet::report::liquids::{Claimed, LIQUIDS, LiquidKind};
 use droplet::report::plan::Plan;
+use droplet::report::walls::WallCase;
 use droplet::report::{self, Report};
 use droplet::targets;
 use std::sync::OnceLock;
@@ -80,6 +81,7 @@ fn quick_report_writes_every_figure_it_names() {
         "## Liquids",
         "### Stability map",
         "## Bodies",
+        "## Walls",
     ] {
         assert!(md.contains(section), "missing {section}");
     }
@@ -288,6 +290,37 @@ fn quick_report_states_the_bodies_against_their_targets() {
                 })
                 .unwrap_or_else(|| panic!("no row for {} {}", row.case.name, m.quantity));
             assert!(line.contains(&m.measured), "{line}");
+            assert_eq!(line.ends_with("| **no** |"), !target.met, "{line}");
+        }
+    }
+}
+
+/// Every wall case ran with the defaults (CSF, the tank with no surface tension); the tank's walls push its weight within 1% (force balance at
+/// rest: it fails only if the walls' force breaks it); and each measure's row in report.md says
+/// met or not as its target does.
+#[test]
+fn quick_report_states_the_walls_against_their_targets() {
+    let (out, report) = quick();
+    let md = std::fs::read_to_string(out.path().join("report.md")).unwrap();
+    let section = md.split("## Walls").nth(1).expect("the Walls section");
+    let walls = &report.results.walls;
+    assert!(walls.rows.iter().any(|r| r.what == WallCase::Tank), "no tank");
+    assert!(walls.rows.iter().any(|r| matches!(r.what, WallCase::Sessile { .. })), "no sessile drop");
+    assert!(walls.rows.iter().any(|r| matches!(r.what, WallCase::Impact { .. })), "no impact");
+    for row in &walls.rows {
+        assert_ne!(row.case.model(), "IIF", "{}", row.case.name);
+        for m in &row.measures {
+            if row.what == WallCase::Tank && m.quantity.starts_with("walls' force") {
+                assert_eq!(m.target.as_ref().map(|t| t.met), Some(true), "{m:?}");
+            }
+            let Some(target) = &m.target else { continue };
+            let line = section
+                .lines()
+                .find(|l| {
+                    l.contains(&format!(" | {} | {} |", row.case.particles, m.quantity))
+                        && l.contains(&m.measured)
+                })
+                .unwrap_or_else(|| panic!("no row for {} {}", row.case.name, m.quantity));
             assert_eq!(line.ends_with("| **no** |"), !target.met, "{line}");
         }
     }

@@ -2,7 +2,8 @@
 //! the walls with its weight, its pressure grows with depth at rho g from zero at its
 //! surface, and no liquid particle crosses a wall's face.
 
-use droplet::analysis::{Sample, sessile, slope};
+use droplet::analysis::walls::{late_mean, pool};
+use droplet::analysis::{Sample, sessile};
 use droplet::scene::Scene;
 use droplet::scene::bodies::ROW;
 
@@ -16,7 +17,8 @@ const RHO: f64 = 1000.0;
 /// rho g: the kernel's first moment on the lattice at h = Δs falls 0.5% short of one, and the
 /// particles steepen the gradient by as much to hold the liquid. The pressure at the floor's
 /// face within 1% of rho g H, H the liquid's height to the top row's half row: the same 0.5%
-/// and a half row of surface. No liquid particle past a wall's face at any snapshot, and none
+/// and a half row of surface (the fit over the interior, three spacings from the walls and the
+/// surface: `analysis::walls::pool`). No liquid particle past a wall's face at any snapshot, and none
 /// of the floor's rows flagged as free surface.
 #[test]
 fn a_tank_at_rest_pushes_its_weight_and_holds_the_hydrostatic_pressure() {
@@ -56,22 +58,20 @@ fn a_tank_at_rest_pushes_its_weight_and_holds_the_hydrostatic_pressure() {
         !at_floor.is_empty() && at_floor.iter().all(|p| !p.surface),
         "a particle at the floor flagged as surface"
     );
-    let top = last.particles.iter().map(|p| p.x.y).fold(f64::NEG_INFINITY, f64::max) + 0.5 * ROW * spacing;
-    // The interior: a row of kernel support from the walls and the surface.
-    let interior: Vec<(f64, f64)> = last
-        .particles
-        .iter()
-        .filter(|p| p.x.x.abs() < 1.6e-3 && p.x.y > 3.0e-4 && p.x.y < top - 3.0e-4)
-        .map(|p| (p.x.y, p.pressure))
-        .collect();
-    let gradient = slope(&interior).unwrap();
-    assert!((gradient / (-RHO * G) - 1.0).abs() < 0.03, "dp/dy {gradient} Pa/m against {}", -RHO * G);
-    let mean = |f: fn(&(f64, f64)) -> f64| interior.iter().map(f).sum::<f64>() / interior.len() as f64;
-    let at_floor = mean(|s| s.1) - gradient * mean(|s| s.0);
-    let exact = RHO * G * top;
+    let x: Vec<_> = last.particles.iter().map(|p| p.x).collect();
+    let p: Vec<f64> = last.particles.iter().map(|p| p.pressure).collect();
+    let pool = pool(&x, &p, spacing, ROW * spacing).unwrap();
     assert!(
-        (at_floor / exact - 1.0).abs() < 0.01,
-        "pressure at the floor {at_floor} Pa against rho g H = {exact} Pa"
+        (pool.gradient / (-RHO * G) - 1.0).abs() < 0.03,
+        "dp/dy {} Pa/m against {}",
+        pool.gradient,
+        -RHO * G
+    );
+    let exact = RHO * G * pool.height;
+    assert!(
+        (pool.floor_pressure / exact - 1.0).abs() < 0.01,
+        "pressure at the floor {} Pa against rho g H = {exact} Pa",
+        pool.floor_pressure
     );
 }
 
@@ -141,13 +141,9 @@ fn a_no_slip_floor_shears_a_sliding_layer_as_stokes_first_problem_and_a_free_sli
 
 const SESSILE: &str = include_str!("../../scenarios/walls/sessile_drop.yaml");
 
-/// The mean of `f` over the samples of a run's last 10 ms: a resting drop's forces balance on
-/// average, while each step the contact force moves between particles as the contact line's
-/// last vertex changes, a kick of up to 4% of 2 sigma sin theta in a single sample.
+/// The mean of `f` over the samples of a run's last 10 ms (`analysis::walls::late_mean`).
 fn last_10_ms(samples: &[Sample], f: impl Fn(&Sample) -> f64) -> f64 {
-    let end = samples.last().unwrap().time;
-    let late: Vec<f64> = samples.iter().filter(|s| s.time >= end - 0.01).map(f).collect();
-    late.iter().sum::<f64>() / late.len() as f64
+    late_mean(samples, samples.last().unwrap().time - 0.01, f)
 }
 const SESSILE_GRAVITY: &str = include_str!("../../scenarios/walls/sessile_drop_gravity.yaml");
 
