@@ -1,9 +1,9 @@
-//! `droplet report`: runs the paper's cases for both models and the liquids matrix, and
-//! writes `report.md`, with figures beside it (PNG and SVG), setting every number next to the
-//! paper's and theory's.
+//! `droplet report`: runs the paper's cases for both models, the liquids matrix, the scenes of
+//! bodies and of walls, and writes `report.md`, with figures beside it (PNG and SVG), setting
+//! every number next to the paper's and theory's.
 //!
-//! Computing comes before rendering: [`plan`] says what runs ([`liquids`] the Liquids
-//! section's cases), the cases run through the one job runner ([`crate::jobs`]), [`results`]
+//! Computing comes before rendering: [`plan`] says what runs ([`liquids`], [`bodies`] and
+//! [`walls`] their sections' cases), the cases run through the one job runner ([`crate::jobs`]), [`results`]
 //! and [`liquids`] turn their records into typed numbers and claims, and only then
 //! [`figures`] and [`markdown`] write them out.
 
