@@ -12,7 +12,7 @@
 #   film between the retracting rims thins to three rows and the density passes the 10% limit
 #   at the default c_s = 20 m/s (twenty times U). At c_s = 28 and 34 m/s
 #   (--set fluid.sound_speed=...) it runs its 10 ms (max density deviation 4.4% and 1.6%); at
-#   25 m/s it clumps at 3.9 ms. At half the speed (We 3.4): 2.66 at 3.1 ms, and it runs; at
+#   25 m/s it clumps at 3.9 ms, as it does at half the spacing (N = 5000) at 3.9 ms. At half the speed (We 3.4): 2.66 at 3.1 ms, and it runs; at
 #   twice (We 55) 6.96 at 2.5 ms, its rims fold over a pocket of gas and it clumps at 7.2 ms.
 #   Run time: about 25 s on 1 thread to the failure.
 geometry:

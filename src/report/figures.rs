@@ -88,6 +88,20 @@ pub(super) fn draw(
     })
 }
 
+/// A figure of `series` against linear axes, returned as [`figure`] returns it.
+fn linear_chart(
+    out: &Path,
+    stem: &str,
+    caption: &str,
+    labels: [&str; 3],
+    series: &[Series],
+) -> Result<String> {
+    let [title, x_label, y_label] = labels;
+    figure(out, stem, caption, |stem| {
+        LineChart { title, x_label, y_label, series, log_x: false, log_y: false }.write(stem)
+    })
+}
+
 /// The run of `runs` with the most particles.
 fn finest(runs: Vec<&CaseRun>) -> Option<&CaseRun> {
     runs.into_iter().max_by_key(|r| r.result.particles)
@@ -147,17 +161,7 @@ fn tank_pressure(out: &Path, run: &CaseRun) -> Result<String> {
         },
     ];
     let caption = format!("The tank at rest at {:.0} ms: pressure against height", 1e3 * last.time);
-    figure(out, "fig_walls_tank", &caption, |stem| {
-        LineChart {
-            title: "Tank at rest",
-            x_label: "y (mm)",
-            y_label: "p (Pa)",
-            series: &series,
-            log_x: false,
-            log_y: false,
-        }
-        .write(stem)
-    })
+    linear_chart(out, "fig_walls_tank", &caption, ["Tank at rest", "y (mm)", "p (Pa)"], &series)
 }
 
 /// The sessile drops at their last snapshot (0) and the exact cap of each one's area (1).
@@ -220,17 +224,7 @@ fn spreading_base(out: &Path, run: &CaseRun) -> Result<String> {
         "The drop placed at 90° on a {angle}° wall (N={}): its base against the exact cap's",
         run.result.particles
     );
-    figure(out, "fig_walls_spreading", &caption, |stem| {
-        LineChart {
-            title: "Spreading",
-            x_label: "t (ms)",
-            y_label: "base / cap's base",
-            series: &series,
-            log_x: false,
-            log_y: false,
-        }
-        .write(stem)
-    })
+    linear_chart(out, "fig_walls_spreading", &caption, ["Spreading", "t (ms)", "base / cap's base"], &series)
 }
 
 /// The impacts' spreading factor, wetted width over D, against time.
@@ -252,17 +246,7 @@ fn impact_spread(out: &Path, runs: &[&CaseRun]) -> Result<String> {
         })
         .collect();
     let caption = "The drop's impact: spreading factor, its wetted width over its diameter, against time";
-    figure(out, "fig_walls_impact", caption, |stem| {
-        LineChart {
-            title: "Impact",
-            x_label: "t (ms)",
-            y_label: "wetted width / D",
-            series: &series,
-            log_x: false,
-            log_y: false,
-        }
-        .write(stem)
-    })
+    linear_chart(out, "fig_walls_impact", caption, ["Impact", "t (ms)", "wetted width / D"], &series)
 }
 
 /// The impact at the scene's speed at each snapshot, coloured by speed over the impact speed.

@@ -3,7 +3,7 @@
 //! budget of the period. Writes no number it did not get from [`Results`].
 
 use super::Report;
-use super::bodies::BODY_SCENES;
+use super::bodies::{BODY_SCENES, Measure};
 use super::case::{CaseResult, Depth, Target};
 use super::figures::Figures;
 use super::liquids::{LiquidKind, LiquidRow, configuration};
@@ -511,6 +511,22 @@ fn liquids_section(md: &mut String, r: &Results, figures: &Figures) {
     md.push_str(&figures.liquids_map);
 }
 
+/// A case's outcome and its measures as table rows, each after `head`, its first cells.
+fn measure_rows(md: &mut String, head: &str, ending: &Ending, measures: &[Measure]) {
+    let _ = writeln!(md, "{head} outcome | {} | — | — | — | — |", outcome(ending));
+    for m in measures {
+        let (text, met) = target(&m.target);
+        let _ = writeln!(
+            md,
+            "{head} {} | {} | {} | {} | {text} | {met} |",
+            m.quantity,
+            m.measured,
+            m.exact,
+            m.error.map_or_else(|| "—".into(), fine_pct)
+        );
+    }
+}
+
 fn bodies_section(md: &mut String, report: &Report, figures: &Figures) {
     let r = &report.results;
     let _ = writeln!(md, "## Bodies\n");
@@ -541,18 +557,7 @@ fn bodies_section(md: &mut String, report: &Report, figures: &Figures) {
         for row in rows {
             let c = &row.case;
             let head = format!("| {} | {} | {} |", c.model(), c.particles, row.speed);
-            let _ = writeln!(md, "{head} outcome | {} | — | — | — | — |", outcome(&c.ending));
-            for m in &row.measures {
-                let (text, met) = target(&m.target);
-                let _ = writeln!(
-                    md,
-                    "{head} {} | {} | {} | {} | {text} | {met} |",
-                    m.quantity,
-                    m.measured,
-                    m.exact,
-                    m.error.map_or_else(|| "—".into(), fine_pct)
-                );
-            }
+            measure_rows(md, &head, &c.ending, &row.measures);
         }
         md.push('\n');
         if let Some((_, figure)) = figures.bodies.iter().find(|(name, _)| *name == b.name) {
@@ -629,18 +634,7 @@ fn walls_section(md: &mut String, report: &Report, figures: &Figures) {
         let _ = writeln!(md, "|---|---|---|---|---|---|---|---|");
         for row in rows {
             let head = format!("| {} | {} |", wall_case(&row.what), row.case.particles);
-            let _ = writeln!(md, "{head} outcome | {} | — | — | — | — |", outcome(&row.case.ending));
-            for m in &row.measures {
-                let (text, met) = target(&m.target);
-                let _ = writeln!(
-                    md,
-                    "{head} {} | {} | {} | {} | {text} | {met} |",
-                    m.quantity,
-                    m.measured,
-                    m.exact,
-                    m.error.map_or_else(|| "—".into(), fine_pct)
-                );
-            }
+            measure_rows(md, &head, &row.case.ending, &row.measures);
         }
         md.push('\n');
         if scene == "sessile_drop"
