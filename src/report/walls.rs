@@ -464,3 +464,24 @@ fn impact(scene: &Scene, record: &RunRecord) -> Vec<Measure> {
     m.push(Measure::stated("what the drop does", outcome, None));
     m
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each depth plans the cases its docs name, and every one parses: the quick tank, 60 degree
+    /// drop and impact; the default's tank, three angles, Bo 1, spreading and impact; and
+    /// `--full`'s two tanks, five angles at two spacings, the pair, Bo 0.1 and 1, the puddle,
+    /// two spreading drops and three impacts.
+    #[test]
+    fn every_depth_plans_its_wall_cases() {
+        for (depth, count) in [(Depth::Quick, 3), (Depth::Default, 7), (Depth::Full, 22)] {
+            let cases = WallsPlan::new(depth).cases().unwrap();
+            assert_eq!(cases.len(), count, "{depth:?}");
+            let mut names: Vec<&str> = cases.iter().map(|c| c.name.as_str()).collect();
+            names.sort_unstable();
+            names.dedup();
+            assert_eq!(names.len(), count, "{depth:?}: two cases share a directory");
+        }
+    }
+}
