@@ -17,10 +17,10 @@ pub struct Pool {
 }
 
 /// The pool of particles at `x` with pressures `p`, `spacing` apart on a lattice of rows `row`
-/// apart (m), filling a tank whose floor and sides bound its particles' box: the pressure fitted against height over
-/// the interior, three spacings from each side, the floor and the surface (beyond the kernel's
-/// support, where the walls' and the surface's layers of particles weigh in). `None` for a pool
-/// too small for an interior of two heights.
+/// apart (m), filling a tank whose floor and sides bound its particles' box: the pressure
+/// fitted against height over the interior, three spacings from each side, the floor and the
+/// surface (beyond the kernel's support, where the walls' and the surface's layers of
+/// particles weigh in). `None` for a pool whose interior spans less than a spacing in height.
 pub fn pool(x: &[DVec2], p: &[f64], spacing: f64, row: f64) -> Option<Pool> {
     let (lo, hi) =
         x.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), q| (lo.min(*q), hi.max(*q)));

@@ -221,7 +221,7 @@ fn spreading_base(out: &Path, run: &CaseRun) -> Result<String> {
         series_of("base of the fitted circles", &|d| d.base_width),
     ];
     let caption = format!(
-        "The drop placed at 90° on a {angle}° wall (N={}): its base against the exact cap's",
+        "The drop placed at 90° on a {angle}° wall (N={}): its base against the exact cap's (the fitted circles mean nothing until the block's corners have rounded)",
         run.result.particles
     );
     linear_chart(out, "fig_walls_spreading", &caption, ["Spreading", "t (ms)", "base / cap's base"], &series)

@@ -1,5 +1,6 @@
 //! The report's Walls section: what it runs and its typed results. The scenes of
-//! `scenarios/walls/` with the engine's defaults (CSF): the tank at rest, the sessile drop
+//! `scenarios/walls/` with the engine's defaults (CSF), with `--full` (the default report runs
+//! a part, [`WallsPlan::cases`]): the tank at rest, the sessile drop
 //! without gravity at 30 to 150 degrees (and released narrow and wide at 60), under gravity at
 //! Bond numbers 0.1 and 1 (the puddle's 10 with `--full`), spreading from 90 to 30 degrees,
 //! and a water drop's impact at three Weber numbers; each against its exact reference
@@ -25,7 +26,7 @@ const PUDDLE: &str = include_str!("../../scenarios/walls/puddle.yaml");
 const SPREADING: &str = include_str!("../../scenarios/walls/spreading.yaml");
 const IMPACT: &str = include_str!("../../scenarios/walls/impact.yaml");
 
-/// The sessile drop's contact angles (degrees): the range, every 30 degrees.
+/// The sessile drop's contact angles (degrees): the walls' targets' range, every 30 degrees.
 pub const ANGLES: [f64; 5] = [30.0, 60.0, 90.0, 120.0, 150.0];
 /// The sessile drop's spacing in the default report (m): N = 629; `--full` adds the scene's own.
 const SESSILE_COARSE: f64 = 5.0e-5;
