@@ -357,7 +357,7 @@ fn exact_mode(scene: &Scene, n: u32, radius: f64) -> Option<Mode> {
 }
 
 /// The last sample's drop 0.
-fn last_drop(rows: &[Drop]) -> &Drop {
+pub(super) fn last_drop(rows: &[Drop]) -> &Drop {
     let t = rows[rows.len() - 1].time;
     rows.iter().rev().take_while(|d| d.time == t).find(|d| d.drop == 0).unwrap_or(&rows[rows.len() - 1])
 }

@@ -232,11 +232,10 @@ fn impact_spread(out: &Path, runs: &[&CaseRun]) -> Result<String> {
     let series: Vec<Series> = runs
         .iter()
         .filter_map(|r| {
-            let first = r.record.drops.first()?;
-            let scene = &r.result.scene;
-            let (u, d, f) = (scene.geometry.speed_differences(), 2.0 * first.r_eq, &scene.fluid);
+            r.record.drops.first()?;
+            let (d, weber, _) = walls::impact_numbers(&r.result.scene, &r.record.drops);
             Some(Series {
-                label: format!("We = {:.1}", f.density * u * u * d / f.surface_tension),
+                label: format!("We = {weber:.1}"),
                 points: crate::analysis::walls::spreading(&r.record.drops, d)
                     .into_iter()
                     .map(|(t, b)| (1e3 * t, b))

@@ -7,7 +7,7 @@
 //! (docs/theory.md section 3, Walls) and the walls' targets in [`targets`](crate::targets).
 
 use super::CaseRun;
-use super::bodies::{Measure, Unit, scaled_speeds};
+use super::bodies::{Measure, Unit, last_drop, scaled_speeds};
 use super::case::{Case, CaseResult, Depth, Role};
 use crate::analysis::Sample;
 use crate::analysis::drops::Drop;
@@ -275,12 +275,6 @@ fn wall_angle(scene: &Scene) -> f64 {
     scene.walls.first().map_or(f64::NAN, |w| w.contact_angle)
 }
 
-/// The largest drop at the last sample.
-fn last_drop(rows: &[Drop]) -> &Drop {
-    let t = rows[rows.len() - 1].time;
-    rows.iter().rev().take_while(|d| d.time == t).find(|d| d.drop == 0).unwrap_or(&rows[rows.len() - 1])
-}
-
 fn tank(scene: &Scene, record: &RunRecord) -> Vec<Measure> {
     let Some(last) = record.snapshots.last() else { return Vec::new() };
     let g = scene.body_force.map_or(0.0, |g| g.length());
@@ -437,16 +431,19 @@ fn time_to_spread(scene: &Scene, rows: &[Drop]) -> Measure {
     )
 }
 
-fn impact(scene: &Scene, record: &RunRecord) -> Vec<Measure> {
+/// The drop's diameter D (2 r_eq at the first sample) and its Weber and Reynolds numbers
+/// rho U^2 D / sigma and rho U D / mu at the impact's speed U.
+pub(super) fn impact_numbers(scene: &Scene, rows: &[Drop]) -> (f64, f64, f64) {
     let f = &scene.fluid;
-    let rows = &record.drops;
     let u = scene.geometry.speed_differences();
-    let d = 2.0 * rows[0].r_eq;
-    let mut m = vec![Measure::stated(
-        "We = ρU²D/σ, Re = ρUD/μ",
-        format!("{:.1}, {:.0}", f.density * u * u * d / f.surface_tension, f.density * u * d / f.viscosity),
-        None,
-    )];
+    let d = rows.first().map_or(f64::NAN, |r| 2.0 * r.r_eq);
+    (d, f.density * u * u * d / f.surface_tension, f.density * u * d / f.viscosity)
+}
+
+fn impact(scene: &Scene, record: &RunRecord) -> Vec<Measure> {
+    let rows = &record.drops;
+    let (d, weber, reynolds) = impact_numbers(scene, rows);
+    let mut m = vec![Measure::stated("We = ρU²D/σ, Re = ρUD/μ", format!("{weber:.1}, {reynolds:.0}"), None)];
     let Some(i) = Impact::of(rows) else {
         m.push(Measure::stated("spreading factor", "never touched the wall".into(), None));
         return m;
