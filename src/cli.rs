@@ -62,11 +62,21 @@ enum Command {
         #[arg(long, value_name = "ADDR", num_args = 0..=1)]
         rerun_connect: Option<Option<String>>,
     },
-    /// Measure particle-steps per second by model, size and thread count.
+    /// Measure particle-steps per second by model, scene, size and thread count.
     Bench {
-        /// Only N = 1261 and 4921.
+        /// Only N = 1261 and 4921 for the drop, 4921 for the other scenes.
         #[arg(long)]
         quick: bool,
+        /// Only the rows of this label (CSF, CSF-V, IIF, coalescence, wall); repeatable.
+        #[arg(long, value_name = "LABEL")]
+        only: Vec<String>,
+        /// Alternate this build's benchmark with OTHER's (another droplet binary) and print
+        /// the ratios of their throughputs pair by pair.
+        #[arg(long, value_name = "OTHER")]
+        compare: Option<PathBuf>,
+        /// Pairs of runs for --compare.
+        #[arg(long, default_value_t = 3, requires = "compare")]
+        pairs: usize,
         /// Output directory for bench.csv and the charts.
         #[arg(long, default_value = "out/bench")]
         out: PathBuf,
@@ -170,9 +180,13 @@ fn execute(command: Option<Command>) -> Result<ExitCode> {
                 .unwrap_or_else(|| PathBuf::from("out").join(stem));
             run_scene(&parsed, &out, force)
         }
-        Some(Command::Bench { quick, out, force }) => {
+        Some(Command::Bench { quick, only, compare, pairs, out, force }) => {
             claim_directory(&out, force)?;
-            crate::bench::bench(quick, &out)?;
+            let selection = crate::bench::Selection { quick, only };
+            match compare {
+                Some(other) => crate::bench::compare::compare(&other, &selection, pairs, &out)?,
+                None => crate::bench::bench(&selection, &out)?,
+            }
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Sweep {

@@ -1,7 +1,7 @@
 //! The command line with real processes: bad input exits with code 2 and a message, never a
 //! panic; results are not replaced without `--force`; Ctrl-C stops a run that still writes its
 //! summary and time series; a closed stdout (`| head`) is a clean exit; an oscillating run
-//! prints its period and damping against the exact theory.
+//! prints its period and damping against the exact theory; bad bench flags exit with code 2.
 
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
@@ -46,6 +46,22 @@ fn bad_scenes_exit_with_code_two_and_a_message_never_a_panic() {
 
 /// The terminal summary fits in 15 lines and states the exact mode 2 and the errors against it
 /// that summary.json holds (the paper's drop at N = 331, 60 ms: two maxima of a_2).
+#[test]
+fn bad_bench_selections_and_a_missing_build_to_compare_exit_with_code_two() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = droplet(&["bench", "--quick", "--only", "CSF-W"], &dir.path().join("a"));
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--only CSF-W: no such row (the rows are CSF, CSF-V, IIF, coalescence, wall)")
+    );
+    let missing = dir.path().join("no_such_droplet");
+    let o = droplet(&["bench", "--quick", "--compare", missing.to_str().unwrap()], &dir.path().join("b"));
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("cannot start"), "{}", stderr(&o));
+    let o = droplet(&["bench", "--pairs", "2"], &dir.path().join("c"));
+    assert_eq!(o.status.code(), Some(2), "--pairs without --compare: {}", stderr(&o));
+}
+
 #[test]
 fn an_oscillating_run_prints_its_errors_against_the_exact_theory() {
     let dir = tempfile::tempdir().unwrap();
