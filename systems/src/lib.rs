@@ -18,6 +18,11 @@ pub mod walls;
 
 pub use stages::SphSystems;
 
+/// The fewest particles an element-wise parallel loop hands to a thread: a piece of less work
+/// (a few ns a particle) costs less done in place than woken on another thread (5-20 µs), so
+/// a small drop's updates run on one thread and a large one's split as before.
+pub const ELEMENTWISE_MIN_LEN: usize = 4096;
+
 use bevy_ecs::prelude::*;
 use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, SingleThreadedExecutor};
 use bevy_ecs::system::ScheduleSystem;

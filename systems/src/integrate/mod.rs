@@ -5,6 +5,7 @@
 pub mod density;
 pub mod shift;
 
+use crate::ELEMENTWISE_MIN_LEN;
 use crate::params::{Discretisation, Integrator};
 use crate::particles::components::single_table;
 use crate::particles::components::{
@@ -50,7 +51,8 @@ impl SimClock {
 
 /// Δt for the step from the accelerations `a` the step's passes summed.
 fn step_size(disc: &Discretisation, a: &[Acceleration]) -> f64 {
-    time_step(disc, a.par_iter().map(|a| a.0.length()).reduce(|| 0.0, f64::max))
+    let lengths = a.par_iter().with_min_len(ELEMENTWISE_MIN_LEN).map(|a| a.0.length());
+    time_step(disc, lengths.reduce(|| 0.0, f64::max))
 }
 
 /// Δt for the next step, given max_i |a_i| (m/s^2).
@@ -122,6 +124,7 @@ pub fn integrate(
         .zip(volume[..n].par_iter_mut())
         .zip(a.par_iter())
         .zip(drho.par_iter())
+        .with_min_len(ELEMENTWISE_MIN_LEN)
         .for_each(|(((((((x, v), v_prev), rho), rho_prev), volume), a), drho)| {
             let (v_n, rho_n, a) = (v.0, rho.0, a.0 + g);
             // Eq. 18.
@@ -178,6 +181,7 @@ pub fn verlet(
         .zip(offset.par_iter_mut())
         .zip(a.par_iter())
         .zip(drho.par_iter())
+        .with_min_len(ELEMENTWISE_MIN_LEN)
         .for_each(|((((x, v), offset), a), drho)| {
             v.0 += kick * (a.0 + g);
             x.0 += dt * v.0;

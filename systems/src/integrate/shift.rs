@@ -2,6 +2,7 @@
 //! ([`crate::terms::shifting`]), in the `Integrate` stage after the update.
 
 use super::SimClock;
+use crate::ELEMENTWISE_MIN_LEN;
 use crate::params::Discretisation;
 use crate::particles::components::{Position, ShiftDirection, Velocity, single_table};
 use crate::terms::shifting::MAX_SHIFT;
@@ -21,13 +22,14 @@ pub fn shift(
         return;
     };
     let n = walls.fluid;
-    let u_max = v[..n].par_iter().map(|v| v.0.length()).reduce(|| 0.0, f64::max);
+    let speeds = v[..n].par_iter().with_min_len(ELEMENTWISE_MIN_LEN).map(|v| v.0.length());
+    let u_max = speeds.reduce(|| 0.0, f64::max);
     let scale = disc.numerics.shifting_factor() * u_max * clock.dt / disc.h();
     let cap = MAX_SHIFT * disc.spacing;
-    ContiguousMut::bypass_change_detection_split(x).0[..n].par_iter_mut().zip(direction.par_iter()).for_each(
-        |(x, d)| {
-            let dr = scale * d.0;
-            x.0 += dr.clamp_length_max(cap);
-        },
-    );
+    let rows =
+        ContiguousMut::bypass_change_detection_split(x).0[..n].par_iter_mut().zip(direction.par_iter());
+    rows.with_min_len(ELEMENTWISE_MIN_LEN).for_each(|(x, d)| {
+        let dr = scale * d.0;
+        x.0 += dr.clamp_length_max(cap);
+    });
 }

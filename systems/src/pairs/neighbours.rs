@@ -53,7 +53,10 @@ impl Neighbours {
         let skin = SKIN * support;
         let limit2 = (0.5 * skin) * (0.5 * skin);
         let stale = self.searched_at.len() != x.len()
-            || x.par_iter().zip(&self.searched_at).any(|(p, q)| (p.0 - *q).length_squared() > limit2);
+            || x.par_iter()
+                .zip(&self.searched_at)
+                .with_min_len(crate::ELEMENTWISE_MIN_LEN)
+                .any(|(p, q)| (p.0 - *q).length_squared() > limit2);
         if stale {
             self.search(x, support + skin);
         }

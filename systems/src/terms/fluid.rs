@@ -137,6 +137,7 @@ pub fn equation_of_state(
         .par_iter_mut()
         .zip(rho.par_iter())
         .zip(drops.particle_backgrounds().par_iter())
+        .with_min_len(crate::ELEMENTWISE_MIN_LEN)
         .for_each(|((t, rho), p_b)| t.0 = (fluid.pressure(rho.0) - p_b) / (rho.0 * rho.0));
 }
 
