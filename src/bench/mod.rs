@@ -38,8 +38,8 @@ const SPACING: f64 = 1.0e-4;
 /// The row every other is set against: the paper's numerics on the one drop.
 const PAPER_ROW: &str = "CSF";
 
-/// What a row runs: the oscillating drop with overrides of the paper's scene, or a scene of
-/// bodies or walls with only its geometry set (its numerics are the defaults).
+/// What a row runs: the oscillating drop of a scene with overrides, or a scene of bodies or
+/// walls with only its geometry set (its numerics are the defaults).
 #[derive(Clone, Copy)]
 enum Setup {
     /// The ring-packed drop of a scene, with overrides.
@@ -91,7 +91,7 @@ struct Row {
     wall: f64,
     peak_heap: usize,
     stage_ms: Vec<(SphSystems, f64)>,
-    /// The paper's row's cost per particle-step over this one's, at the same size and threads.
+    /// This row's cost per particle-step over the paper's row's, at the same size and threads.
     cost_vs_paper: Option<f64>,
 }
 
@@ -110,10 +110,11 @@ fn rings_for(target: usize) -> usize {
 /// The scene of `setup` with about `target` fluid particles at the spacing [`SPACING`].
 fn scene(setup: Setup, target: usize) -> Result<Scene> {
     let area = target as f64 * SPACING * SPACING;
-    let (text, mut overrides) = match setup {
+    let (text, overrides) = match setup {
         Setup::Drop(text, model) => {
             let radius = SPACING * (rings_for(target) - 1) as f64;
-            let mut overrides = vec![format!("geometry.radius={radius:e}")];
+            let mut overrides =
+                vec![format!("geometry.radius={radius:e}"), format!("geometry.spacing={SPACING:e}")];
             overrides.extend(model.iter().map(|o| o.to_string()));
             (text, overrides)
         }
@@ -137,9 +138,6 @@ fn scene(setup: Setup, target: usize) -> Result<Scene> {
             (WALL_SCENE, vec![geometry, format!("walls={floor}")])
         }
     };
-    if let Setup::Drop(..) = setup {
-        overrides.push(format!("geometry.spacing={SPACING:e}"));
-    }
     Scene::parse(text, &overrides)
 }
 
