@@ -1,8 +1,10 @@
 //! `droplet bench --compare OTHER`: this build against another, the way every change to the
 //! step is measured. The two benchmarks run in turn, OTHER then this one, `pairs` times; each
 //! pair gives a ratio per row (this build's particle-steps per second over OTHER's), so a
-//! drift of the machine's speed between pairs cancels within each. The rows both builds
-//! measured are compared; compare.csv holds every pair's ratio.
+//! drift of the machine's speed between pairs cancels within each; the two halves of a pair
+//! are minutes apart, so a drift within one shows as scatter between pairs (take several, or
+//! narrow the rows with `--only`). The rows both builds measured are compared; compare.csv
+//! holds every pair's ratio.
 
 use super::Selection;
 use crate::output::write_atomic;
