@@ -290,12 +290,13 @@ impl Simulation {
         disc.centre = positions.iter().sum::<DVec2>() / positions.len().max(1) as f64;
         let (m, rho, support) = (disc.mass, disc.initial_density, disc.kernel.support());
         let order = packing::spatial_order(positions, support);
-        world.spawn_batch(
-            order.into_iter().map(|i| ParticleBundle::moving(positions[i], velocities[i], m, densities[i])),
-        );
         let wall_x: Vec<DVec2> = walls.iter().map(|w| w.position).collect();
         let wall_order = packing::spatial_order(&wall_x, support);
-        world.spawn_batch(wall_order.iter().map(|&i| ParticleBundle::wall(wall_x[i], m, rho)));
+        // One batch: its length known, the table's columns are sized once, where a second
+        // batch would grow them to twice the fluid's (1250 B a particle beside a wall).
+        let fluid =
+            order.into_iter().map(|i| ParticleBundle::moving(positions[i], velocities[i], m, densities[i]));
+        world.spawn_batch(fluid.chain(wall_order.iter().map(|&i| ParticleBundle::wall(wall_x[i], m, rho))));
         let slip = wall_order.iter().map(|&i| walls[i].slip).collect();
         let cos_angle = wall_order.iter().map(|&i| walls[i].contact_angle.cos()).collect();
         let has_walls = !walls.is_empty();
