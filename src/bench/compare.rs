@@ -32,7 +32,21 @@ struct Compared {
     particles: usize,
     /// This build's particle-steps per second over OTHER's, pair by pair.
     ratios: Vec<f64>,
-    median: f64,
+}
+
+/// A row's identity in both builds' bench.csv.
+type Key<'a> = (&'a str, usize, usize);
+
+impl Measured {
+    fn key(&self) -> Key<'_> {
+        (&self.model, self.threads, self.particles)
+    }
+}
+
+impl Compared {
+    fn key(&self) -> Key<'_> {
+        (&self.model, self.threads, self.particles)
+    }
 }
 
 /// Runs `binary bench` with `selection` into `out`, its output passed through with `label`.
@@ -57,25 +71,18 @@ fn run_bench(binary: &Path, selection: &Selection, out: &Path, label: &str) -> R
 
 /// Adds one pair's ratio to each row both builds measured.
 fn add_pair(rows: &mut Vec<Compared>, ours: &[Measured], theirs: &[Measured]) {
-    let same = |a: &Measured, model: &str, threads, particles| {
-        a.model == model && a.threads == threads && a.particles == particles
-    };
     for mine in ours {
-        let Some(them) = theirs.iter().find(|t| same(t, &mine.model, mine.threads, mine.particles)) else {
+        let Some(them) = theirs.iter().find(|t| t.key() == mine.key()) else {
             continue;
         };
         let ratio = mine.particle_steps_per_second / them.particle_steps_per_second;
-        match rows
-            .iter_mut()
-            .find(|r| r.model == mine.model && r.threads == mine.threads && r.particles == mine.particles)
-        {
+        match rows.iter_mut().find(|r| r.key() == mine.key()) {
             Some(row) => row.ratios.push(ratio),
             None => rows.push(Compared {
                 model: mine.model.clone(),
                 threads: mine.threads,
                 particles: mine.particles,
                 ratios: vec![ratio],
-                median: 0.0,
             }),
         }
     }
@@ -109,8 +116,7 @@ pub fn compare(other: &Path, selection: &Selection, pairs: usize, out: &Path) ->
     let mut stdout = std::io::stdout().lock();
     writeln!(stdout, "this build's particle-steps per second over {}'s, pair by pair", other.display())?;
     writeln!(stdout, "model       threads        N  median  pairs")?;
-    for row in &mut rows {
-        row.median = median(&row.ratios);
+    for row in &rows {
         let each: Vec<String> = row.ratios.iter().map(|r| format!("{r:.3}")).collect();
         writeln!(
             stdout,
@@ -118,7 +124,7 @@ pub fn compare(other: &Path, selection: &Selection, pairs: usize, out: &Path) ->
             row.model,
             row.threads,
             row.particles,
-            row.median,
+            median(&row.ratios),
             each.join(" ")
         )?;
     }
@@ -148,7 +154,7 @@ impl<'a> From<&'a Compared> for CsvLine<'a> {
             model: &r.model,
             threads: r.threads,
             particles: r.particles,
-            median_ratio: r.median,
+            median_ratio: median(&r.ratios),
             ratios: ratios.join(" "),
         }
     }

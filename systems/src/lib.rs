@@ -18,11 +18,6 @@ pub mod walls;
 
 pub use stages::SphSystems;
 
-/// The fewest particles an element-wise parallel loop hands to a thread: a piece of less work
-/// (a few ns a particle) costs less done in place than woken on another thread (5-20 µs), so
-/// a small drop's updates run on one thread and a large one's split as before.
-pub const ELEMENTWISE_MIN_LEN: usize = 4096;
-
 use bevy_ecs::prelude::*;
 use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, SingleThreadedExecutor};
 use bevy_ecs::system::ScheduleSystem;
@@ -49,6 +44,11 @@ use terms::shifting::Shifting;
 use terms::tensile_control::TensileControl;
 use terms::{Compiled, Optional, Then, surface};
 use walls::{WallParticle, Walls};
+
+/// The fewest particles an element-wise parallel loop hands to a thread: a piece of less work
+/// (a few ns a particle) costs less done in place than woken on another thread (5-20 µs), so
+/// a small drop's updates run on one thread and a large one's split as before.
+pub const ELEMENTWISE_MIN_LEN: usize = 4096;
 
 /// A deterministic schedule: one thread for the ECS (parallelism lives inside systems),
 /// and any ambiguity in system order is an error.
